@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.22)
+project(freefloat VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FREEFLOAT_NATIVE "Tune for this machine's processor (-march=native)" ON)
+option(FREEFLOAT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FREEFLOAT_BUILD_BENCH "Build the Google Benchmark programs (needs libmujoco-dev)" ON)
+option(FREEFLOAT_WERROR "Treat warnings in the project's own code as errors" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+find_package(tinyxml2 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# Warnings for the project's own code only: dependencies come in as SYSTEM includes.
+add_library(freefloat_warnings INTERFACE)
+target_compile_options(freefloat_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wnon-virtual-dtor
+  -Wold-style-cast -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion
+  $<$<BOOL:${FREEFLOAT_WERROR}>:-Werror>)
+
+add_library(freefloat_tuning INTERFACE)
+target_compile_options(freefloat_tuning INTERFACE
+  $<$<CONFIG:Release>:-O3>
+  $<$<BOOL:${FREEFLOAT_NATIVE}>:-march=native>)
+
+add_subdirectory(src)
+add_subdirectory(apps)
+
+if(FREEFLOAT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(FREEFLOAT_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

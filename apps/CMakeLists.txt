@@ -1,0 +1,4 @@
+add_executable(freefloat
+  freefloat_main.cpp
+  eval_command.cpp)
+target_link_libraries(freefloat PRIVATE freefloat_io nlohmann_json::nlohmann_json freefloat_warnings)

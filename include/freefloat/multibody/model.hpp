@@ -1,0 +1,73 @@
+#pragma once
+// The immutable description of a kinematic tree: bodies, joints, inertias, drives, frames.
+// Built once by a ModelBuilder or a loader; algorithms take it by const reference.
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "freefloat/multibody/joint.hpp"
+#include "freefloat/spatial/inertia.hpp"
+
+namespace freefloat {
+
+/// A named frame rigidly attached to a body (a URDF link merged by a fixed joint, a tool
+/// point, a sensor origin).
+struct Frame {
+  std::string name;
+  int body = 0;           ///< body index (0 = world)
+  Transform placement;    ///< X_BF: the frame in its body
+};
+
+class ModelBuilder;
+
+/// Body 0 is the world. Body i (1 ≤ i < nbodies) is moved by joint i from its parent
+/// body parent(i) < i; bodies are in depth-first order, so a subtree is a contiguous range.
+class Model {
+ public:
+  [[nodiscard]] const std::string& name() const { return name_; }
+  [[nodiscard]] int nq() const { return nq_; }
+  [[nodiscard]] int nv() const { return nv_; }
+  [[nodiscard]] int nbodies() const { return static_cast<int>(joints_.size()); }  ///< incl. world
+  [[nodiscard]] int njoints() const { return nbodies() - 1; }
+
+  [[nodiscard]] const Joint& joint(int i) const { return joints_[i]; }
+  [[nodiscard]] int parent(int i) const { return joints_[i].parent; }
+  /// Body i's inertia in its own frame (fixed children merged in).
+  [[nodiscard]] const Inertia& inertia(int i) const { return inertias_[i]; }
+  [[nodiscard]] const std::string& bodyName(int i) const { return body_names_[i]; }
+  /// Last body of the subtree rooted at i: the subtree is [i, subtreeEnd(i)].
+  [[nodiscard]] int subtreeEnd(int i) const { return subtree_end_[i]; }
+  /// Nearest velocity index above dof k on the path to the root, or −1 (CRBA's λ(k)).
+  [[nodiscard]] int parentDof(int k) const { return parent_dof_[k]; }
+  /// Body moved by velocity index k.
+  [[nodiscard]] int dofBody(int k) const { return dof_body_[k]; }
+  [[nodiscard]] bool hasRotors() const { return has_rotors_; }
+  [[nodiscard]] const Vector3& gravity() const { return gravity_; }
+  [[nodiscard]] double totalMass() const { return total_mass_; }
+
+  [[nodiscard]] const std::vector<Frame>& frames() const { return frames_; }
+  [[nodiscard]] std::optional<int> bodyId(std::string_view name) const;
+  [[nodiscard]] std::optional<int> jointId(std::string_view name) const;
+  [[nodiscard]] std::optional<int> frameId(std::string_view name) const;
+
+  /// The configuration with every joint at zero (identity quaternion for a free-flyer).
+  [[nodiscard]] VectorX neutralConfiguration() const;
+
+ private:
+  friend class ModelBuilder;
+  std::string name_;
+  int nq_ = 0, nv_ = 0;
+  std::vector<Joint> joints_;             // (nbodies), joints_[0] is the world's placeholder
+  std::vector<Inertia> inertias_;         // (nbodies)
+  std::vector<std::string> body_names_;   // (nbodies)
+  std::vector<int> subtree_end_;          // (nbodies)
+  std::vector<int> parent_dof_;           // (nv)
+  std::vector<int> dof_body_;             // (nv)
+  std::vector<Frame> frames_;
+  Vector3 gravity_{0.0, 0.0, -9.81};
+  double total_mass_ = 0.0;
+  bool has_rotors_ = false;
+};
+
+}  // namespace freefloat

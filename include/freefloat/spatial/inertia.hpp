@@ -1,0 +1,98 @@
+#pragma once
+// Spatial inertia of a rigid body, and the congruence that carries a 6×6 (articulated)
+// inertia from a child frame to its parent.
+#include "freefloat/spatial/transform.hpp"
+
+namespace freefloat {
+
+/// Rigid-body spatial inertia about a frame's origin, in that frame's coordinates:
+/// mass m, first mass moment h = m c, rotational inertia Ī about the origin. Composite
+/// inertias of several bodies add in this form (CRBA).
+struct Inertia {
+  double mass = 0.0;                        ///< kg
+  Vector3 first_moment = Vector3::Zero();   ///< h = m c, kg·m
+  Matrix3 rotational = Matrix3::Zero();     ///< Ī about the origin, kg·m²
+
+  Inertia() = default;
+  Inertia(double m, const Vector3& h, const Matrix3& I) : mass(m), first_moment(h), rotational(I) {}
+
+  /// From mass, centre of mass c and rotational inertia about the centre of mass.
+  static Inertia fromCenterOfMass(double m, const Vector3& c, const Matrix3& I_c) {
+    return {m, m * c, I_c + m * (c.squaredNorm() * Matrix3::Identity() - c * c.transpose())};
+  }
+  /// A massless rotor of inertia J about a unit axis through the origin (III.57).
+  static Inertia rotor(double J, const Vector3& axis) {
+    return {0.0, Vector3::Zero(), J * axis * axis.transpose()};
+  }
+  static Inertia Zero() { return {}; }
+
+  [[nodiscard]] Vector3 centerOfMass() const {
+    return mass > 0.0 ? Vector3(first_moment / mass) : Vector3::Zero();
+  }
+  /// Rotational inertia about the centre of mass.
+  [[nodiscard]] Matrix3 rotationalAboutCenterOfMass() const {
+    const Vector3 c = centerOfMass();
+    return rotational - mass * (c.squaredNorm() * Matrix3::Identity() - c * c.transpose());
+  }
+
+  /// Momentum I v of a body moving with v.
+  [[nodiscard]] Force operator*(const Motion& v) const {
+    return {rotational * v.angular + first_moment.cross(v.linear),
+            mass * v.linear - first_moment.cross(v.angular)};
+  }
+  Inertia& operator+=(const Inertia& o) {
+    mass += o.mass;
+    first_moment += o.first_moment;
+    rotational += o.rotational;
+    return *this;
+  }
+  friend Inertia operator+(Inertia a, const Inertia& b) { return a += b; }
+
+  /// This inertia (given in B) expressed in A, for X_AB the pose of B in A.
+  [[nodiscard]] Inertia expressedIn(const Transform& X_AB) const {
+    const Vector3& p = X_AB.translation;
+    const Vector3 h = X_AB.rotation * first_moment;
+    Matrix3 I = X_AB.rotation * rotational * X_AB.rotation.transpose();
+    const double pp = p.squaredNorm();
+    const double ph = p.dot(h);
+    I += (mass * pp + 2.0 * ph) * Matrix3::Identity() - mass * p * p.transpose() -
+         p * h.transpose() - h * p.transpose();
+    return {mass, h + mass * p, I};
+  }
+
+  [[nodiscard]] double kineticEnergy(const Motion& v) const { return 0.5 * v.dot(*this * v); }
+
+  /// The 6×6 matrix [[Ī, [h]x], [[h]xᵀ, m 1]].
+  [[nodiscard]] Matrix6 matrix() const {
+    Matrix6 M;
+    const Matrix3 H = skew(first_moment);
+    M.topLeftCorner<3, 3>() = rotational;
+    M.topRightCorner<3, 3>() = H;
+    M.bottomLeftCorner<3, 3>() = H.transpose();
+    M.bottomRightCorner<3, 3>() = mass * Matrix3::Identity();
+    return M;
+  }
+};
+
+/// Xᵀ I X: a 6×6 inertia given in child frame C, expressed in parent frame P, for X_PC the
+/// pose of C in P. Block form, far cheaper than two 6×6 products (ABA's backward pass).
+inline Matrix6 inertiaInParent(const Transform& X_PC, const Matrix6& I_C) {
+  const Matrix3& R = X_PC.rotation;
+  const Matrix3 A = R * I_C.topLeftCorner<3, 3>() * R.transpose();
+  const Matrix3 B = R * I_C.topRightCorner<3, 3>() * R.transpose();
+  const Matrix3 C = R * I_C.bottomRightCorner<3, 3>() * R.transpose();
+  const Matrix3 P = skew(X_PC.translation);
+  const Matrix3 PC = P * C;
+  const Matrix3 BP = B * P;
+  Matrix6 out;
+  out.topLeftCorner<3, 3>() = A - BP - BP.transpose() - PC * P;
+  out.topRightCorner<3, 3>() = B + PC;
+  out.bottomLeftCorner<3, 3>() = (B + PC).transpose();
+  out.bottomRightCorner<3, 3>() = C;
+  return out;
+}
+
+/// A 6×6 inertia times a motion vector.
+inline Force operator*(const Matrix6& I, const Motion& v) { return Force(Vector6(I * v.vector())); }
+
+}  // namespace freefloat

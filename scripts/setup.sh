@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs every build and run dependency of freefloat from Debian packages.
+# Idempotent and non-interactive: safe to run again on a machine that has them.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build clang lld libclang-rt-dev
+  libeigen3-dev            # spatial algebra on fixed-size types
+  liburdfdom-dev           # URDF import (robots as the field writes them)
+  libtinyxml2-dev          # line numbers and freefloat's URDF extensions
+  nlohmann-json3-dev       # `--json` output
+  libgtest-dev libgmock-dev googletest
+  libbenchmark-dev         # bench/
+  libmujoco-dev            # the peer timed beside us in bench/
+  clang-format clang-tidy
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+
+if [ ${#missing[@]} -gt 0 ]; then
+  SUDO=""
+  [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -q
+  $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+echo "setup: all ${#packages[@]} packages present"

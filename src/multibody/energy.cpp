@@ -1,0 +1,38 @@
+#include "freefloat/multibody/energy.hpp"
+
+namespace freefloat {
+
+double kineticEnergy(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v) {
+  forwardKinematics(model, data, q, v);
+  double T = 0.0;
+  for (int i = 1; i < model.nbodies(); ++i) {
+    const Joint& j = model.joint(i);
+    T += model.inertia(i).kineticEnergy(data.v[i]);
+    if (j.nv != 1) continue;
+    const double qd = v[j.idx_v];
+    T += 0.5 * j.armature * qd * qd;
+    if (j.hasRotor()) {
+      const Vector3 w_parent = data.v[i].angular - (j.type == JointType::Revolute ? qd : 0.0) * j.axis;
+      const double spin = j.axis.dot(w_parent) + j.gear_ratio * qd;
+      T += 0.5 * j.rotor_inertia * spin * spin;
+    }
+  }
+  return T;
+}
+
+double potentialEnergy(const Model& model, Data& data, ConstVectorRef q) {
+  forwardKinematics(model, data, q);
+  double V = 0.0;
+  for (int i = 1; i < model.nbodies(); ++i) {
+    const Inertia& I = model.inertia(i);
+    V -= I.mass * model.gravity().dot(data.X_world[i].point(I.centerOfMass()));
+    const Joint& j = model.joint(i);
+    if (j.compliance) {
+      const double dq = q[j.idx_q] - j.compliance->rest;
+      V += 0.5 * j.compliance->stiffness * dq * dq;
+    }
+  }
+  return V;
+}
+
+}  // namespace freefloat

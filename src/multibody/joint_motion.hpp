@@ -1,0 +1,36 @@
+#pragma once
+// Internal: a joint's velocity v_J = S q̇ and bias c_J = Ṡ q̇, shared by the recursions.
+#include "freefloat/multibody/data.hpp"
+
+namespace freefloat::detail {
+
+struct JointMotion {
+  Motion vJ;  ///< S q̇, child coordinates
+  Motion cJ;  ///< Ṡ q̇ (zero for 1-DOF and free-flyer joints)
+};
+
+/// For multi-DOF joints also fills S (6 × nv used).
+inline JointMotion jointMotion(const Joint& j, const Eigen::Ref<const VectorX>& q,
+                               const Eigen::Ref<const VectorX>& v, Matrix6& S) {
+  JointMotion jm;
+  if (j.nv == 1) {
+    jm.vJ = v[j.idx_v] * jointAxisMotion(j);
+    return jm;
+  }
+  multiDofSubspace(j, q.data() + j.idx_q, S);
+  jm.cJ = multiDofBias(j, q.data() + j.idx_q, v.data() + j.idx_v);
+  if (j.nv == 3)
+    jm.vJ = Motion(Vector6(S.leftCols<3>() * v.segment<3>(j.idx_v)));
+  else
+    jm.vJ = Motion(Vector6(S * v.segment<6>(j.idx_v)));
+  return jm;
+}
+
+/// S x for the joint's slice of a velocity-sized vector x.
+inline Motion subspaceTimes(const Joint& j, const Matrix6& S, const Eigen::Ref<const VectorX>& x) {
+  if (j.nv == 1) return x[j.idx_v] * jointAxisMotion(j);
+  if (j.nv == 3) return Motion(Vector6(S.leftCols<3>() * x.segment<3>(j.idx_v)));
+  return Motion(Vector6(S * x.segment<6>(j.idx_v)));
+}
+
+}  // namespace freefloat::detail

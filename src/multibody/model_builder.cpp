@@ -1,0 +1,154 @@
+#include "freefloat/multibody/model_builder.hpp"
+
+#include <functional>
+
+namespace freefloat {
+
+namespace {
+int dofCount(JointType t, bool position) {
+  switch (t) {
+    case JointType::Revolute:
+    case JointType::Prismatic: return 1;
+    case JointType::Planar: return 3;
+    case JointType::FreeFlyer: return position ? 7 : 6;
+  }
+  return 0;
+}
+}  // namespace
+
+ModelBuilder::ModelBuilder(std::string name) : name_(std::move(name)) {
+  nodes_.push_back(Node{"world", -1, JointSpec{}, Inertia::Zero()});
+  ids_.push_back(Weld{0, Transform::Identity()});
+  frames_.push_back(Frame{"world", 0, Transform::Identity()});
+}
+
+int ModelBuilder::addBody(const std::string& name, int parent, const JointSpec& joint,
+                          const Inertia& inertia) {
+  if (parent < 0 || parent >= static_cast<int>(ids_.size()))
+    throw ModelError("body '" + name + "': unknown parent id " + std::to_string(parent));
+  const Weld& p = ids_[parent];
+  JointSpec spec = joint;
+  if (spec.type == JointType::Revolute || spec.type == JointType::Prismatic) {
+    const double n = spec.axis.norm();
+    if (!(n > 1e-12))
+      throw ModelError("joint '" + spec.name + "': axis has zero length; expected a non-zero vector");
+    spec.axis /= n;
+  }
+  if (spec.compliance && (spec.type == JointType::Planar || spec.type == JointType::FreeFlyer))
+    throw ModelError("joint '" + spec.name + "': compliance needs a revolute or prismatic joint");
+  if (spec.rotor_inertia != 0.0 && (spec.type == JointType::Planar || spec.type == JointType::FreeFlyer))
+    throw ModelError("joint '" + spec.name + "': a rotor needs a revolute or prismatic joint");
+  spec.placement = p.X_BF * spec.placement;
+  nodes_.push_back(Node{name, p.body, spec, inertia});
+  ids_.push_back(Weld{static_cast<int>(nodes_.size()) - 1, Transform::Identity()});
+  frames_.push_back(Frame{name, static_cast<int>(nodes_.size()) - 1, Transform::Identity()});
+  return static_cast<int>(ids_.size()) - 1;
+}
+
+int ModelBuilder::addFixedBody(const std::string& name, int parent, const Transform& X_PB,
+                               const Inertia& inertia) {
+  if (parent < 0 || parent >= static_cast<int>(ids_.size()))
+    throw ModelError("body '" + name + "': unknown parent id " + std::to_string(parent));
+  const Weld p = ids_[parent];
+  const Transform X_body = p.X_BF * X_PB;
+  if (p.body != 0) nodes_[p.body].inertia += inertia.expressedIn(X_body);
+  ids_.push_back(Weld{p.body, X_body});
+  frames_.push_back(Frame{name, p.body, X_body});
+  return static_cast<int>(ids_.size()) - 1;
+}
+
+void ModelBuilder::addFrame(const std::string& name, int body, const Transform& X_BF) {
+  if (body < 0 || body >= static_cast<int>(ids_.size()))
+    throw ModelError("frame '" + name + "': unknown body id " + std::to_string(body));
+  const Weld& p = ids_[body];
+  frames_.push_back(Frame{name, p.body, p.X_BF * X_BF});
+}
+
+Model ModelBuilder::build() const {
+  const int n = static_cast<int>(nodes_.size());
+  std::vector<std::vector<int>> children(n);
+  for (int i = 1; i < n; ++i) children[nodes_[i].parent].push_back(i);
+
+  // Depth-first order, children in insertion order: a subtree is then contiguous.
+  std::vector<int> order;  // new index → node
+  std::vector<int> index(n, -1);  // node → new index
+  std::function<void(int)> visit = [&](int node) {
+    index[node] = static_cast<int>(order.size());
+    order.push_back(node);
+    for (int c : children[node]) visit(c);
+  };
+  visit(0);
+
+  Model m;
+  m.name_ = name_;
+  m.gravity_ = gravity_;
+  m.joints_.resize(n);
+  m.inertias_.resize(n);
+  m.body_names_.resize(n);
+  m.subtree_end_.assign(n, 0);
+  m.body_names_[0] = "world";
+  m.joints_[0].name = "";
+  int iq = 0, iv = 0;
+  for (int k = 1; k < n; ++k) {
+    const Node& node = nodes_[order[k]];
+    Joint& j = m.joints_[k];
+    const JointSpec& s = node.joint;
+    j.name = s.name;
+    j.type = s.type;
+    j.parent = index[node.parent];
+    j.placement = s.placement;
+    j.axis = s.axis;
+    j.nq = dofCount(s.type, true);
+    j.nv = dofCount(s.type, false);
+    j.idx_q = iq;
+    j.idx_v = iv;
+    iq += j.nq;
+    iv += j.nv;
+    j.armature = s.armature;
+    j.viscous_friction = s.viscous_friction;
+    j.coulomb_friction = s.coulomb_friction;
+    j.rotor_inertia = s.rotor_inertia;
+    j.gear_ratio = s.gear_ratio;
+    j.compliance = s.compliance;
+    j.limits = s.limits;
+    m.has_rotors_ = m.has_rotors_ || j.hasRotor();
+    m.inertias_[k] = node.inertia;
+    m.body_names_[k] = node.name;
+    if (!(node.inertia.mass >= 0.0))
+      throw ModelError("body '" + node.name + "': mass must be >= 0");
+    m.total_mass_ += node.inertia.mass;
+  }
+  m.nq_ = iq;
+  m.nv_ = iv;
+  for (int k = n - 1; k >= 1; --k) {
+    auto& end = m.subtree_end_[k];
+    end = std::max(end, k);
+    auto& pend = m.subtree_end_[m.joints_[k].parent];
+    pend = std::max(pend, end);
+  }
+  m.subtree_end_[0] = n - 1;
+
+  m.parent_dof_.assign(iv, -1);
+  m.dof_body_.assign(iv, 0);
+  for (int k = 1; k < n; ++k) {
+    const Joint& j = m.joints_[k];
+    int above = -1;  // last dof of the nearest moving ancestor
+    for (int p = j.parent; p > 0; p = m.joints_[p].parent) {
+      const Joint& jp = m.joints_[p];
+      if (jp.nv > 0) {
+        above = jp.idx_v + jp.nv - 1;
+        break;
+      }
+    }
+    for (int d = 0; d < j.nv; ++d) {
+      m.parent_dof_[j.idx_v + d] = d == 0 ? above : j.idx_v + d - 1;
+      m.dof_body_[j.idx_v + d] = k;
+    }
+  }
+
+  m.frames_ = frames_;
+  for (Frame& f : m.frames_) f.body = index[f.body];
+  return m;
+}
+
+}  // namespace freefloat

@@ -1,0 +1,25 @@
+#include "freefloat/multibody/momentum.hpp"
+
+namespace freefloat {
+
+Force momentum(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v, int root,
+               const Vector3& point) {
+  forwardKinematics(model, data, q, v);
+  Force h_O;  // spatial momentum about the world origin, world coordinates
+  const int first = std::max(root, 1);
+  const int last = model.subtreeEnd(root);
+  for (int i = first; i <= last; ++i) {
+    const Joint& j = model.joint(i);
+    Force h = model.inertia(i) * data.v[i];
+    const bool rotor_on_subtree = root == 0 || i != root;
+    if (j.hasRotor() && rotor_on_subtree) {
+      // Rotor angular momentum J_m a (a·ω_parent + N q̇), axis a in body i coordinates.
+      const Vector3 w_parent = data.v[i].angular - (j.type == JointType::Revolute ? v[j.idx_v] : 0.0) * j.axis;
+      h.angular += j.rotor_inertia * (j.axis.dot(w_parent) + j.gear_ratio * v[j.idx_v]) * j.axis;
+    }
+    h_O += data.X_world[i].act(h);
+  }
+  return {h_O.angular - point.cross(h_O.linear), h_O.linear};
+}
+
+}  // namespace freefloat

@@ -1,0 +1,17 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One executable per layer keeps link times short on two cores.
+function(freefloat_test name)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(${name} PRIVATE freefloat_io GTest::gtest GTest::gtest_main freefloat_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "FREEFLOAT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endfunction()
+
+freefloat_test(spatial_tests
+  spatial/spatial_algebra_test.cpp)
+freefloat_test(multibody_tests
+  multibody/algorithms_agree_test.cpp)
+freefloat_test(io_tests
+  io/urdf_loader_test.cpp)
