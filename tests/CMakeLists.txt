@@ -12,6 +12,12 @@ endfunction()
 freefloat_test(spatial_tests
   spatial/spatial_algebra_test.cpp)
 freefloat_test(multibody_tests
-  multibody/algorithms_agree_test.cpp)
+  multibody/algorithms_agree_test.cpp
+  multibody/kinematics_test.cpp
+  multibody/conservation_test.cpp
+  multibody/analytic_test.cpp)
 freefloat_test(io_tests
   io/urdf_loader_test.cpp)
+# Its own executable: it replaces the global operator new to count allocations.
+freefloat_test(no_allocation_tests
+  multibody/no_allocation_test.cpp)

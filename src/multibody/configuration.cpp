@@ -80,6 +80,21 @@ void difference(const Model& model, const Eigen::Ref<const VectorX>& q0,
   }
 }
 
+void configurationRate(const Model& model, const Eigen::Ref<const VectorX>& q,
+                       const Eigen::Ref<const VectorX>& v, Eigen::Ref<VectorX> qdot) {
+  for (int i = 1; i < model.nbodies(); ++i) {
+    const Joint& j = model.joint(i);
+    if (j.type != JointType::FreeFlyer) {
+      qdot.segment(j.idx_q, j.nq) = v.segment(j.idx_v, j.nv);
+      continue;
+    }
+    const Eigen::Quaterniond quat(q[j.idx_q + 6], q[j.idx_q + 3], q[j.idx_q + 4], q[j.idx_q + 5]);
+    qdot.segment<3>(j.idx_q) = quat.toRotationMatrix() * v.segment<3>(j.idx_v);
+    const Eigen::Quaterniond w(0.0, v[j.idx_v + 3], v[j.idx_v + 4], v[j.idx_v + 5]);
+    qdot.segment<4>(j.idx_q + 3) = 0.5 * (quat * w).coeffs();
+  }
+}
+
 void normalize(const Model& model, Eigen::Ref<VectorX> q) {
   for (int i = 1; i < model.nbodies(); ++i) {
     const Joint& j = model.joint(i);

@@ -31,6 +31,7 @@ Model randomTree(const RandomTreeOptions& o) {
   std::mt19937 rng(o.seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   ModelBuilder b("random_tree");
+  b.setGravity(o.gravity);
   std::vector<int> ids{0};
   const int planar_at = o.planar_joints ? std::max(2, o.bodies / 2) : -1;
   for (int k = 1; k <= o.bodies; ++k) {
@@ -52,7 +53,7 @@ Model randomTree(const RandomTreeOptions& o) {
       s.gear_ratio = (s.type == JointType::Revolute ? 10.0 : 300.0) * (0.5 + u(rng));
     }
     if (one_dof && u(rng) < 0.3) s.armature = 0.01 * u(rng);
-    if (one_dof && o.compliant && u(rng) < 0.2) s.compliance = JointCompliance{100.0 + 1000.0 * u(rng), 0.0, 0.1};
+    if (one_dof && o.compliant && u(rng) < 0.2) s.compliance = JointCompliance{o.max_stiffness * (0.1 + 0.9 * u(rng)), 0.0, 0.1};
     ids.push_back(b.addBody("body" + std::to_string(k), parent, s, randomInertia(rng)));
     if (o.fixed_bodies && u(rng) < 0.2) {
       const int weld = b.addFixedBody("weld" + std::to_string(k), ids.back(),

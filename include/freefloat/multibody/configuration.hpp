@@ -15,6 +15,11 @@ void integrate(const Model& model, const Eigen::Ref<const VectorX>& q, const Eig
 void difference(const Model& model, const Eigen::Ref<const VectorX>& q0,
                 const Eigen::Ref<const VectorX>& q1, Eigen::Ref<VectorX> v_out);
 
+/// q̇ (nq) from v (nv): ṗ = R v and q̇_quat = ½ q ⊗ (ω, 0) for a free-flyer, q̇ = v otherwise.
+/// For integrating in the ambient coordinates (then `normalize`).
+void configurationRate(const Model& model, const Eigen::Ref<const VectorX>& q,
+                       const Eigen::Ref<const VectorX>& v, Eigen::Ref<VectorX> qdot);
+
 /// Makes every free-flyer quaternion unit.
 void normalize(const Model& model, Eigen::Ref<VectorX> q);
 

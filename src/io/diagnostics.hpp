@@ -1,0 +1,143 @@
+#pragma once
+// Internal to the io layer: gathering "FILE:LINE: <element 'name'>: problem; expected X"
+// diagnostics, strict number parsing and did-you-mean suggestions for the loaders.
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace freefloat::io {
+
+/// Where a diagnostic points: a line of the source and the element it concerns.
+struct Where {
+  int line = 0;
+  std::string element;  ///< "<link 'arm'>", or empty for the document itself
+};
+
+/// "<tag 'name'>", or "<tag>" when the element has no name yet.
+inline std::string elementLabel(std::string_view tag, std::string_view name) {
+  std::string s = "<" + std::string(tag);
+  if (!name.empty()) s += " '" + std::string(name) + "'";
+  return s + ">";
+}
+
+/// Collects every input error of a file so that one run reports them all (Drake's parser
+/// does the same); the caller throws once, with the first error first.
+class Diagnostics {
+ public:
+  explicit Diagnostics(std::string source) : source_(std::move(source)) {}
+
+  void error(const Where& where, std::string_view problem, std::string_view expected) {
+    std::string text = source_;
+    if (where.line > 0) text += ":" + std::to_string(where.line);
+    text += ": ";
+    if (!where.element.empty()) text += where.element + ": ";
+    text += problem;
+    if (!expected.empty()) text += "; expected " + std::string(expected);
+    errors_.push_back(std::move(text));
+  }
+
+  [[nodiscard]] bool empty() const { return errors_.empty(); }
+  [[nodiscard]] std::size_t count() const { return errors_.size(); }
+  [[nodiscard]] const std::string& source() const { return source_; }
+
+  /// All errors, one a line; long lists are cut so the first ones stay readable.
+  [[nodiscard]] std::string text() const {
+    constexpr std::size_t kShown = 20;
+    std::string out;
+    for (std::size_t i = 0; i < errors_.size() && i < kShown; ++i) {
+      if (i > 0) out += '\n';
+      out += errors_[i];
+    }
+    if (errors_.size() > kShown)
+      out += "\n" + source_ + ": ... and " + std::to_string(errors_.size() - kShown) + " more errors";
+    return out;
+  }
+
+ private:
+  std::string source_;
+  std::vector<std::string> errors_;
+};
+
+/// Levenshtein distance, for suggestions on misspelt names.
+inline std::size_t editDistance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+/// The candidate closest to `name` if it is close enough to be a typo of it.
+template <class Names>
+std::optional<std::string> closestName(std::string_view name, const Names& candidates) {
+  std::optional<std::string> best;
+  std::size_t best_distance = 0;
+  for (const auto& c : candidates) {
+    const std::string_view candidate(c);
+    const std::size_t d = editDistance(name, candidate);
+    // At most 2 edits, and fewer than half the word: "rotr" → "rotor", not "ball" → "fixed".
+    if (d == 0 || d > 2 || 2 * d >= candidate.size()) continue;
+    if (!best || d < best_distance) {
+      best = std::string(candidate);
+      best_distance = d;
+    }
+  }
+  return best;
+}
+
+/// " (did you mean 'x'?)" or "" when nothing is close.
+template <class Names>
+std::string didYouMean(std::string_view name, const Names& candidates, std::string_view quote_open = "'",
+                       std::string_view quote_close = "'") {
+  const auto best = closestName(name, candidates);
+  if (!best) return "";
+  return " (did you mean " + std::string(quote_open) + *best + std::string(quote_close) + "?)";
+}
+
+enum class NumberStatus { Ok, NotANumber, NotFinite };
+
+/// Parses the whole of `text` (surrounding blanks allowed) as one finite number, locale-free.
+inline NumberStatus parseNumber(std::string_view text, double& value) {
+  const auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+  while (!text.empty() && blank(text.front())) text.remove_prefix(1);
+  while (!text.empty() && blank(text.back())) text.remove_suffix(1);
+  if (!text.empty() && text.front() == '+') text.remove_prefix(1);  // from_chars rejects '+'
+  if (text.empty()) return NumberStatus::NotANumber;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size()) return NumberStatus::NotANumber;
+  return std::isfinite(value) ? NumberStatus::Ok : NumberStatus::NotFinite;
+}
+
+/// Splits a blank-separated list ("0 0.1 0") into its words.
+inline std::vector<std::string_view> splitWords(std::string_view text) {
+  std::vector<std::string_view> words;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    while (i < text.size() && (text[i] == ' ' || text[i] == '\t' || text[i] == '\n' || text[i] == '\r')) ++i;
+    const std::size_t start = i;
+    while (i < text.size() && !(text[i] == ' ' || text[i] == '\t' || text[i] == '\n' || text[i] == '\r')) ++i;
+    if (i > start) words.push_back(text.substr(start, i - start));
+  }
+  return words;
+}
+
+/// A number for a message: short, and exact enough to find it in the file.
+inline std::string formatNumber(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", x);
+  return buffer;
+}
+
+}  // namespace freefloat::io

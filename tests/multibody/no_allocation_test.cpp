@@ -1,0 +1,99 @@
+// The hot path does not allocate: once Data exists, every algorithm runs without a single
+// call to operator new. This executable replaces the global allocator to count calls.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "freefloat/multibody/aba.hpp"
+#include "freefloat/multibody/center_of_mass.hpp"
+#include "freefloat/multibody/crba.hpp"
+#include "freefloat/multibody/energy.hpp"
+#include "freefloat/multibody/forward_dynamics.hpp"
+#include "freefloat/multibody/jacobian.hpp"
+#include "freefloat/multibody/momentum.hpp"
+#include "freefloat/multibody/passive_forces.hpp"
+#include "freefloat/multibody/rnea.hpp"
+#include "test_support.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}
+
+void* operator new(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void* operator new(std::size_t n, std::align_val_t al) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  const auto a = static_cast<std::size_t>(al);
+  if (void* p = std::aligned_alloc(a, (n + a - 1) / a * a)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n, std::align_val_t al) { return operator new(n, al); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
+namespace freefloat {
+namespace {
+
+TEST(NoAllocation, EveryAlgorithmRunsOnPreallocatedData) {
+  for (const auto& options : test::agreementTrees()) {
+    const Model model = randomTree(options);
+    Data data(model);
+    std::mt19937 rng(options.seed);
+    const VectorX q = randomConfiguration(model, rng);
+    const VectorX v = test::randomVector(model.nv(), rng);
+    const VectorX tau = test::randomVector(model.nv(), rng);
+    VectorX out(model.nv()), q_next(model.nq());
+    Matrix6X J(6, model.nv());
+    std::vector<Force> fext(static_cast<std::size_t>(model.nbodies()));
+    const int frame = static_cast<int>(model.frames().size()) - 1;
+    const RneaOptions no_gravity{.gravity = Vector3::Zero()};
+
+    const long before = g_allocations.load();
+    aba(model, data, q, v, tau);
+    aba(model, data, q, v, tau, fext);
+    rnea(model, data, q, v, tau);
+    rnea(model, data, q, v, tau, no_gravity);
+    crba(model, data, q);
+    massMatrixByNe0Columns(model, data, q);
+    nonLinearEffects(model, data, q, v);
+    generalizedGravity(model, data, q);
+    forwardDynamicsCholesky(model, data, q, v, tau);
+    forwardKinematics(model, data, q, v, tau);
+    computeJointJacobians(model, data, q);
+    frameJacobian(model, data, frame, ReferenceFrame::LocalWorldAligned, J);
+    centerOfMass(model, data, q);
+    centerOfMassJacobian(model, data, q);
+    momentum(model, data, q, v, 1, Vector3(0.1, 0.2, 0.3));
+    kineticEnergy(model, data, q, v);
+    potentialEnergy(model, data, q);
+    passiveJointForces(model, q, v, out);
+    integrate(model, q, v, 1e-3, q_next);
+    difference(model, q, q_next, out);
+    configurationRate(model, q, v, q_next);
+    const long after = g_allocations.load();
+    EXPECT_EQ(after - before, 0) << "allocations on tree seed " << options.seed;
+  }
+}
+
+TEST(NoAllocation, TheCounterSeesAnAllocation) {
+  // Guards the test above against a counter that never counts.
+  const long before = g_allocations.load();
+  auto* p = new std::vector<double>(100);
+  delete p;
+  EXPECT_GE(g_allocations.load() - before, 2);
+}
+
+}  // namespace
+}  // namespace freefloat
