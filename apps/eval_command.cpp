@@ -1,1 +1,347 @@
+// `freefloat eval`: a model's summary, or its dynamics at one state, as text or JSON.
+// How a user checks a model, and how another engine can be compared with ours.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <optional>
+#include <random>
+#include <sstream>
+#include <stdexcept>
 
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "freefloat/io/urdf_loader.hpp"
+#include "freefloat/multibody/aba.hpp"
+#include "freefloat/multibody/center_of_mass.hpp"
+#include "freefloat/multibody/configuration.hpp"
+#include "freefloat/multibody/crba.hpp"
+#include "freefloat/multibody/energy.hpp"
+#include "freefloat/multibody/momentum.hpp"
+#include "freefloat/multibody/passive_forces.hpp"
+#include "freefloat/multibody/rnea.hpp"
+
+namespace freefloat::apps {
+
+namespace {
+
+constexpr const char* kHelp = R"(Usage: freefloat eval MODEL.urdf [OPTIONS]
+
+Without a state, prints the model's summary: coordinates, joints, bodies, mass.
+With --q, --v or --tau (or --json), evaluates the dynamics at that state: mass matrix
+M (CRBA), nonlinear effects n = C(q,v)v + g(q), forward dynamics qdd = M^-1 (tau - n)
+(ABA, rotors exact), momentum about the world origin, kinetic and potential energy.
+
+Options:
+  --base fixed|planar|floating  How the URDF's root link joins the world (default fixed)
+  --q a,b,...                   Configuration (nq numbers; free-flyer: x y z qx qy qz qw).
+                                Default: the neutral configuration
+  --v a,b,...                   Velocity (nv numbers; free-flyer: linear, angular in the
+                                base frame). Default: zero
+  --tau a,b,...                 Generalised forces (nv numbers). Default: zero
+  --gravity gx,gy,gz            Gravity in the world frame, m/s^2 (default 0,0,-9.81)
+  --json                        Print one JSON object (keys in docs/eval.md)
+  --bench                       Also time ABA, CRBA and RNEA here: median ns per call
+  -h, --help                    Show this help
+
+qdd is the rigid-body forward dynamics under tau and gravity; qdd_passive adds the
+joints' own springs, dampers and friction (tau_passive).
+)";
+
+struct EvalOptions {
+  std::string model_path;
+  RootJoint root = RootJoint::Fixed;
+  std::optional<std::vector<double>> q, v, tau;
+  std::optional<Vector3> gravity;
+  bool json = false;
+  bool bench = false;
+};
+
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+std::vector<double> parseList(const std::string& option, const std::string& text) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    std::size_t used = 0;
+    double x = 0.0;
+    try {
+      x = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size() || !std::isfinite(x))
+      throw UsageError(option + ": '" + item + "' (item " + std::to_string(out.size() + 1) +
+                       ") is not a finite number; expected a comma-separated list of numbers");
+    out.push_back(x);
+  }
+  if (out.empty()) throw UsageError(option + ": expected a comma-separated list of numbers, got ''");
+  return out;
+}
+
+EvalOptions parseArguments(std::span<const std::string> args) {
+  EvalOptions o;
+  for (std::size_t k = 0; k < args.size(); ++k) {
+    std::string arg = args[k];
+    std::optional<std::string> inline_value;
+    if (arg.rfind("--", 0) == 0 && arg.find('=') != std::string::npos) {
+      inline_value = arg.substr(arg.find('=') + 1);
+      arg = arg.substr(0, arg.find('='));
+    }
+    auto value = [&]() -> std::string {
+      if (inline_value) return *inline_value;
+      if (k + 1 >= args.size()) throw UsageError(arg + ": expected a value after it");
+      return args[++k];
+    };
+    if (arg == "--base") {
+      try {
+        o.root = parseRootJoint(value());
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("--base: ") + e.what());
+      }
+    } else if (arg == "--q") {
+      o.q = parseList(arg, value());
+    } else if (arg == "--v") {
+      o.v = parseList(arg, value());
+    } else if (arg == "--tau") {
+      o.tau = parseList(arg, value());
+    } else if (arg == "--gravity") {
+      const auto g = parseList(arg, value());
+      if (g.size() != 3) throw UsageError("--gravity: expected 3 numbers gx,gy,gz, got " + std::to_string(g.size()));
+      o.gravity = Vector3(g[0], g[1], g[2]);
+    } else if (arg == "--json") {
+      o.json = true;
+    } else if (arg == "--bench") {
+      o.bench = true;
+    } else if (arg.rfind("-", 0) == 0) {
+      throw UsageError("unknown option '" + arg +
+                       "'; expected one of --base, --q, --v, --tau, --gravity, --json, --bench, --help");
+    } else if (o.model_path.empty()) {
+      o.model_path = arg;
+    } else {
+      throw UsageError("unexpected argument '" + arg + "'; expected a single MODEL.urdf");
+    }
+  }
+  if (o.model_path.empty()) throw UsageError("expected a MODEL.urdf (see freefloat eval --help)");
+  return o;
+}
+
+VectorX toVector(const std::string& option, const std::vector<double>& x, int n, const char* size_name) {
+  if (static_cast<int>(x.size()) != n)
+    throw UsageError(option + ": expected " + std::to_string(n) + " numbers (" + size_name + " = " +
+                     std::to_string(n) + "), got " + std::to_string(x.size()));
+  return Eigen::Map<const VectorX>(x.data(), n);
+}
+
+void checkQuaternions(const Model& model, VectorX& q) {
+  for (int i = 1; i < model.nbodies(); ++i) {
+    const Joint& j = model.joint(i);
+    if (j.type != JointType::FreeFlyer) continue;
+    const double n = q.segment<4>(j.idx_q + 3).norm();
+    if (std::abs(n - 1.0) > 1e-6)
+      throw UsageError("--q: the quaternion of joint '" + j.name + "' (q[" + std::to_string(j.idx_q + 3) + ".." +
+                       std::to_string(j.idx_q + 6) + "]) has norm " + std::to_string(n) +
+                       "; expected a unit quaternion qx,qy,qz,qw");
+    q.segment<4>(j.idx_q + 3) /= n;
+  }
+}
+
+/// Median over batches of the ns per call of f; each batch runs ≥ 2 ms.
+template <class F>
+double medianNanoseconds(F&& f) {
+  using Clock = std::chrono::steady_clock;
+  int calls = 1;
+  for (;;) {  // size the batch
+    const auto t0 = Clock::now();
+    for (int k = 0; k < calls; ++k) f();
+    if (Clock::now() - t0 > std::chrono::milliseconds(2)) break;
+    calls *= 2;
+  }
+  std::vector<double> samples;
+  for (int batch = 0; batch < 21; ++batch) {
+    const auto t0 = Clock::now();
+    for (int k = 0; k < calls; ++k) f();
+    samples.push_back(std::chrono::duration<double, std::nano>(Clock::now() - t0).count() / calls);
+  }
+  std::nth_element(samples.begin(), samples.begin() + 10, samples.end());
+  return samples[10];
+}
+
+nlohmann::json matrixJson(const Eigen::Ref<const MatrixX>& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
+    rows.push_back(row);
+  }
+  return rows;
+}
+nlohmann::json vectorJson(const Eigen::Ref<const VectorX>& x) {
+  return nlohmann::json(std::vector<double>(x.data(), x.data() + x.size()));
+}
+
+nlohmann::json jointsJson(const Model& model) {
+  nlohmann::json joints = nlohmann::json::array();
+  for (int i = 1; i < model.nbodies(); ++i) {
+    const Joint& j = model.joint(i);
+    nlohmann::json e{{"name", j.name},       {"type", std::string(toString(j.type))},
+                     {"idx_q", j.idx_q},     {"idx_v", j.idx_v},
+                     {"nq", j.nq},           {"nv", j.nv},
+                     {"parent", model.bodyName(j.parent)}, {"child", model.bodyName(i)}};
+    if (j.nv == 1) e["axis"] = {j.axis.x(), j.axis.y(), j.axis.z()};
+    if (j.compliance)
+      e["compliance"] = {{"stiffness", j.compliance->stiffness}, {"damping", j.compliance->damping}, {"rest", j.compliance->rest}};
+    if (j.hasRotor()) e["rotor"] = {{"inertia", j.rotor_inertia}, {"gear_ratio", j.gear_ratio}};
+    if (j.armature != 0.0) e["armature"] = j.armature;
+    if (j.viscous_friction != 0.0 || j.coulomb_friction != 0.0)
+      e["friction"] = {{"viscous", j.viscous_friction}, {"coulomb", j.coulomb_friction}};
+    joints.push_back(e);
+  }
+  return joints;
+}
+
+void printSummary(const Model& model, const Vector3& com) {
+  std::cout << "model " << model.name() << ": nq = " << model.nq() << ", nv = " << model.nv() << ", "
+            << model.njoints() << " moving bodies, " << model.frames().size() << " frames\n"
+            << "mass " << model.totalMass() << " kg, centre of mass at q0 (" << com.x() << ", " << com.y() << ", "
+            << com.z() << ") m, gravity (" << model.gravity().x() << ", " << model.gravity().y() << ", "
+            << model.gravity().z() << ") m/s^2\n\n";
+  std::cout << std::left << std::setw(4) << "#" << std::setw(20) << "joint" << std::setw(11) << "type"
+            << std::setw(8) << "q" << std::setw(8) << "v" << std::setw(18) << "parent" << std::setw(18) << "body"
+            << std::setw(10) << "mass kg" << "drive / passive\n";
+  for (int i = 1; i < model.nbodies(); ++i) {
+    const Joint& j = model.joint(i);
+    std::ostringstream extra;
+    if (j.hasRotor()) extra << "rotor J=" << j.rotor_inertia << " N=" << j.gear_ratio << " ";
+    if (j.armature != 0.0) extra << "armature " << j.armature << " ";
+    if (j.compliance) extra << "spring k=" << j.compliance->stiffness << " d=" << j.compliance->damping << " ";
+    if (j.viscous_friction != 0.0 || j.coulomb_friction != 0.0)
+      extra << "friction " << j.viscous_friction << "/" << j.coulomb_friction;
+    const std::string qs = std::to_string(j.idx_q) + (j.nq > 1 ? ".." + std::to_string(j.idx_q + j.nq - 1) : "");
+    const std::string vs = std::to_string(j.idx_v) + (j.nv > 1 ? ".." + std::to_string(j.idx_v + j.nv - 1) : "");
+    std::cout << std::setw(4) << i << std::setw(20) << j.name << std::setw(11) << toString(j.type) << std::setw(8)
+              << qs << std::setw(8) << vs << std::setw(18) << model.bodyName(j.parent) << std::setw(18)
+              << model.bodyName(i) << std::setw(10) << model.inertia(i).mass << extra.str() << "\n";
+  }
+}
+
+void printVector(const char* name, const Eigen::Ref<const VectorX>& x) {
+  std::cout << std::left << std::setw(12) << name;
+  for (Eigen::Index k = 0; k < x.size(); ++k) std::cout << (k ? " " : "") << x[k];
+  std::cout << "\n";
+}
+
+}  // namespace
+
+int evalCommand(std::span<const std::string> args) {
+  if (std::any_of(args.begin(), args.end(), [](const std::string& a) { return a == "-h" || a == "--help"; })) {
+    std::cout << kHelp;
+    return kOk;
+  }
+  EvalOptions o;
+  try {
+    o = parseArguments(args);
+  } catch (const UsageError& e) {
+    std::cerr << "freefloat eval: " << e.what() << "\n";
+    return kUsage;
+  }
+  try {
+    Model model = loadUrdf(o.model_path, UrdfOptions{.root = o.root});
+    if (o.gravity) model = model.withGravity(*o.gravity);
+    Data data(model);
+    const int nq = model.nq(), nv = model.nv();
+    VectorX q = o.q ? toVector("--q", *o.q, nq, "nq") : model.neutralConfiguration();
+    checkQuaternions(model, q);
+    const VectorX v = o.v ? toVector("--v", *o.v, nv, "nv") : VectorX::Zero(nv);
+    const VectorX tau = o.tau ? toVector("--tau", *o.tau, nv, "nv") : VectorX::Zero(nv);
+    const bool has_state = o.q || o.v || o.tau;
+
+    const Vector3 com = centerOfMass(model, data, q);
+    if (!o.json && !has_state && !o.bench) {
+      printSummary(model, com);
+      return kOk;
+    }
+
+    const MatrixX M = crba(model, data, q);
+    const VectorX nle = nonLinearEffects(model, data, q, v);
+    const VectorX g = generalizedGravity(model, data, q);
+    const VectorX qdd = aba(model, data, q, v, tau);
+    VectorX tau_passive(nv);
+    passiveJointForces(model, q, v, tau_passive);
+    const VectorX qdd_passive = aba(model, data, q, v, tau + tau_passive);
+    const Force h = momentum(model, data, q, v);
+    const double T = kineticEnergy(model, data, q, v);
+    const double V = potentialEnergy(model, data, q);
+
+    std::optional<nlohmann::json> bench;
+    if (o.bench) {
+      std::mt19937 rng(42);  // a fixed pseudo-random state, as in bench/
+      std::uniform_real_distribution<double> u(-1.0, 1.0);
+      const VectorX bq = randomConfiguration(model, rng);
+      VectorX bv(nv), bt(nv);
+      for (auto& x : bv) x = u(rng);
+      for (auto& x : bt) x = u(rng);
+      bench = nlohmann::json{{"aba", medianNanoseconds([&] { aba(model, data, bq, bv, bt); })},
+                             {"crba", medianNanoseconds([&] { crba(model, data, bq); })},
+                             {"rnea", medianNanoseconds([&] { rnea(model, data, bq, bv, bt); })}};
+    }
+
+    if (o.json) {
+      nlohmann::json out{{"model", model.name()},
+                         {"nq", nq},
+                         {"nv", nv},
+                         {"mass", model.totalMass()},
+                         {"com", {com.x(), com.y(), com.z()}},
+                         {"gravity", {model.gravity().x(), model.gravity().y(), model.gravity().z()}},
+                         {"joints", jointsJson(model)},
+                         {"q", vectorJson(q)},
+                         {"v", vectorJson(v)},
+                         {"tau", vectorJson(tau)},
+                         {"qdd", vectorJson(qdd)},
+                         {"M", matrixJson(M)},
+                         {"nle", vectorJson(nle)},
+                         {"gravity_torque", vectorJson(g)},
+                         {"tau_passive", vectorJson(tau_passive)},
+                         {"qdd_passive", vectorJson(qdd_passive)},
+                         {"momentum", {{"linear", {h.linear.x(), h.linear.y(), h.linear.z()}},
+                                       {"angular", {h.angular.x(), h.angular.y(), h.angular.z()}}}},
+                         {"energy", {{"kinetic", T}, {"potential", V}}}};
+      if (bench) out["bench_ns"] = *bench;
+      std::cout << out.dump(2) << "\n";
+      return kOk;
+    }
+
+    std::cout << std::setprecision(10);
+    printSummary(model, com);
+    std::cout << "\nat the state given:\n";
+    printVector("q", q);
+    printVector("v", v);
+    printVector("tau", tau);
+    printVector("qdd", qdd);
+    printVector("qdd_passive", qdd_passive);
+    printVector("nle", nle);
+    printVector("g(q)", g);
+    std::cout << "M =\n" << M << "\n";
+    std::cout << "momentum about the world origin: linear (" << h.linear.transpose() << ") kg m/s, angular ("
+              << h.angular.transpose() << ") kg m^2/s\n";
+    std::cout << "energy: kinetic " << T << " J, potential " << V << " J\n";
+    if (bench)
+      std::cout << "median ns per call: aba " << (*bench)["aba"].get<double>() << ", crba "
+                << (*bench)["crba"].get<double>() << ", rnea " << (*bench)["rnea"].get<double>() << "\n";
+    return kOk;
+  } catch (const UsageError& e) {
+    std::cerr << "freefloat eval: " << e.what() << "\n";
+    return kUsage;
+  } catch (const std::exception& e) {
+    std::cerr << "freefloat eval: " << e.what() << "\n";
+    return kFailure;
+  }
+}
+
+}  // namespace freefloat::apps

@@ -1,1 +1,41 @@
+// freefloat: the command-line entry point. Dispatches to one command per file.
+#include <iostream>
+#include <string>
+#include <vector>
 
+#include "commands.hpp"
+
+namespace {
+
+constexpr const char* kHelp = R"(freefloat: emulate a free-floating environment for testing space robots on Earth
+
+Usage: freefloat COMMAND [ARGS...]
+
+Commands:
+  eval MODEL.urdf   Print a model's summary, or evaluate its dynamics at a state
+                    (mass matrix, forward dynamics, momentum, energy; --json, --bench)
+
+Options:
+  -h, --help        Show this help; `freefloat COMMAND --help` shows a command's
+  --version         Print the version
+
+See README.md and docs/ for the model files and the physics.
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "-h" || args[0] == "--help") {
+    std::cout << kHelp;
+    return args.empty() ? freefloat::apps::kUsage : freefloat::apps::kOk;
+  }
+  if (args[0] == "--version") {
+    std::cout << "freefloat " << FREEFLOAT_VERSION << "\n";
+    return freefloat::apps::kOk;
+  }
+  const std::span<const std::string> rest(args.begin() + 1, args.end());
+  if (args[0] == "eval") return freefloat::apps::evalCommand(rest);
+  std::cerr << "freefloat: unknown command '" << args[0] << "'; expected one of: eval (see freefloat --help)\n";
+  return freefloat::apps::kUsage;
+}

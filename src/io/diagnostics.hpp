@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-namespace freefloat::io {
+namespace freefloat::io_detail {
 
 /// Where a diagnostic points: a line of the source and the element it concerns.
 struct Where {
@@ -63,20 +63,19 @@ class Diagnostics {
   std::vector<std::string> errors_;
 };
 
-/// Levenshtein distance, for suggestions on misspelt names.
+/// Edit distance counting a swap of neighbours as one edit (optimal string alignment), for
+/// suggestions on misspelt names: "bsae" is one edit from "base".
 inline std::size_t editDistance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i)
     for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
     }
-  }
-  return row[b.size()];
+  return d[a.size()][b.size()];
 }
 
 /// The candidate closest to `name` if it is close enough to be a typo of it.
@@ -140,4 +139,4 @@ inline std::string formatNumber(double x) {
   return buffer;
 }
 
-}  // namespace freefloat::io
+}  // namespace freefloat::io_detail

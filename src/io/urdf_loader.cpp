@@ -1,1 +1,924 @@
+// URDF import in three passes: tinyxml2 reads the text with line numbers and checks every
+// element and number (errors name file, line, element and what was expected); liburdfdom
+// then builds the link tree from the same text; the tree is walked depth first, children
+// in file order, into a ModelBuilder.
+#include "freefloat/io/urdf_loader.hpp"
 
+#include <console_bridge/console.h>
+#include <tinyxml2.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <array>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <mutex>
+#include <tuple>
+#include <unordered_map>
+
+#include "diagnostics.hpp"
+#include "freefloat/multibody/model_builder.hpp"
+
+namespace freefloat {
+
+namespace {
+
+using io_detail::closestName;
+using io_detail::Diagnostics;
+using io_detail::didYouMean;
+using io_detail::elementLabel;
+using io_detail::formatNumber;
+using io_detail::NumberStatus;
+using io_detail::Where;
+using tinyxml2::XMLElement;
+
+constexpr std::string_view kExtensionPrefix = "freefloat:";
+constexpr std::string_view kTreeJointTypes = "revolute, continuous, prismatic or fixed";
+
+enum class UrdfJointKind { Revolute, Continuous, Prismatic, Fixed, Floating, Planar, Unknown };
+
+bool isMoving(UrdfJointKind k) {
+  return k == UrdfJointKind::Revolute || k == UrdfJointKind::Continuous || k == UrdfJointKind::Prismatic;
+}
+
+/// freefloat's additions to a URDF joint, read from its <freefloat:*> elements.
+struct JointExtensions {
+  double rotor_inertia = 0.0;
+  double gear_ratio = 1.0;
+  double armature = 0.0;
+  std::optional<JointCompliance> compliance;
+};
+
+struct LinkRecord {
+  std::string name;
+  int line = 0;
+  bool has_inertial = false;
+  int parent_joint = -1;  // index into UrdfScan::joints, −1 while none
+};
+
+struct JointRecord {
+  std::string name;
+  int line = 0;
+  UrdfJointKind kind = UrdfJointKind::Unknown;
+  std::string type;  // as written
+  std::string parent, child;
+  int parent_line = 0, child_line = 0;
+  JointExtensions extensions;
+};
+
+/// What the checking pass learnt: names, lines, file order, the extensions and the root.
+struct UrdfScan {
+  std::string robot_name;
+  int robot_line = 0;
+  std::vector<LinkRecord> links;    // in file order
+  std::vector<JointRecord> joints;  // in file order, which fixes the q order
+  std::unordered_map<std::string, int> link_index, joint_index;
+  std::vector<std::vector<int>> child_joints;  // per link: joints in file order
+  int root = -1;                               // link index
+};
+
+enum class Sign { Any, NonNegative, Positive, NonZero };
+
+std::string inQuotes(std::string_view s) { return "'" + std::string(s) + "'"; }
+
+std::string rootJointWord(RootJoint r) {
+  switch (r) {
+    case RootJoint::Fixed:
+      return "fixed";
+    case RootJoint::Planar:
+      return "planar";
+    case RootJoint::FreeFlyer:
+      return "floating";
+  }
+  return "fixed";
+}
+
+/// The checking pass over the tinyxml2 document. Gathers every error it finds.
+class UrdfScanner {
+ public:
+  UrdfScanner(Diagnostics& diag, const UrdfOptions& options) : diag_(diag), options_(options) {}
+
+  UrdfScan scan(const XMLElement& robot) {
+    scan_.robot_line = robot.GetLineNum();
+    const char* name = robot.Attribute("name");
+    if (name == nullptr || *name == '\0')
+      diag_.error({robot.GetLineNum(), "<robot>"}, "has no name attribute", "<robot name=\"...\">");
+    else
+      scan_.robot_name = name;
+    robot_where_ = Where{robot.GetLineNum(), elementLabel("robot", scan_.robot_name)};
+    if (const char* version = robot.Attribute("version"); version != nullptr && std::string_view(version) != "1.0")
+      diag_.error(robot_where_, "version " + inQuotes(version) + " is not supported", "version=\"1.0\" or none");
+
+    static const std::array<std::string_view, 5> kRobotChildren = {"link", "joint", "material", "gazebo",
+                                                                   "transmission"};
+    for (const XMLElement* e = robot.FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
+      const std::string_view tag = e->Name();
+      if (tag == "link")
+        scanLink(*e);
+      else if (tag == "joint")
+        scanJoint(*e);
+      else if (tag.starts_with(kExtensionPrefix))
+        misplacedExtension(*e, robot_where_);
+      else
+        checkTypo(*e, kRobotChildren, robot_where_);
+    }
+    if (scan_.links.empty() && diag_.empty())
+      diag_.error(robot_where_, "has no <link>", "at least one <link name=\"...\">");
+    if (tree_known_) checkTree();
+    return std::move(scan_);
+  }
+
+ private:
+  // ---- numbers -----------------------------------------------------------------------
+
+  /// One number from attribute `attr` of `e`; nullopt (and an error if required or bad)
+  /// when it is missing or wrong. `what` names it in messages ("mass", "ixx").
+  std::optional<double> number(const XMLElement& e, const char* attr, Sign sign, const Where& where,
+                               std::string_view what, std::string_view expected, bool required = true) {
+    const char* text = e.Attribute(attr);
+    if (text == nullptr) {
+      if (required) diag_.error(where, "<" + std::string(e.Name()) + "> has no " + attr + " attribute", expected);
+      return std::nullopt;
+    }
+    double x = 0.0;
+    switch (io_detail::parseNumber(text, x)) {
+      case NumberStatus::NotANumber:
+        diag_.error(where, std::string(what) + " " + inQuotes(text) + " is not a number", expected);
+        return std::nullopt;
+      case NumberStatus::NotFinite:
+        diag_.error(where, std::string(what) + " " + inQuotes(text) + " is not finite", expected);
+        return std::nullopt;
+      case NumberStatus::Ok:
+        break;
+    }
+    const std::string shown = std::string(what) + " " + text;
+    if ((sign == Sign::NonNegative || sign == Sign::Positive) && x < 0.0) {
+      diag_.error(where, shown + " is negative", expected);
+      return std::nullopt;
+    }
+    if (sign == Sign::Positive && x == 0.0) {
+      diag_.error(where, shown + " is not positive", expected);
+      return std::nullopt;
+    }
+    if (sign == Sign::NonZero && x == 0.0) {
+      diag_.error(where, shown + " is zero", expected);
+      return std::nullopt;
+    }
+    return x;
+  }
+
+  /// Three numbers "x y z" from attribute `attr`; nullopt when missing or wrong.
+  std::optional<Vector3> vector3(const XMLElement& e, const char* attr, const Where& where, std::string_view what,
+                                 std::string_view expected, bool required = false) {
+    const char* text = e.Attribute(attr);
+    if (text == nullptr) {
+      if (required) diag_.error(where, "<" + std::string(e.Name()) + "> has no " + attr + " attribute", expected);
+      return std::nullopt;
+    }
+    const auto words = io_detail::splitWords(text);
+    if (words.size() != 3) {
+      diag_.error(where,
+                  std::string(what) + " " + inQuotes(text) + " has " + std::to_string(words.size()) +
+                      (words.size() == 1 ? " number" : " numbers"),
+                  expected);
+      return std::nullopt;
+    }
+    Vector3 v;
+    for (int i = 0; i < 3; ++i) {
+      const NumberStatus s = io_detail::parseNumber(words[i], v[i]);
+      if (s != NumberStatus::Ok) {
+        diag_.error(where,
+                    std::string(what) + " " + inQuotes(text) + " is not three numbers (" + inQuotes(words[i]) +
+                        (s == NumberStatus::NotFinite ? " is not finite)" : " is not a number)"),
+                    expected);
+        return std::nullopt;
+      }
+    }
+    return v;
+  }
+
+  void origin(const XMLElement* e, const Where& owner) {
+    if (e == nullptr) return;
+    const Where where{e->GetLineNum(), owner.element};
+    vector3(*e, "xyz", where, "origin xyz", "three numbers x y z in m");
+    vector3(*e, "rpy", where, "origin rpy", "three numbers roll pitch yaw in rad");
+  }
+
+  // ---- element names -----------------------------------------------------------------
+
+  /// An element unknown here is ignored (URDF files carry tool-specific ones), unless it is
+  /// one edit or two away from a known name: then it is most likely a typo that would lose data.
+  template <std::size_t N>
+  void checkTypo(const XMLElement& e, const std::array<std::string_view, N>& known, const Where& owner) {
+    const std::string_view tag = e.Name();
+    if (std::find(known.begin(), known.end(), tag) != known.end()) return;
+    if (const auto best = closestName(tag, known)) {
+      std::string expected;
+      for (std::size_t i = 0; i < N; ++i)
+        expected += (i == 0 ? "<" : (i + 1 == N ? " or <" : ", <")) + std::string(known[i]) + ">";
+      diag_.error({e.GetLineNum(), owner.element},
+                  "unknown element <" + std::string(tag) + "> (did you mean <" + *best + ">?)", expected);
+    }
+  }
+
+  void misplacedExtension(const XMLElement& e, const Where& owner) {
+    diag_.error({e.GetLineNum(), owner.element}, "<" + std::string(e.Name()) + "> is outside a <joint>",
+                "freefloat extensions inside the <joint> they describe");
+  }
+
+  // ---- links -------------------------------------------------------------------------
+
+  void scanLink(const XMLElement& e) {
+    const char* name = e.Attribute("name");
+    if (name == nullptr || *name == '\0') {
+      diag_.error({e.GetLineNum(), "<link>"}, "has no name attribute", "<link name=\"...\">");
+      tree_known_ = false;
+      return;
+    }
+    const Where where{e.GetLineNum(), elementLabel("link", name)};
+    if (const auto it = scan_.link_index.find(name); it != scan_.link_index.end()) {
+      diag_.error(
+          where,
+          "link name " + inQuotes(name) + " is already used on line " + std::to_string(scan_.links[it->second].line),
+          "unique link names");
+      tree_known_ = false;
+      return;
+    }
+    LinkRecord link;
+    link.name = name;
+    link.line = e.GetLineNum();
+    static const std::array<std::string_view, 3> kLinkChildren = {"inertial", "visual", "collision"};
+    int inertial_line = 0;
+    for (const XMLElement* c = e.FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) {
+      const std::string_view tag = c->Name();
+      if (tag == "inertial") {
+        if (inertial_line != 0) {
+          diag_.error({c->GetLineNum(), where.element},
+                      "has a second <inertial> (the first is on line " + std::to_string(inertial_line) + ")",
+                      "at most one <inertial> per link");
+          continue;
+        }
+        inertial_line = c->GetLineNum();
+        link.has_inertial = true;
+        scanInertial(*c, where);
+      } else if (tag.starts_with(kExtensionPrefix)) {
+        misplacedExtension(*c, where);
+      } else {
+        checkTypo(*c, kLinkChildren, where);
+      }
+    }
+    scan_.link_index.emplace(link.name, static_cast<int>(scan_.links.size()));
+    scan_.links.push_back(std::move(link));
+  }
+
+  void scanInertial(const XMLElement& e, const Where& link) {
+    const Where where{e.GetLineNum(), link.element};
+    origin(e.FirstChildElement("origin"), link);
+    static const std::array<std::string_view, 3> kInertialChildren = {"origin", "mass", "inertia"};
+    for (const XMLElement* c = e.FirstChildElement(); c != nullptr; c = c->NextSiblingElement())
+      checkTypo(*c, kInertialChildren, link);
+
+    constexpr std::string_view kMass = "a mass > 0 kg";
+    if (const XMLElement* mass = e.FirstChildElement("mass"))
+      number(*mass, "value", Sign::Positive, {mass->GetLineNum(), link.element}, "mass", kMass);
+    else
+      diag_.error(where, "<inertial> has no <mass>", "<mass value=\"...\"/> with " + std::string(kMass));
+
+    const XMLElement* inertia = e.FirstChildElement("inertia");
+    if (inertia == nullptr) {
+      diag_.error(where, "<inertial> has no <inertia>",
+                  "<inertia ixx iyy izz ixy ixz iyz/> about the centre of mass, in kg m^2");
+      return;
+    }
+    const Where at{inertia->GetLineNum(), link.element};
+    constexpr std::string_view kMoment = "a principal-axis moment of inertia >= 0 kg m^2";
+    constexpr std::string_view kProduct = "a product of inertia in kg m^2";
+    const auto ixx = number(*inertia, "ixx", Sign::NonNegative, at, "ixx", kMoment);
+    const auto iyy = number(*inertia, "iyy", Sign::NonNegative, at, "iyy", kMoment);
+    const auto izz = number(*inertia, "izz", Sign::NonNegative, at, "izz", kMoment);
+    const auto ixy = number(*inertia, "ixy", Sign::Any, at, "ixy", kProduct);
+    const auto ixz = number(*inertia, "ixz", Sign::Any, at, "ixz", kProduct);
+    const auto iyz = number(*inertia, "iyz", Sign::Any, at, "iyz", kProduct);
+    if (!(ixx && iyy && izz && ixy && ixz && iyz)) return;
+    Matrix3 I;
+    I << *ixx, *ixy, *ixz, *ixy, *iyy, *iyz, *ixz, *iyz, *izz;
+    checkInertiaTensor(I, at);
+  }
+
+  /// A rigid body's inertia about its CoM is positive definite and its principal moments
+  /// obey the triangle inequality (each is an integral of r² minus one squared coordinate).
+  void checkInertiaTensor(const Matrix3& I, const Where& where) {
+    const Vector3 m = Eigen::SelfAdjointEigenSolver<Matrix3>(I, Eigen::EigenvaluesOnly).eigenvalues();  // ascending
+    const std::string moments = formatNumber(m[0]) + ", " + formatNumber(m[1]) + ", " + formatNumber(m[2]) + " kg m^2";
+    if (!(m[0] > 0.0)) {
+      diag_.error(where, "inertia is not positive definite (principal moments " + moments + ")",
+                  "a positive-definite inertia tensor about the centre of mass (every principal moment > 0)");
+      return;
+    }
+    // Relative slack for rounding: a flat plate has I_zz = I_xx + I_yy exactly.
+    constexpr double kTolerance = 1e-9;
+    if (m[2] > m[0] + m[1] + kTolerance * (m[0] + m[1] + m[2]))
+      diag_.error(where,
+                  "principal moments " + moments + " violate the triangle inequality (" + formatNumber(m[2]) + " > " +
+                      formatNumber(m[0]) + " + " + formatNumber(m[1]) + ")",
+                  "each principal moment <= the sum of the other two");
+  }
+
+  // ---- joints ------------------------------------------------------------------------
+
+  void scanJoint(const XMLElement& e) {
+    const char* name = e.Attribute("name");
+    if (name == nullptr || *name == '\0') {
+      diag_.error({e.GetLineNum(), "<joint>"}, "has no name attribute", "<joint name=\"...\" type=\"...\">");
+      tree_known_ = false;
+      return;
+    }
+    const Where where{e.GetLineNum(), elementLabel("joint", name)};
+    if (const auto it = scan_.joint_index.find(name); it != scan_.joint_index.end()) {
+      diag_.error(
+          where,
+          "joint name " + inQuotes(name) + " is already used on line " + std::to_string(scan_.joints[it->second].line),
+          "unique joint names");
+      tree_known_ = false;
+      return;
+    }
+    JointRecord joint;
+    joint.name = name;
+    joint.line = e.GetLineNum();
+    jointType(e, where, joint);
+    linkReference(e, "parent", where, joint.parent, joint.parent_line);
+    linkReference(e, "child", where, joint.child, joint.child_line);
+    origin(e.FirstChildElement("origin"), where);
+    if (isMoving(joint.kind)) axis(e, where);
+    limit(e, where, joint.kind);
+    dynamics(e, where);
+
+    static const std::array<std::string_view, 9> kJointChildren = {
+        "origin", "parent", "child", "axis", "limit", "dynamics", "mimic", "safety_controller", "calibration"};
+    std::unordered_map<std::string, int> extension_lines;
+    for (const XMLElement* c = e.FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) {
+      const std::string_view tag = c->Name();
+      if (tag.starts_with(kExtensionPrefix)) {
+        const auto [it, first] = extension_lines.emplace(tag, c->GetLineNum());
+        if (!first)
+          diag_.error(
+              {c->GetLineNum(), where.element},
+              "has a second <" + std::string(tag) + "> (the first is on line " + std::to_string(it->second) + ")",
+              "at most one of each freefloat extension per joint");
+        else
+          extension(*c, where, joint);
+      } else if (tag == "mimic") {
+        diag_.error({c->GetLineNum(), where.element}, "<mimic> is not supported",
+                    "independent joints (freefloat has no joint-coupling constraints)");
+      } else {
+        checkTypo(*c, kJointChildren, where);
+      }
+    }
+    scan_.joint_index.emplace(joint.name, static_cast<int>(scan_.joints.size()));
+    scan_.joints.push_back(std::move(joint));
+  }
+
+  void jointType(const XMLElement& e, const Where& where, JointRecord& joint) {
+    const char* type = e.Attribute("type");
+    if (type == nullptr) {
+      diag_.error(where, "has no type attribute", "type=\"" + std::string(kTreeJointTypes) + "\"");
+      return;
+    }
+    joint.type = type;
+    static const std::array<std::pair<std::string_view, UrdfJointKind>, 6> kTypes = {{
+        {"revolute", UrdfJointKind::Revolute},
+        {"continuous", UrdfJointKind::Continuous},
+        {"prismatic", UrdfJointKind::Prismatic},
+        {"fixed", UrdfJointKind::Fixed},
+        {"floating", UrdfJointKind::Floating},
+        {"planar", UrdfJointKind::Planar},
+    }};
+    for (const auto& [word, kind] : kTypes)
+      if (joint.type == word) joint.kind = kind;
+    if (joint.kind == UrdfJointKind::Floating || joint.kind == UrdfJointKind::Planar) {
+      diag_.error(where, "type " + inQuotes(type) + " is not supported inside the tree",
+                  std::string(kTreeJointTypes) +
+                      " (the root joint's type is chosen by the caller, with --base fixed, planar or floating)");
+    } else if (joint.kind == UrdfJointKind::Unknown) {
+      static const std::array<std::string_view, 6> kWords = {"revolute", "continuous", "prismatic",
+                                                             "fixed",    "floating",   "planar"};
+      diag_.error(where, "unknown joint type " + inQuotes(type) + didYouMean(type, kWords), kTreeJointTypes);
+    }
+  }
+
+  void linkReference(const XMLElement& e, const char* tag, const Where& where, std::string& name, int& line) {
+    const XMLElement* ref = e.FirstChildElement(tag);
+    const std::string expected = "<" + std::string(tag) + " link=\"...\"/> naming a link";
+    if (ref == nullptr) {
+      diag_.error(where, "has no <" + std::string(tag) + ">", expected);
+      tree_known_ = false;
+      return;
+    }
+    line = ref->GetLineNum();
+    const char* link = ref->Attribute("link");
+    if (link == nullptr || *link == '\0') {
+      diag_.error({line, where.element}, "<" + std::string(tag) + "> has no link attribute", expected);
+      tree_known_ = false;
+      return;
+    }
+    name = link;
+  }
+
+  void axis(const XMLElement& e, const Where& joint) {
+    const XMLElement* a = e.FirstChildElement("axis");
+    if (a == nullptr) return;  // URDF's default, (1, 0, 0)
+    const Where where{a->GetLineNum(), joint.element};
+    constexpr std::string_view kExpected = "a non-zero direction x y z";
+    const auto v = vector3(*a, "xyz", where, "axis", kExpected, true);
+    if (v && !(v->norm() > 1e-12))  // ModelBuilder's threshold for normalising it
+      diag_.error(where, "axis " + inQuotes(a->Attribute("xyz")) + " has zero length", kExpected);
+  }
+
+  void limit(const XMLElement& e, const Where& joint, UrdfJointKind kind) {
+    const bool bounded = kind == UrdfJointKind::Revolute || kind == UrdfJointKind::Prismatic;
+    const XMLElement* l = e.FirstChildElement("limit");
+    const std::string type = kind == UrdfJointKind::Revolute ? "revolute" : "prismatic";
+    if (l == nullptr) {
+      if (bounded)
+        diag_.error(joint, "a " + type + " joint has no <limit>",
+                    "<limit lower upper effort velocity/>" +
+                        std::string(kind == UrdfJointKind::Revolute
+                                        ? " (or type=\"continuous\" for a joint without position limits)"
+                                        : ""));
+      return;
+    }
+    const Where where{l->GetLineNum(), joint.element};
+    const std::string unit = kind == UrdfJointKind::Prismatic ? "m" : "rad";
+    const bool need_position = bounded;
+    const auto lower =
+        number(*l, "lower", Sign::Any, where, "lower limit", "a lower position limit in " + unit, need_position);
+    const auto upper =
+        number(*l, "upper", Sign::Any, where, "upper limit", "an upper position limit in " + unit, need_position);
+    number(*l, "effort", Sign::NonNegative, where, "effort limit",
+           "an effort limit >= 0 (N m, or N for a prismatic joint)");
+    number(*l, "velocity", Sign::NonNegative, where, "velocity limit",
+           "a velocity limit >= 0 (rad/s, or m/s for a prismatic joint)");
+    if (bounded && lower && upper && *lower > *upper)
+      diag_.error(where, "lower limit " + formatNumber(*lower) + " is above upper limit " + formatNumber(*upper),
+                  "lower <= upper");
+  }
+
+  void dynamics(const XMLElement& e, const Where& joint) {
+    const XMLElement* d = e.FirstChildElement("dynamics");
+    if (d == nullptr) return;
+    const Where where{d->GetLineNum(), joint.element};
+    if (d->Attribute("damping") == nullptr && d->Attribute("friction") == nullptr) {
+      diag_.error(where, "<dynamics> has neither damping nor friction",
+                  "damping=\"...\" (viscous) and/or friction=\"...\" (Coulomb)");
+      return;
+    }
+    number(*d, "damping", Sign::NonNegative, where, "damping",
+           "a viscous friction coefficient >= 0 (N m s/rad, or N s/m)", false);
+    number(*d, "friction", Sign::NonNegative, where, "friction", "a Coulomb friction >= 0 (N m, or N)", false);
+  }
+
+  // ---- freefloat extensions ----------------------------------------------------------
+
+  void extension(const XMLElement& e, const Where& joint, JointRecord& record) {
+    const std::string tag = e.Name();
+    const std::string kind = tag.substr(kExtensionPrefix.size());
+    const Where where{e.GetLineNum(), joint.element};
+    static const std::array<std::string_view, 3> kExtensions = {"rotor", "armature", "compliance"};
+    if (std::find(kExtensions.begin(), kExtensions.end(), kind) == kExtensions.end()) {
+      diag_.error(where, "unknown extension <" + tag + ">" + didYouMean(kind, kExtensions, "<freefloat:", ">"),
+                  "<freefloat:rotor>, <freefloat:armature> or <freefloat:compliance>");
+      return;
+    }
+    if (record.kind == UrdfJointKind::Fixed) {
+      diag_.error(where, "<" + tag + "> is on a fixed joint", "it on a revolute, continuous or prismatic joint");
+      return;
+    }
+    JointExtensions& x = record.extensions;
+    if (kind == "rotor") {
+      static const std::array<std::string_view, 2> kAttributes = {"inertia", "gear_ratio"};
+      attributes(e, kAttributes, where);
+      x.rotor_inertia =
+          number(e, "inertia", Sign::NonNegative, where, tag + " inertia", "a rotor inertia J_m >= 0 kg m^2")
+              .value_or(0.0);
+      x.gear_ratio = number(e, "gear_ratio", Sign::NonZero, where, tag + " gear_ratio",
+                            "a non-zero gear ratio N (rotor rate / joint rate)", false)
+                         .value_or(1.0);
+    } else if (kind == "armature") {
+      static const std::array<std::string_view, 1> kAttributes = {"value"};
+      attributes(e, kAttributes, where);
+      x.armature = number(e, "value", Sign::NonNegative, where, tag + " value",
+                          "an armature >= 0 (kg m^2, or kg for a prismatic joint)")
+                       .value_or(0.0);
+    } else {
+      static const std::array<std::string_view, 3> kAttributes = {"stiffness", "damping", "rest"};
+      attributes(e, kAttributes, where);
+      JointCompliance c;
+      c.stiffness = number(e, "stiffness", Sign::Positive, where, tag + " stiffness",
+                           "a stiffness k > 0 (N m/rad, or N/m for a prismatic joint)")
+                        .value_or(0.0);
+      c.damping = number(e, "damping", Sign::NonNegative, where, tag + " damping",
+                         "a damping d >= 0 (N m s/rad, or N s/m)", false)
+                      .value_or(0.0);
+      c.rest =
+          number(e, "rest", Sign::Any, where, tag + " rest", "a rest position q0 (rad, or m)", false).value_or(0.0);
+      x.compliance = c;
+    }
+  }
+
+  /// An extension attribute unknown to freefloat is an error: a misspelt one would be lost.
+  template <std::size_t N>
+  void attributes(const XMLElement& e, const std::array<std::string_view, N>& known, const Where& where) {
+    for (const tinyxml2::XMLAttribute* a = e.FirstAttribute(); a != nullptr; a = a->Next()) {
+      const std::string_view name = a->Name();
+      if (std::find(known.begin(), known.end(), name) != known.end()) continue;
+      std::string expected;
+      for (std::size_t i = 0; i < N; ++i)
+        expected += (i == 0 ? "" : (i + 1 == N ? " or " : ", ")) + std::string(known[i]);
+      diag_.error(where,
+                  "<" + std::string(e.Name()) + "> has unknown attribute " + inQuotes(name) + didYouMean(name, known),
+                  expected);
+    }
+  }
+
+  // ---- the tree ----------------------------------------------------------------------
+
+  /// "a -> b -> a": the loop of parent links above `start`, which never reaches a root.
+  std::string cycleFrom(int start, int& last_joint) const {
+    std::vector<int> seen(scan_.links.size(), -1);
+    std::vector<int> path;
+    int l = start;
+    while (seen[l] < 0) {
+      seen[l] = static_cast<int>(path.size());
+      path.push_back(l);
+      l = scan_.link_index.at(scan_.joints[scan_.links[l].parent_joint].parent);
+    }
+    // The loop is path[seen[l]..], walking child → parent; print it parent → child.
+    std::vector<int> loop(path.begin() + seen[l], path.end());
+    std::reverse(loop.begin(), loop.end());
+    std::string text;
+    last_joint = -1;
+    for (int k : loop) {
+      text += scan_.links[k].name + " -> ";
+      last_joint = std::max(last_joint, scan_.links[k].parent_joint);
+    }
+    return text + scan_.links[loop.front()].name;
+  }
+
+  void checkTree() {
+    if (scan_.links.empty()) return;
+    std::vector<std::string> link_names;
+    for (const auto& l : scan_.links) link_names.push_back(l.name);
+    const std::size_t errors_before = diag_.count();
+
+    for (std::size_t ji = 0; ji < scan_.joints.size(); ++ji) {
+      const JointRecord& j = scan_.joints[ji];
+      const std::string label = elementLabel("joint", j.name);
+      bool known = !j.parent.empty() && !j.child.empty();
+      for (const auto& [role, name, line] :
+           {std::tuple{"parent", &j.parent, j.parent_line}, std::tuple{"child", &j.child, j.child_line}}) {
+        if (name->empty() || scan_.link_index.contains(*name)) continue;
+        diag_.error({line, label},
+                    std::string(role) + " link " + inQuotes(*name) + " does not exist" + didYouMean(*name, link_names),
+                    "the name of a <link> in this file");
+        known = false;
+      }
+      if (!known) continue;
+      if (j.parent == j.child) {
+        diag_.error({j.child_line, label}, "parent and child are the same link " + inQuotes(j.child),
+                    "a joint between two different links");
+        continue;
+      }
+      LinkRecord& child = scan_.links[scan_.link_index.at(j.child)];
+      if (child.parent_joint >= 0) {
+        const JointRecord& first = scan_.joints[child.parent_joint];
+        diag_.error({j.child_line, label},
+                    "link " + inQuotes(j.child) + " already has parent joint " + inQuotes(first.name) + " (line " +
+                        std::to_string(first.line) + "), so it would have two parents",
+                    "each link to be the child of at most one joint (a tree)");
+        continue;
+      }
+      child.parent_joint = static_cast<int>(ji);
+    }
+    if (diag_.count() != errors_before) return;  // the root and cycle checks would mislead
+
+    std::vector<int> roots;
+    for (std::size_t l = 0; l < scan_.links.size(); ++l)
+      if (scan_.links[l].parent_joint < 0) roots.push_back(static_cast<int>(l));
+    if (roots.size() > 1) {
+      std::string list;
+      for (std::size_t k = 0; k < roots.size(); ++k)
+        list += (k == 0 ? "" : ", ") + inQuotes(scan_.links[roots[k]].name) + " (line " +
+                std::to_string(scan_.links[roots[k]].line) + ")";
+      diag_.error(robot_where_,
+                  "no unique root: " + std::to_string(roots.size()) + " links have no parent joint: " + list,
+                  "exactly one root link; connect the others to the tree with joints");
+      return;
+    }
+
+    scan_.child_joints.assign(scan_.links.size(), {});
+    for (std::size_t ji = 0; ji < scan_.joints.size(); ++ji)
+      scan_.child_joints[scan_.link_index.at(scan_.joints[ji].parent)].push_back(static_cast<int>(ji));
+    std::vector<bool> reached(scan_.links.size(), false);
+    if (roots.size() == 1) {
+      std::vector<int> stack = {roots[0]};
+      while (!stack.empty()) {
+        const int l = stack.back();
+        stack.pop_back();
+        reached[l] = true;
+        for (int ji : scan_.child_joints[l]) stack.push_back(scan_.link_index.at(scan_.joints[ji].child));
+      }
+    }
+    for (std::size_t l = 0; l < scan_.links.size(); ++l) {
+      if (reached[l]) continue;
+      int last_joint = -1;
+      const std::string cycle = cycleFrom(static_cast<int>(l), last_joint);
+      const JointRecord& j = scan_.joints[last_joint];
+      diag_.error({j.line, elementLabel("joint", j.name)},
+                  "the joints form a cycle (" + cycle + ")" +
+                      (roots.empty() ? std::string(", so no link is the root") : std::string()),
+                  "a tree: one root link, which is no joint's child, and one parent for every other link");
+      return;
+    }
+    scan_.root = roots[0];
+    checkMasses();
+  }
+
+  /// Only a link that rides on a moving joint needs its own mass; a welded link adds its
+  /// mass to its parent's, and the world carries a fixed root.
+  void checkMasses() {
+    for (const JointRecord& j : scan_.joints) {
+      if (!isMoving(j.kind)) continue;
+      const LinkRecord& child = scan_.links[scan_.link_index.at(j.child)];
+      if (!child.has_inertial)
+        diag_.error(
+            {child.line, elementLabel("link", child.name)},
+            "has no <inertial>, but joint " + inQuotes(j.name) + " (line " + std::to_string(j.line) + ") moves it",
+            "an <inertial> with a mass > 0 kg (only the root link, or a link welded by a fixed joint, "
+            "may omit it)");
+    }
+    if (options_.root == RootJoint::Fixed) return;
+    const std::string base = rootJointWord(options_.root);
+    if (const auto it = scan_.joint_index.find("root"); it != scan_.joint_index.end())
+      diag_.error({scan_.joints[it->second].line, elementLabel("joint", "root")},
+                  "the name 'root' is reserved for the " + base + " root joint", "another joint name");
+    // The base body is the root link with every link welded to it.
+    bool has_mass = false;
+    std::vector<int> stack = {scan_.root};
+    while (!stack.empty() && !has_mass) {
+      const int l = stack.back();
+      stack.pop_back();
+      has_mass = scan_.links[l].has_inertial;
+      for (int ji : scan_.child_joints[l])
+        if (scan_.joints[ji].kind == UrdfJointKind::Fixed) stack.push_back(scan_.link_index.at(scan_.joints[ji].child));
+    }
+    if (!has_mass) {
+      const LinkRecord& root = scan_.links[scan_.root];
+      diag_.error(
+          {root.line, elementLabel("link", root.name)},
+          "the root link has no <inertial> and no link with one is welded to it, but the " + base +
+              " base joint moves it",
+          "an <inertial> with a mass > 0 kg on the base link (the base of a " + base + " robot must have mass)");
+    }
+  }
+
+  Diagnostics& diag_;
+  const UrdfOptions& options_;
+  UrdfScan scan_;
+  Where robot_where_;
+  bool tree_known_ = true;  // false once a link or joint was dropped: tree checks would mislead
+};
+
+// ---- the text --------------------------------------------------------------------------
+
+/// A readable cause for tinyxml2's error codes, with its own detail appended.
+std::string xmlProblem(const tinyxml2::XMLDocument& doc) {
+  std::string cause;
+  switch (doc.ErrorID()) {
+    case tinyxml2::XML_ERROR_EMPTY_DOCUMENT:
+      cause = "the document is empty";
+      break;
+    case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT:
+      cause = "a closing tag does not match the open element";
+      break;
+    case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE:
+      cause = "an attribute cannot be read (missing '=' or quotes?)";
+      break;
+    case tinyxml2::XML_ERROR_PARSING_ELEMENT:
+      cause = "an element cannot be read (unclosed tag?)";
+      break;
+    case tinyxml2::XML_ERROR_PARSING_COMMENT:
+      cause = "a comment is not closed";
+      break;
+    case tinyxml2::XML_ERROR_PARSING_TEXT:
+      cause = "text cannot be read";
+      break;
+    default:
+      cause = "the XML cannot be parsed";
+      break;
+  }
+  // ErrorStr() reads "Error=NAME ErrorID=n (0xn) Line number=n[: detail]".
+  const std::string str = doc.ErrorStr() != nullptr ? doc.ErrorStr() : "";
+  std::string detail = doc.ErrorName();
+  if (const auto at = str.find("Line number="); at != std::string::npos)
+    if (const auto colon = str.find(": ", at); colon != std::string::npos) detail += ", " + str.substr(colon + 2);
+  return "malformed XML: " + cause + " (tinyxml2: " + detail + ")";
+}
+
+/// Captures console_bridge's messages (liburdfdom prints its errors through it) so that a
+/// load prints nothing and a urdfdom complaint can be quoted in the error.
+class CapturedLog : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char* /*filename*/, int /*line*/) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) errors_.push_back(text);
+  }
+  [[nodiscard]] bool empty() const { return errors_.empty(); }
+  [[nodiscard]] std::string text() const {
+    std::string out;
+    for (std::size_t i = 0; i < errors_.size(); ++i) out += (i == 0 ? "" : " / ") + errors_[i];
+    return out.empty() ? "no reason given" : out;
+  }
+
+ private:
+  std::vector<std::string> errors_;
+};
+
+/// liburdfdom's tree from the same text; the checks above should leave it nothing to reject.
+/// urdfdom logs some errors (a <box> without a size) and carries on: those fail the load too.
+urdf::ModelInterfaceSharedPtr parseWithUrdfdom(const std::string& xml, const UrdfScan& scan, Diagnostics& diag) {
+  static std::mutex mutex;  // console_bridge's output handler is process-wide
+  const std::lock_guard lock(mutex);
+  CapturedLog log;
+  console_bridge::useOutputHandler(&log);
+  urdf::ModelInterfaceSharedPtr model;
+  std::string failure;
+  try {
+    model = urdf::parseURDF(xml);
+  } catch (const std::exception& e) {
+    failure = e.what();
+  }
+  console_bridge::restorePreviousOutputHandler();
+  if (!model || !log.empty())
+    diag.error({scan.robot_line, elementLabel("robot", scan.robot_name)},
+               std::string(model ? "liburdfdom reports errors: " : "liburdfdom rejected the file: ") +
+                   (failure.empty() ? log.text() : failure),
+               "a URDF that liburdfdom reads without errors");
+  return model;
+}
+
+// ---- building --------------------------------------------------------------------------
+
+Transform toTransform(const urdf::Pose& pose) {
+  const Eigen::Quaterniond q(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z);
+  return {q.normalized().toRotationMatrix(), Vector3(pose.position.x, pose.position.y, pose.position.z)};
+}
+
+/// The link's inertia in the link frame: the <inertial> origin is the CoM frame C, and the
+/// tensor is about the CoM in C's axes, so Ī_L = R I_C Rᵀ about c = xyz (then shifted).
+Inertia linkInertia(const urdf::Link& link) {
+  if (!link.inertial) return Inertia::Zero();
+  const urdf::Inertial& in = *link.inertial;
+  const Transform X_LC = toTransform(in.origin);
+  Matrix3 I_C;
+  I_C << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+  const Matrix3& R = X_LC.rotation;
+  return Inertia::fromCenterOfMass(in.mass, X_LC.translation, R * I_C * R.transpose());
+}
+
+JointSpec jointSpec(const urdf::Joint& j, const JointExtensions& x) {
+  JointSpec spec;
+  spec.name = j.name;
+  spec.type = j.type == urdf::Joint::PRISMATIC ? JointType::Prismatic : JointType::Revolute;
+  spec.placement = toTransform(j.parent_to_joint_origin_transform);
+  spec.axis = Vector3(j.axis.x, j.axis.y, j.axis.z);
+  if (j.limits) {
+    spec.limits.effort = j.limits->effort;
+    spec.limits.velocity = j.limits->velocity;
+    if (j.type != urdf::Joint::CONTINUOUS) {  // a continuous joint has no position limits
+      spec.limits.lower = j.limits->lower;
+      spec.limits.upper = j.limits->upper;
+    }
+  }
+  if (j.dynamics) {
+    spec.viscous_friction = j.dynamics->damping;
+    spec.coulomb_friction = j.dynamics->friction;
+  }
+  spec.rotor_inertia = x.rotor_inertia;
+  spec.gear_ratio = x.gear_ratio;
+  spec.armature = x.armature;
+  spec.compliance = x.compliance;
+  return spec;
+}
+
+Model buildModel(const urdf::ModelInterface& urdf_model, const UrdfScan& scan, const UrdfOptions& options,
+                 Diagnostics& diag) {
+  const Where robot{scan.robot_line, elementLabel("robot", scan.robot_name)};
+  const auto fail = [&](const std::string& problem) {
+    diag.error(robot, problem, "");
+    throw UrdfError(diag.text());
+  };
+  const urdf::LinkConstSharedPtr root = urdf_model.getRoot();
+  const std::string& root_name = scan.links[scan.root].name;
+  if (!root || root->name != root_name)
+    fail("liburdfdom found root link " + inQuotes(root ? root->name : "") + ", the checks found " +
+         inQuotes(root_name));
+
+  ModelBuilder builder(scan.robot_name);
+  int root_id = 0;
+  switch (options.root) {
+    case RootJoint::Fixed:
+      root_id = builder.addFixedBody(root->name, 0, Transform::Identity(), linkInertia(*root));
+      break;
+    case RootJoint::Planar:
+    case RootJoint::FreeFlyer: {
+      JointSpec spec;
+      spec.name = "root";
+      spec.type = options.root == RootJoint::Planar ? JointType::Planar : JointType::FreeFlyer;
+      root_id = builder.addBody(root->name, 0, spec, linkInertia(*root));
+      break;
+    }
+  }
+
+  // Depth first, children in the order their joints appear in the file (urdfdom keeps
+  // them sorted by name), so that q follows the file.
+  const std::function<void(const urdf::Link&, int)> visit = [&](const urdf::Link& link, int id) {
+    std::vector<urdf::JointSharedPtr> joints = link.child_joints;
+    std::sort(joints.begin(), joints.end(), [&](const auto& a, const auto& b) {
+      return scan.joint_index.at(a->name) < scan.joint_index.at(b->name);
+    });
+    for (const auto& j : joints) {
+      urdf::LinkConstSharedPtr child = urdf_model.getLink(j->child_link_name);
+      if (!child) fail("liburdfdom lost link " + inQuotes(j->child_link_name));
+      const JointRecord& record = scan.joints[scan.joint_index.at(j->name)];
+      int child_id = 0;
+      switch (j->type) {
+        case urdf::Joint::FIXED:
+          child_id = builder.addFixedBody(child->name, id, toTransform(j->parent_to_joint_origin_transform),
+                                          linkInertia(*child));
+          break;
+        case urdf::Joint::REVOLUTE:
+        case urdf::Joint::CONTINUOUS:
+        case urdf::Joint::PRISMATIC:
+          child_id = builder.addBody(child->name, id, jointSpec(*j, record.extensions), linkInertia(*child));
+          break;
+        default:
+          fail("joint " + inQuotes(j->name) + " has a type the checks should have rejected");
+      }
+      visit(*child, child_id);
+    }
+  };
+
+  try {
+    visit(*root, root_id);
+    return builder.build();
+  } catch (const ModelError& e) {
+    fail(std::string("the model cannot be built: ") + e.what());
+  }
+  return Model{};  // not reached: fail() throws
+}
+
+}  // namespace
+
+Model loadUrdfString(const std::string& xml, const UrdfOptions& options, const std::string& source) {
+  Diagnostics diag(source);
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) {
+    diag.error({doc.ErrorLineNum(), ""}, xmlProblem(doc), "well-formed XML");
+    throw UrdfError(diag.text());
+  }
+  const XMLElement* robot = doc.RootElement();
+  if (robot == nullptr || std::string_view(robot->Name()) != "robot") {
+    const int line = robot != nullptr ? robot->GetLineNum() : 1;
+    const std::string found = robot != nullptr ? "<" + std::string(robot->Name()) + ">" : "nothing";
+    diag.error({line, robot != nullptr ? found : ""}, "no <robot>: the root element is " + found,
+               "a URDF whose root element is <robot name=\"...\">");
+    throw UrdfError(diag.text());
+  }
+
+  UrdfScan scan = UrdfScanner(diag, options).scan(*robot);
+  if (!diag.empty()) throw UrdfError(diag.text());
+  const urdf::ModelInterfaceSharedPtr urdf_model = parseWithUrdfdom(xml, scan, diag);
+  if (!diag.empty()) throw UrdfError(diag.text());
+  return buildModel(*urdf_model, scan, options, diag);
+}
+
+Model loadUrdf(const std::string& path, const UrdfOptions& options) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw UrdfError(path + ": cannot open file (it is a directory)");
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw UrdfError(path + ": cannot open file");
+  std::string text{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
+  if (file.bad()) throw UrdfError(path + ": cannot read file");
+  return loadUrdfString(text, options, path);
+}
+
+RootJoint parseRootJoint(const std::string& text) {
+  if (text == "fixed") return RootJoint::Fixed;
+  if (text == "planar") return RootJoint::Planar;
+  if (text == "floating") return RootJoint::FreeFlyer;
+  throw std::invalid_argument("unknown root joint '" + text + "'; expected fixed, planar or floating");
+}
+
+}  // namespace freefloat

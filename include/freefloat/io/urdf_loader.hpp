@@ -20,12 +20,17 @@ struct UrdfOptions {
 };
 
 /// A URDF that cannot be loaded. what() reads "FILE:LINE: <element 'name'>: problem; expected X".
+/// A file with several errors gives them all, one a line, in file order of the checks.
 class UrdfError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
 
 /// Loads a URDF file. The root joint, when planar or floating, is named "root".
+/// Bodies are the links moved by joints, depth first, children in the file's joint order (so q
+/// follows the file); a link on a fixed joint merges its inertia into its parent's body. Every
+/// link is a frame of its own name. Extensions inside <joint>: <freefloat:rotor inertia
+/// gear_ratio/>, <freefloat:armature value/>, <freefloat:compliance stiffness damping rest/>.
 Model loadUrdf(const std::string& path, const UrdfOptions& options = {});
 
 /// Loads URDF text; `source` names it in error messages.

@@ -54,6 +54,13 @@ class Model {
   /// The configuration with every joint at zero (identity quaternion for a free-flyer).
   [[nodiscard]] VectorX neutralConfiguration() const;
 
+  /// A copy of this model under another gravity (world coordinates, m/s²).
+  [[nodiscard]] Model withGravity(const Vector3& gravity) const {
+    Model m = *this;
+    m.gravity_ = gravity;
+    return m;
+  }
+
  private:
   friend class ModelBuilder;
   std::string name_;
