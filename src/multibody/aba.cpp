@@ -44,10 +44,11 @@ const VectorX& aba(const Model& model, Data& data, ConstVectorRef q, ConstVector
     Matrix6& IA = data.IA[i];
     const Vector6 pA = data.pA[i].vector();
     if (j.nv == 1) {
-      const Vector6 S = jointAxisMotion(j).vector();
-      Vector6 U = IA * S;
-      double D = S.dot(U) + j.armature;
-      const double u = tau[j.idx_v] - S.dot(pA);
+      // S = [a; 0] (revolute) or [0; a] (prismatic): U = IA S takes three columns only.
+      const bool revolute = j.type == JointType::Revolute;
+      Vector6 U = revolute ? Vector6(IA.leftCols<3>() * j.axis) : Vector6(IA.rightCols<3>() * j.axis);
+      double D = (revolute ? U.head<3>() : U.tail<3>()).dot(j.axis) + j.armature;
+      const double u = tau[j.idx_v] - (revolute ? pA.head<3>() : pA.tail<3>()).dot(j.axis);
       if (j.hasRotor()) {
         const double N = j.gear_ratio, Jm = j.rotor_inertia;
         D += N * N * Jm;

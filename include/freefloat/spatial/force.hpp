@@ -17,7 +17,8 @@ struct Force {
   static Force Zero() { return {}; }
   [[nodiscard]] Vector6 vector() const {
     Vector6 f;
-    f << angular, linear;
+    f.head<3>() = angular;
+    f.tail<3>() = linear;
     return f;
   }
 

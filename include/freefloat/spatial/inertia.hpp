@@ -74,18 +74,38 @@ struct Inertia {
   }
 };
 
-/// Xᵀ I X: a 6×6 inertia given in child frame C, expressed in parent frame P, for X_PC the
-/// pose of C in P. Block form, far cheaper than two 6×6 products (ABA's backward pass).
+namespace detail {
+/// R S Rᵀ for a symmetric S: one full product, then the upper triangle mirrored.
+inline Matrix3 rotateSymmetric(const Matrix3& R, const Matrix3& S) {
+  const Matrix3 T = S * R.transpose();
+  Matrix3 out;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i <= j; ++i) out(j, i) = out(i, j) = R.row(i).dot(T.col(j));
+  return out;
+}
+/// M [p]x, row by row: row_i(M) [p]x = (row_i(M) × p)ᵀ.
+inline Matrix3 timesSkew(const Matrix3& M, const Vector3& p) {
+  Matrix3 out;
+  for (int i = 0; i < 3; ++i) out.row(i) = M.row(i).cross(p.transpose());
+  return out;
+}
+}  // namespace detail
+
+/// Xᵀ I X: a symmetric 6×6 inertia given in child frame C, expressed in parent frame P, for
+/// X_PC the pose of C in P. Block form, far cheaper than two 6×6 products (ABA's inbound
+/// pass): rotate the blocks, then shift them by p (Featherstone eq. 2.66 in block form).
 inline Matrix6 inertiaInParent(const Transform& X_PC, const Matrix6& I_C) {
   const Matrix3& R = X_PC.rotation;
-  const Matrix3 A = R * I_C.topLeftCorner<3, 3>() * R.transpose();
+  const Vector3& p = X_PC.translation;
+  const Matrix3 A = detail::rotateSymmetric(R, I_C.topLeftCorner<3, 3>());
   const Matrix3 B = R * I_C.topRightCorner<3, 3>() * R.transpose();
-  const Matrix3 C = R * I_C.bottomRightCorner<3, 3>() * R.transpose();
-  const Matrix3 P = skew(X_PC.translation);
-  const Matrix3 PC = P * C;
-  const Matrix3 BP = B * P;
+  const Matrix3 C = detail::rotateSymmetric(R, I_C.bottomRightCorner<3, 3>());
+  Matrix3 PC;  // [p]x C, column by column
+  for (int k = 0; k < 3; ++k) PC.col(k) = p.cross(C.col(k));
+  const Matrix3 BP = detail::timesSkew(B, p);
+  const Matrix3 PCP = detail::timesSkew(PC, p);
   Matrix6 out;
-  out.topLeftCorner<3, 3>() = A - BP - BP.transpose() - PC * P;
+  out.topLeftCorner<3, 3>() = A - BP - BP.transpose() - PCP;
   out.topRightCorner<3, 3>() = B + PC;
   out.bottomLeftCorner<3, 3>() = (B + PC).transpose();
   out.bottomRightCorner<3, 3>() = C;

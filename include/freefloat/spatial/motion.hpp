@@ -18,8 +18,9 @@ struct Motion {
 
   static Motion Zero() { return {}; }
   [[nodiscard]] Vector6 vector() const {
-    Vector6 m;
-    m << angular, linear;
+    Vector6 m;  // fixed-size segments: the comma initialiser costs a dynamic block loop
+    m.head<3>() = angular;
+    m.tail<3>() = linear;
     return m;
   }
 
