@@ -9,7 +9,12 @@
 namespace freefloat {
 
 namespace {
-/// Adds U·diag·Uᵀ-style rank-1 term: IA −= u uᵀ / D.
+/// The spatial wrench S τ of a free-flyer's generalised forces τ = [force; moment].
+inline Force freeFlyerWrench(const Eigen::Ref<const VectorX>& tau, int idx_v) {
+  return {tau.segment<3>(idx_v + 3), tau.segment<3>(idx_v)};
+}
+
+/// IA −= U Uᵀ / D, the rank-1 update of a 1-DOF joint.
 inline void subtractOuter(Matrix6& IA, const Vector6& u, double inv_d) {
   IA.noalias() -= (inv_d * u) * u.transpose();
 }
@@ -66,6 +71,10 @@ const VectorX& aba(const Model& model, Data& data, ConstVectorRef q, ConstVector
         data.IA[j.parent] += inertiaInParent(data.X_parent[i], IA);
         data.pA[j.parent] += data.X_parent[i].act(Force(pa));
       }
+    } else if (j.type == JointType::FreeFlyer) {
+      // S is square (a permutation): the child passes no articulated inertia to its parent
+      // (IA − U D⁻¹ Uᵀ = 0) and exactly the joint wrench S τ as its bias force.
+      if (j.parent > 0) data.pA[j.parent] += data.X_parent[i].act(freeFlyerWrench(tau, j.idx_v));
     } else {
       const int k = j.nv;
       const auto S = data.S[i].leftCols(k);
@@ -100,6 +109,12 @@ const VectorX& aba(const Model& model, Data& data, ConstVectorRef q, ConstVector
       const double qdd = data.Dinv[i](0, 0) * (data.u[i][0] - data.U[i].col(0).dot(ap));
       data.qdd[j.idx_v] = qdd;
       data.a[i] = a_prime + qdd * jointAxisMotion(j);
+    } else if (j.type == JointType::FreeFlyer) {
+      // IA a + pA = S τ, one 6×6 Cholesky solve; q̈ = Sᵀ (a − a′) = [linear; angular].
+      const Motion a(Vector6(data.IA[i].llt().solve((freeFlyerWrench(tau, j.idx_v) - data.pA[i]).vector())));
+      data.qdd.segment<3>(j.idx_v) = a.linear - a_prime.linear;
+      data.qdd.segment<3>(j.idx_v + 3) = a.angular - a_prime.angular;
+      data.a[i] = a;
     } else {
       const int k = j.nv;
       auto qdd = data.qdd.segment(j.idx_v, k);

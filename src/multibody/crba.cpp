@@ -21,34 +21,31 @@ const MatrixX& crba(const Model& model, Data& data, ConstVectorRef q) {
     }
   }
 
-  // Inbound: composite inertias; column block i of M is Jᵀ (I_c J_i) over i's ancestors.
+  // Inbound: composite inertias. For k in the subtree of i, M_ki = S_iᵀ I_c,k S_k (all in
+  // world coordinates), and the subtree's indices are contiguous (depth-first order): column
+  // i of the lower triangle is a run of 6-dots with the columns F_k = I_c,k S_k.
   for (int i = n - 1; i >= 1; --i) {
     const Joint& j = model.joint(i);
     const Inertia& Ic = data.Ic[i];
-    for (int k = 0; k < j.nv; ++k) {
-      const int col = j.idx_v + k;
-      Force F = Ic * Motion(Vector6(data.J.col(col)));
-      for (int r = j.idx_v; r <= col; ++r) {  // the joint's own block
-        const double m = data.J.col(r).dot(F.vector());
-        data.M(r, col) = m;
-        data.M(col, r) = m;
-      }
-      if (j.nv == 1) {
-        data.M(col, col) += j.armature;
-        if (j.hasRotor()) {
-          // Rotor on the parent, about the world axis a_W: its momentum per unit q̇ is
-          // N J_m a_W (III.59), coupling q̇ to every ancestor's motion; its spin adds N² J_m.
-          const Vector3 a_W = data.X_world[i].rotation * j.axis;
-          data.M(col, col) += j.gear_ratio * j.gear_ratio * j.rotor_inertia;
-          F.angular += (j.gear_ratio * j.rotor_inertia) * a_W;
-        }
-      }
-      const Vector6 Fv = F.vector();
-      for (int r = model.parentDof(j.idx_v); r >= 0; r = model.parentDof(r)) {
-        const double m = data.J.col(r).dot(Fv);
-        data.M(r, col) = m;
-        data.M(col, r) = m;
-      }
+    for (int k = j.idx_v; k < j.idx_v + j.nv; ++k) data.F.col(k) = (Ic * Motion(Vector6(data.J.col(k)))).vector();
+    if (j.hasRotor()) {
+      // Rotor on the parent, about the world axis a_W: its momentum per unit q̇ is N J_m a_W
+      // (III.59), coupling q̇ to every ancestor's motion; its own spin adds N² J_m (III.61).
+      const Vector3 a_W = data.X_world[i].rotation * j.axis;
+      data.F.col(j.idx_v).head<3>() += (j.gear_ratio * j.rotor_inertia) * a_W;
+    }
+    // Column k of the lower triangle: contiguous in memory, a 6-dot per entry.
+    const int end = j.idx_v + model.nvSubtree(i);
+    for (int k = j.idx_v; k < j.idx_v + j.nv; ++k) {
+      const Vector6 S_k = data.J.col(k);
+      for (int r = k; r < end; ++r) data.M(r, k) = data.F.col(r).dot(S_k);
+    }
+    if (j.nv == 1) {
+      double& Mii = data.M(j.idx_v, j.idx_v);
+      Mii += j.armature;
+      if (j.hasRotor())  // replace the coupling term the product put on the diagonal
+        Mii += j.gear_ratio * j.rotor_inertia *
+               (j.gear_ratio - (data.X_world[i].rotation * j.axis).dot(data.J.col(j.idx_v).head<3>()));
     }
     if (j.parent > 0) {
       data.Ic[j.parent] += Ic;
@@ -57,6 +54,15 @@ const MatrixX& crba(const Model& model, Data& data, ConstVectorRef q) {
             Inertia::rotor(j.rotor_inertia, data.X_world[i].rotation * j.axis).rotational;
     }
   }
+  // Entries between unrelated branches were never written: zero them, then mirror.
+  const int nv = model.nv();
+  for (int i = 1; i < n; ++i) {
+    const Joint& j = model.joint(i);
+    const int end = j.idx_v + model.nvSubtree(i);
+    if (end < nv) data.M.block(end, j.idx_v, nv - end, j.nv).setZero();
+  }
+  for (int c = 1; c < nv; ++c)
+    for (int r = 0; r < c; ++r) data.M(r, c) = data.M(c, r);
   return data.M;
 }
 

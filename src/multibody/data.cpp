@@ -20,6 +20,7 @@ Data::Data(const Model& model) {
   u.assign(n, Vector6::Zero());
   Ic.assign(n, Inertia::Zero());
   J = Matrix6X::Zero(6, nv);
+  F = Matrix6X::Zero(6, nv);
   M = MatrixX::Zero(nv, nv);
   tau = VectorX::Zero(nv);
   qdd = VectorX::Zero(nv);

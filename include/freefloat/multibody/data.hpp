@@ -32,6 +32,7 @@ struct Data {
   // Composite and whole-tree quantities.
   std::vector<Inertia> Ic;          ///< composite inertia of subtree i, world coordinates
   Matrix6X J;                       ///< (6 × nv) joint motion axes in world coordinates
+  Matrix6X F;                       ///< (6 × nv) CRBA's I_c,k S_k per column, world coordinates
   MatrixX M;                        ///< (nv × nv) joint-space mass matrix, full and symmetric
   VectorX tau;                      ///< (nv) RNEA output
   VectorX qdd;                      ///< (nv) forward-dynamics output

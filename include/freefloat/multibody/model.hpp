@@ -38,6 +38,12 @@ class Model {
   [[nodiscard]] const std::string& bodyName(int i) const { return body_names_[i]; }
   /// Last body of the subtree rooted at i: the subtree is [i, subtreeEnd(i)].
   [[nodiscard]] int subtreeEnd(int i) const { return subtree_end_[i]; }
+  /// Number of velocity coordinates of the subtree rooted at i (joint i's own included);
+  /// they are the contiguous range [joint(i).idx_v, joint(i).idx_v + nvSubtree(i)).
+  [[nodiscard]] int nvSubtree(int i) const {
+    const Joint& last = joints_[subtree_end_[i]];
+    return last.idx_v + last.nv - joints_[i].idx_v;
+  }
   /// Nearest velocity index above dof k on the path to the root, or −1 (CRBA's λ(k)).
   [[nodiscard]] int parentDof(int k) const { return parent_dof_[k]; }
   /// Body moved by velocity index k.
