@@ -13,6 +13,7 @@ option(FREEFLOAT_NATIVE "Tune for this machine's processor (-march=native)" ON)
 option(FREEFLOAT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FREEFLOAT_BUILD_BENCH "Build the Google Benchmark programs (needs libmujoco-dev)" ON)
 option(FREEFLOAT_WERROR "Treat warnings in the project's own code as errors" ON)
+set(FREEFLOAT_SANITIZE "" CACHE STRING "Sanitizers for every target: 'address,undefined' or 'thread'")
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
@@ -25,6 +26,13 @@ target_compile_options(freefloat_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wnon-virtual-dtor
   -Wold-style-cast -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion
   $<$<BOOL:${FREEFLOAT_WERROR}>:-Werror>)
+
+if(FREEFLOAT_SANITIZE)
+  # Applied to everything we build, so no report is lost at a library boundary; any report
+  # aborts the test that caused it (-fno-sanitize-recover).
+  add_compile_options(-fsanitize=${FREEFLOAT_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${FREEFLOAT_SANITIZE})
+endif()
 
 add_library(freefloat_tuning INTERFACE)
 target_compile_options(freefloat_tuning INTERFACE

@@ -113,13 +113,14 @@ EvalOptions parseArguments(std::span<const std::string> args) {
       o.tau = parseList(arg, value());
     } else if (arg == "--gravity") {
       const auto g = parseList(arg, value());
-      if (g.size() != 3) throw UsageError("--gravity: expected 3 numbers gx,gy,gz, got " + std::to_string(g.size()));
+      if (g.size() != 3)
+        throw UsageError("--gravity: expected 3 numbers gx,gy,gz, got " + std::to_string(g.size()));
       o.gravity = Vector3(g[0], g[1], g[2]);
     } else if (arg == "--json") {
       o.json = true;
     } else if (arg == "--bench") {
       o.bench = true;
-    } else if (arg.rfind("-", 0) == 0) {
+    } else if (arg.rfind('-', 0) == 0) {
       throw UsageError("unknown option '" + arg +
                        "'; expected one of --base, --q, --v, --tau, --gravity, --json, --bench, --help");
     } else if (o.model_path.empty()) {
@@ -145,8 +146,8 @@ void checkQuaternions(const Model& model, VectorX& q) {
     if (j.type != JointType::FreeFlyer) continue;
     const double n = q.segment<4>(j.idx_q + 3).norm();
     if (std::abs(n - 1.0) > 1e-6)
-      throw UsageError("--q: the quaternion of joint '" + j.name + "' (q[" + std::to_string(j.idx_q + 3) + ".." +
-                       std::to_string(j.idx_q + 6) + "]) has norm " + std::to_string(n) +
+      throw UsageError("--q: the quaternion of joint '" + j.name + "' (q[" + std::to_string(j.idx_q + 3) +
+                       ".." + std::to_string(j.idx_q + 6) + "]) has norm " + std::to_string(n) +
                        "; expected a unit quaternion qx,qy,qz,qw");
     q.segment<4>(j.idx_q + 3) /= n;
   }
@@ -190,13 +191,19 @@ nlohmann::json jointsJson(const Model& model) {
   nlohmann::json joints = nlohmann::json::array();
   for (int i = 1; i < model.nbodies(); ++i) {
     const Joint& j = model.joint(i);
-    nlohmann::json e{{"name", j.name},       {"type", std::string(toString(j.type))},
-                     {"idx_q", j.idx_q},     {"idx_v", j.idx_v},
-                     {"nq", j.nq},           {"nv", j.nv},
-                     {"parent", model.bodyName(j.parent)}, {"child", model.bodyName(i)}};
+    nlohmann::json e{{"name", j.name},
+                     {"type", std::string(toString(j.type))},
+                     {"idx_q", j.idx_q},
+                     {"idx_v", j.idx_v},
+                     {"nq", j.nq},
+                     {"nv", j.nv},
+                     {"parent", model.bodyName(j.parent)},
+                     {"child", model.bodyName(i)}};
     if (j.nv == 1) e["axis"] = {j.axis.x(), j.axis.y(), j.axis.z()};
     if (j.compliance)
-      e["compliance"] = {{"stiffness", j.compliance->stiffness}, {"damping", j.compliance->damping}, {"rest", j.compliance->rest}};
+      e["compliance"] = {{"stiffness", j.compliance->stiffness},
+                         {"damping", j.compliance->damping},
+                         {"rest", j.compliance->rest}};
     if (j.hasRotor()) e["rotor"] = {{"inertia", j.rotor_inertia}, {"gear_ratio", j.gear_ratio}};
     if (j.armature != 0.0) e["armature"] = j.armature;
     if (j.viscous_friction != 0.0 || j.coulomb_friction != 0.0)
@@ -209,25 +216,30 @@ nlohmann::json jointsJson(const Model& model) {
 void printSummary(const Model& model, const Vector3& com) {
   std::cout << "model " << model.name() << ": nq = " << model.nq() << ", nv = " << model.nv() << ", "
             << model.njoints() << " moving bodies, " << model.frames().size() << " frames\n"
-            << "mass " << model.totalMass() << " kg, centre of mass at q0 (" << com.x() << ", " << com.y() << ", "
-            << com.z() << ") m, gravity (" << model.gravity().x() << ", " << model.gravity().y() << ", "
-            << model.gravity().z() << ") m/s^2\n\n";
+            << "mass " << model.totalMass() << " kg, centre of mass at q0 (" << com.x() << ", " << com.y()
+            << ", " << com.z() << ") m, gravity (" << model.gravity().x() << ", " << model.gravity().y()
+            << ", " << model.gravity().z() << ") m/s^2\n\n";
   std::cout << std::left << std::setw(4) << "#" << std::setw(20) << "joint" << std::setw(11) << "type"
-            << std::setw(8) << "q" << std::setw(8) << "v" << std::setw(18) << "parent" << std::setw(18) << "body"
-            << std::setw(10) << "mass kg" << "drive / passive\n";
+            << std::setw(8) << "q" << std::setw(8) << "v" << std::setw(18) << "parent" << std::setw(18)
+            << "body" << std::setw(10) << "mass kg"
+            << "drive / passive\n";
   for (int i = 1; i < model.nbodies(); ++i) {
     const Joint& j = model.joint(i);
     std::ostringstream extra;
     if (j.hasRotor()) extra << "rotor J=" << j.rotor_inertia << " N=" << j.gear_ratio << " ";
     if (j.armature != 0.0) extra << "armature " << j.armature << " ";
-    if (j.compliance) extra << "spring k=" << j.compliance->stiffness << " d=" << j.compliance->damping << " ";
+    if (j.compliance)
+      extra << "spring k=" << j.compliance->stiffness << " d=" << j.compliance->damping << " ";
     if (j.viscous_friction != 0.0 || j.coulomb_friction != 0.0)
       extra << "friction " << j.viscous_friction << "/" << j.coulomb_friction;
-    const std::string qs = std::to_string(j.idx_q) + (j.nq > 1 ? ".." + std::to_string(j.idx_q + j.nq - 1) : "");
-    const std::string vs = std::to_string(j.idx_v) + (j.nv > 1 ? ".." + std::to_string(j.idx_v + j.nv - 1) : "");
-    std::cout << std::setw(4) << i << std::setw(20) << j.name << std::setw(11) << toString(j.type) << std::setw(8)
-              << qs << std::setw(8) << vs << std::setw(18) << model.bodyName(j.parent) << std::setw(18)
-              << model.bodyName(i) << std::setw(10) << model.inertia(i).mass << extra.str() << "\n";
+    const std::string qs =
+        std::to_string(j.idx_q) + (j.nq > 1 ? ".." + std::to_string(j.idx_q + j.nq - 1) : "");
+    const std::string vs =
+        std::to_string(j.idx_v) + (j.nv > 1 ? ".." + std::to_string(j.idx_v + j.nv - 1) : "");
+    std::cout << std::setw(4) << i << std::setw(20) << j.name << std::setw(11) << toString(j.type)
+              << std::setw(8) << qs << std::setw(8) << vs << std::setw(18) << model.bodyName(j.parent)
+              << std::setw(18) << model.bodyName(i) << std::setw(10) << model.inertia(i).mass << extra.str()
+              << "\n";
   }
 }
 
@@ -240,7 +252,8 @@ void printVector(const char* name, const Eigen::Ref<const VectorX>& x) {
 }  // namespace
 
 int evalCommand(std::span<const std::string> args) {
-  if (std::any_of(args.begin(), args.end(), [](const std::string& a) { return a == "-h" || a == "--help"; })) {
+  if (std::any_of(args.begin(), args.end(),
+                  [](const std::string& a) { return a == "-h" || a == "--help"; })) {
     std::cout << kHelp;
     return kOk;
   }
@@ -309,8 +322,9 @@ int evalCommand(std::span<const std::string> args) {
                          {"gravity_torque", vectorJson(g)},
                          {"tau_passive", vectorJson(tau_passive)},
                          {"qdd_passive", vectorJson(qdd_passive)},
-                         {"momentum", {{"linear", {h.linear.x(), h.linear.y(), h.linear.z()}},
-                                       {"angular", {h.angular.x(), h.angular.y(), h.angular.z()}}}},
+                         {"momentum",
+                          {{"linear", {h.linear.x(), h.linear.y(), h.linear.z()}},
+                           {"angular", {h.angular.x(), h.angular.y(), h.angular.z()}}}},
                          {"energy", {{"kinetic", T}, {"potential", V}}}};
       if (bench) out["bench_ns"] = *bench;
       std::cout << out.dump(2) << "\n";

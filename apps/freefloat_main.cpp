@@ -7,7 +7,8 @@
 
 namespace {
 
-constexpr const char* kHelp = R"(freefloat: emulate a free-floating environment for testing space robots on Earth
+constexpr const char* kHelp =
+    R"(freefloat: emulate a free-floating environment for testing space robots on Earth
 
 Usage: freefloat COMMAND [ARGS...]
 
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
   }
   const std::span<const std::string> rest(args.begin() + 1, args.end());
   if (args[0] == "eval") return freefloat::apps::evalCommand(rest);
-  std::cerr << "freefloat: unknown command '" << args[0] << "'; expected one of: eval (see freefloat --help)\n";
+  std::cerr << "freefloat: unknown command '" << args[0]
+            << "'; expected one of: eval (see freefloat --help)\n";
   return freefloat::apps::kUsage;
 }

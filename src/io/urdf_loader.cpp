@@ -109,8 +109,10 @@ class UrdfScanner {
     else
       scan_.robot_name = name;
     robot_where_ = Where{robot.GetLineNum(), elementLabel("robot", scan_.robot_name)};
-    if (const char* version = robot.Attribute("version"); version != nullptr && std::string_view(version) != "1.0")
-      diag_.error(robot_where_, "version " + inQuotes(version) + " is not supported", "version=\"1.0\" or none");
+    if (const char* version = robot.Attribute("version");
+        version != nullptr && std::string_view(version) != "1.0")
+      diag_.error(robot_where_, "version " + inQuotes(version) + " is not supported",
+                  "version=\"1.0\" or none");
 
     static const std::array<std::string_view, 5> kRobotChildren = {"link", "joint", "material", "gazebo",
                                                                    "transmission"};
@@ -140,7 +142,8 @@ class UrdfScanner {
                                std::string_view what, std::string_view expected, bool required = true) {
     const char* text = e.Attribute(attr);
     if (text == nullptr) {
-      if (required) diag_.error(where, "<" + std::string(e.Name()) + "> has no " + attr + " attribute", expected);
+      if (required)
+        diag_.error(where, "<" + std::string(e.Name()) + "> has no " + attr + " attribute", expected);
       return std::nullopt;
     }
     double x = 0.0;
@@ -171,11 +174,12 @@ class UrdfScanner {
   }
 
   /// Three numbers "x y z" from attribute `attr`; nullopt when missing or wrong.
-  std::optional<Vector3> vector3(const XMLElement& e, const char* attr, const Where& where, std::string_view what,
-                                 std::string_view expected, bool required = false) {
+  std::optional<Vector3> vector3(const XMLElement& e, const char* attr, const Where& where,
+                                 std::string_view what, std::string_view expected, bool required = false) {
     const char* text = e.Attribute(attr);
     if (text == nullptr) {
-      if (required) diag_.error(where, "<" + std::string(e.Name()) + "> has no " + attr + " attribute", expected);
+      if (required)
+        diag_.error(where, "<" + std::string(e.Name()) + "> has no " + attr + " attribute", expected);
       return std::nullopt;
     }
     const auto words = io_detail::splitWords(text);
@@ -191,7 +195,8 @@ class UrdfScanner {
       const NumberStatus s = io_detail::parseNumber(words[i], v[i]);
       if (s != NumberStatus::Ok) {
         diag_.error(where,
-                    std::string(what) + " " + inQuotes(text) + " is not three numbers (" + inQuotes(words[i]) +
+                    std::string(what) + " " + inQuotes(text) + " is not three numbers (" +
+                        inQuotes(words[i]) +
                         (s == NumberStatus::NotFinite ? " is not finite)" : " is not a number)"),
                     expected);
         return std::nullopt;
@@ -240,10 +245,10 @@ class UrdfScanner {
     }
     const Where where{e.GetLineNum(), elementLabel("link", name)};
     if (const auto it = scan_.link_index.find(name); it != scan_.link_index.end()) {
-      diag_.error(
-          where,
-          "link name " + inQuotes(name) + " is already used on line " + std::to_string(scan_.links[it->second].line),
-          "unique link names");
+      diag_.error(where,
+                  "link name " + inQuotes(name) + " is already used on line " +
+                      std::to_string(scan_.links[it->second].line),
+                  "unique link names");
       tree_known_ = false;
       return;
     }
@@ -311,8 +316,10 @@ class UrdfScanner {
   /// A rigid body's inertia about its CoM is positive definite and its principal moments
   /// obey the triangle inequality (each is an integral of r² minus one squared coordinate).
   void checkInertiaTensor(const Matrix3& I, const Where& where) {
-    const Vector3 m = Eigen::SelfAdjointEigenSolver<Matrix3>(I, Eigen::EigenvaluesOnly).eigenvalues();  // ascending
-    const std::string moments = formatNumber(m[0]) + ", " + formatNumber(m[1]) + ", " + formatNumber(m[2]) + " kg m^2";
+    const Vector3 m =
+        Eigen::SelfAdjointEigenSolver<Matrix3>(I, Eigen::EigenvaluesOnly).eigenvalues();  // ascending
+    const std::string moments =
+        formatNumber(m[0]) + ", " + formatNumber(m[1]) + ", " + formatNumber(m[2]) + " kg m^2";
     if (!(m[0] > 0.0)) {
       diag_.error(where, "inertia is not positive definite (principal moments " + moments + ")",
                   "a positive-definite inertia tensor about the centre of mass (every principal moment > 0)");
@@ -322,8 +329,8 @@ class UrdfScanner {
     constexpr double kTolerance = 1e-9;
     if (m[2] > m[0] + m[1] + kTolerance * (m[0] + m[1] + m[2]))
       diag_.error(where,
-                  "principal moments " + moments + " violate the triangle inequality (" + formatNumber(m[2]) + " > " +
-                      formatNumber(m[0]) + " + " + formatNumber(m[1]) + ")",
+                  "principal moments " + moments + " violate the triangle inequality (" + formatNumber(m[2]) +
+                      " > " + formatNumber(m[0]) + " + " + formatNumber(m[1]) + ")",
                   "each principal moment <= the sum of the other two");
   }
 
@@ -338,10 +345,10 @@ class UrdfScanner {
     }
     const Where where{e.GetLineNum(), elementLabel("joint", name)};
     if (const auto it = scan_.joint_index.find(name); it != scan_.joint_index.end()) {
-      diag_.error(
-          where,
-          "joint name " + inQuotes(name) + " is already used on line " + std::to_string(scan_.joints[it->second].line),
-          "unique joint names");
+      diag_.error(where,
+                  "joint name " + inQuotes(name) + " is already used on line " +
+                      std::to_string(scan_.joints[it->second].line),
+                  "unique joint names");
       tree_known_ = false;
       return;
     }
@@ -357,17 +364,18 @@ class UrdfScanner {
     dynamics(e, where);
 
     static const std::array<std::string_view, 9> kJointChildren = {
-        "origin", "parent", "child", "axis", "limit", "dynamics", "mimic", "safety_controller", "calibration"};
+        "origin",     "parent", "child", "axis", "limit", "dynamics", "mimic", "safety_controller",
+        "calibration"};
     std::unordered_map<std::string, int> extension_lines;
     for (const XMLElement* c = e.FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) {
       const std::string_view tag = c->Name();
       if (tag.starts_with(kExtensionPrefix)) {
         const auto [it, first] = extension_lines.emplace(tag, c->GetLineNum());
         if (!first)
-          diag_.error(
-              {c->GetLineNum(), where.element},
-              "has a second <" + std::string(tag) + "> (the first is on line " + std::to_string(it->second) + ")",
-              "at most one of each freefloat extension per joint");
+          diag_.error({c->GetLineNum(), where.element},
+                      "has a second <" + std::string(tag) + "> (the first is on line " +
+                          std::to_string(it->second) + ")",
+                      "at most one of each freefloat extension per joint");
         else
           extension(*c, where, joint);
       } else if (tag == "mimic") {
@@ -399,9 +407,10 @@ class UrdfScanner {
     for (const auto& [word, kind] : kTypes)
       if (joint.type == word) joint.kind = kind;
     if (joint.kind == UrdfJointKind::Floating || joint.kind == UrdfJointKind::Planar) {
-      diag_.error(where, "type " + inQuotes(type) + " is not supported inside the tree",
-                  std::string(kTreeJointTypes) +
-                      " (the root joint's type is chosen by the caller, with --base fixed, planar or floating)");
+      diag_.error(
+          where, "type " + inQuotes(type) + " is not supported inside the tree",
+          std::string(kTreeJointTypes) +
+              " (the root joint's type is chosen by the caller, with --base fixed, planar or floating)");
     } else if (joint.kind == UrdfJointKind::Unknown) {
       static const std::array<std::string_view, 6> kWords = {"revolute", "continuous", "prismatic",
                                                              "fixed",    "floating",   "planar"};
@@ -453,16 +462,17 @@ class UrdfScanner {
     const Where where{l->GetLineNum(), joint.element};
     const std::string unit = kind == UrdfJointKind::Prismatic ? "m" : "rad";
     const bool need_position = bounded;
-    const auto lower =
-        number(*l, "lower", Sign::Any, where, "lower limit", "a lower position limit in " + unit, need_position);
-    const auto upper =
-        number(*l, "upper", Sign::Any, where, "upper limit", "an upper position limit in " + unit, need_position);
+    const auto lower = number(*l, "lower", Sign::Any, where, "lower limit",
+                              "a lower position limit in " + unit, need_position);
+    const auto upper = number(*l, "upper", Sign::Any, where, "upper limit",
+                              "an upper position limit in " + unit, need_position);
     number(*l, "effort", Sign::NonNegative, where, "effort limit",
            "an effort limit >= 0 (N m, or N for a prismatic joint)");
     number(*l, "velocity", Sign::NonNegative, where, "velocity limit",
            "a velocity limit >= 0 (rad/s, or m/s for a prismatic joint)");
     if (bounded && lower && upper && *lower > *upper)
-      diag_.error(where, "lower limit " + formatNumber(*lower) + " is above upper limit " + formatNumber(*upper),
+      diag_.error(where,
+                  "lower limit " + formatNumber(*lower) + " is above upper limit " + formatNumber(*upper),
                   "lower <= upper");
   }
 
@@ -477,7 +487,8 @@ class UrdfScanner {
     }
     number(*d, "damping", Sign::NonNegative, where, "damping",
            "a viscous friction coefficient >= 0 (N m s/rad, or N s/m)", false);
-    number(*d, "friction", Sign::NonNegative, where, "friction", "a Coulomb friction >= 0 (N m, or N)", false);
+    number(*d, "friction", Sign::NonNegative, where, "friction", "a Coulomb friction >= 0 (N m, or N)",
+           false);
   }
 
   // ---- freefloat extensions ----------------------------------------------------------
@@ -488,12 +499,14 @@ class UrdfScanner {
     const Where where{e.GetLineNum(), joint.element};
     static const std::array<std::string_view, 3> kExtensions = {"rotor", "armature", "compliance"};
     if (std::find(kExtensions.begin(), kExtensions.end(), kind) == kExtensions.end()) {
-      diag_.error(where, "unknown extension <" + tag + ">" + didYouMean(kind, kExtensions, "<freefloat:", ">"),
+      diag_.error(where,
+                  "unknown extension <" + tag + ">" + didYouMean(kind, kExtensions, "<freefloat:", ">"),
                   "<freefloat:rotor>, <freefloat:armature> or <freefloat:compliance>");
       return;
     }
     if (record.kind == UrdfJointKind::Fixed) {
-      diag_.error(where, "<" + tag + "> is on a fixed joint", "it on a revolute, continuous or prismatic joint");
+      diag_.error(where, "<" + tag + "> is on a fixed joint",
+                  "it on a revolute, continuous or prismatic joint");
       return;
     }
     JointExtensions& x = record.extensions;
@@ -522,8 +535,8 @@ class UrdfScanner {
       c.damping = number(e, "damping", Sign::NonNegative, where, tag + " damping",
                          "a damping d >= 0 (N m s/rad, or N s/m)", false)
                       .value_or(0.0);
-      c.rest =
-          number(e, "rest", Sign::Any, where, tag + " rest", "a rest position q0 (rad, or m)", false).value_or(0.0);
+      c.rest = number(e, "rest", Sign::Any, where, tag + " rest", "a rest position q0 (rad, or m)", false)
+                   .value_or(0.0);
       x.compliance = c;
     }
   }
@@ -537,9 +550,10 @@ class UrdfScanner {
       std::string expected;
       for (std::size_t i = 0; i < N; ++i)
         expected += (i == 0 ? "" : (i + 1 == N ? " or " : ", ")) + std::string(known[i]);
-      diag_.error(where,
-                  "<" + std::string(e.Name()) + "> has unknown attribute " + inQuotes(name) + didYouMean(name, known),
-                  expected);
+      diag_.error(
+          where,
+          "<" + std::string(e.Name()) + "> has unknown attribute " + inQuotes(name) + didYouMean(name, known),
+          expected);
     }
   }
 
@@ -581,7 +595,8 @@ class UrdfScanner {
            {std::tuple{"parent", &j.parent, j.parent_line}, std::tuple{"child", &j.child, j.child_line}}) {
         if (name->empty() || scan_.link_index.contains(*name)) continue;
         diag_.error({line, label},
-                    std::string(role) + " link " + inQuotes(*name) + " does not exist" + didYouMean(*name, link_names),
+                    std::string(role) + " link " + inQuotes(*name) + " does not exist" +
+                        didYouMean(*name, link_names),
                     "the name of a <link> in this file");
         known = false;
       }
@@ -595,8 +610,8 @@ class UrdfScanner {
       if (child.parent_joint >= 0) {
         const JointRecord& first = scan_.joints[child.parent_joint];
         diag_.error({j.child_line, label},
-                    "link " + inQuotes(j.child) + " already has parent joint " + inQuotes(first.name) + " (line " +
-                        std::to_string(first.line) + "), so it would have two parents",
+                    "link " + inQuotes(j.child) + " already has parent joint " + inQuotes(first.name) +
+                        " (line " + std::to_string(first.line) + "), so it would have two parents",
                     "each link to be the child of at most one joint (a tree)");
         continue;
       }
@@ -655,7 +670,8 @@ class UrdfScanner {
       if (!child.has_inertial)
         diag_.error(
             {child.line, elementLabel("link", child.name)},
-            "has no <inertial>, but joint " + inQuotes(j.name) + " (line " + std::to_string(j.line) + ") moves it",
+            "has no <inertial>, but joint " + inQuotes(j.name) + " (line " + std::to_string(j.line) +
+                ") moves it",
             "an <inertial> with a mass > 0 kg (only the root link, or a link welded by a fixed joint, "
             "may omit it)");
     }
@@ -672,15 +688,16 @@ class UrdfScanner {
       stack.pop_back();
       has_mass = scan_.links[l].has_inertial;
       for (int ji : scan_.child_joints[l])
-        if (scan_.joints[ji].kind == UrdfJointKind::Fixed) stack.push_back(scan_.link_index.at(scan_.joints[ji].child));
+        if (scan_.joints[ji].kind == UrdfJointKind::Fixed)
+          stack.push_back(scan_.link_index.at(scan_.joints[ji].child));
     }
     if (!has_mass) {
       const LinkRecord& root = scan_.links[scan_.root];
-      diag_.error(
-          {root.line, elementLabel("link", root.name)},
-          "the root link has no <inertial> and no link with one is welded to it, but the " + base +
-              " base joint moves it",
-          "an <inertial> with a mass > 0 kg on the base link (the base of a " + base + " robot must have mass)");
+      diag_.error({root.line, elementLabel("link", root.name)},
+                  "the root link has no <inertial> and no link with one is welded to it, but the " + base +
+                      " base joint moves it",
+                  "an <inertial> with a mass > 0 kg on the base link (the base of a " + base +
+                      " robot must have mass)");
     }
   }
 
@@ -723,7 +740,8 @@ std::string xmlProblem(const tinyxml2::XMLDocument& doc) {
   const std::string str = doc.ErrorStr() != nullptr ? doc.ErrorStr() : "";
   std::string detail = doc.ErrorName();
   if (const auto at = str.find("Line number="); at != std::string::npos)
-    if (const auto colon = str.find(": ", at); colon != std::string::npos) detail += ", " + str.substr(colon + 2);
+    if (const auto colon = str.find(": ", at); colon != std::string::npos)
+      detail += ", " + str.substr(colon + 2);
   return "malformed XML: " + cause + " (tinyxml2: " + detail + ")";
 }
 
@@ -731,7 +749,8 @@ std::string xmlProblem(const tinyxml2::XMLDocument& doc) {
 /// load prints nothing and a urdfdom complaint can be quoted in the error.
 class CapturedLog : public console_bridge::OutputHandler {
  public:
-  void log(const std::string& text, console_bridge::LogLevel level, const char* /*filename*/, int /*line*/) override {
+  void log(const std::string& text, console_bridge::LogLevel level, const char* /*filename*/,
+           int /*line*/) override {
     if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) errors_.push_back(text);
   }
   [[nodiscard]] bool empty() const { return errors_.empty(); }
@@ -747,7 +766,8 @@ class CapturedLog : public console_bridge::OutputHandler {
 
 /// liburdfdom's tree from the same text; the checks above should leave it nothing to reject.
 /// urdfdom logs some errors (a <box> without a size) and carries on: those fail the load too.
-urdf::ModelInterfaceSharedPtr parseWithUrdfdom(const std::string& xml, const UrdfScan& scan, Diagnostics& diag) {
+urdf::ModelInterfaceSharedPtr parseWithUrdfdom(const std::string& xml, const UrdfScan& scan,
+                                               Diagnostics& diag) {
   static std::mutex mutex;  // console_bridge's output handler is process-wide
   const std::lock_guard lock(mutex);
   CapturedLog log;
@@ -906,7 +926,8 @@ Model loadUrdfString(const std::string& xml, const UrdfOptions& options, const s
 
 Model loadUrdf(const std::string& path, const UrdfOptions& options) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw UrdfError(path + ": cannot open file (it is a directory)");
+  if (std::filesystem::is_directory(path, ec))
+    throw UrdfError(path + ": cannot open file (it is a directory)");
   std::ifstream file(path, std::ios::binary);
   if (!file) throw UrdfError(path + ": cannot open file");
   std::string text{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};

@@ -20,8 +20,8 @@ inline void subtractOuter(Matrix6& IA, const Vector6& u, double inv_d) {
 }
 }  // namespace
 
-const VectorX& aba(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v,
-                   ConstVectorRef tau, std::span<const Force> external) {
+const VectorX& aba(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v, ConstVectorRef tau,
+                   std::span<const Force> external) {
   const int n = model.nbodies();
   const bool has_external = !external.empty();
   data.v[0] = Motion::Zero();
@@ -118,8 +118,8 @@ const VectorX& aba(const Model& model, Data& data, ConstVectorRef q, ConstVector
     } else {
       const int k = j.nv;
       auto qdd = data.qdd.segment(j.idx_v, k);
-      qdd.noalias() = data.Dinv[i].topLeftCorner(k, k) *
-                      (data.u[i].head(k) - data.U[i].leftCols(k).transpose() * ap);
+      qdd.noalias() =
+          data.Dinv[i].topLeftCorner(k, k) * (data.u[i].head(k) - data.U[i].leftCols(k).transpose() * ap);
       data.a[i] = a_prime + Motion(Vector6(data.S[i].leftCols(k) * qdd));
     }
   }

@@ -19,13 +19,13 @@ Vector3 centerOfMass(const Model& model, Data& data, ConstVectorRef q, int root)
     m += I.mass;
     h += I.mass * data.X_world[i].point(I.centerOfMass());
   }
-  const Vector3 com = m > 0.0 ? Vector3(h / m) : Vector3::Zero();
+  Vector3 com = m > 0.0 ? Vector3(h / m) : Vector3::Zero();
   if (root == 0) data.com = com;
   return com;
 }
 
 const Eigen::Matrix<double, 3, Eigen::Dynamic>& centerOfMassJacobian(const Model& model, Data& data,
-                                                                    ConstVectorRef q) {
+                                                                     ConstVectorRef q) {
   computeJointJacobians(model, data, q);
   // Subtree mass and first moment (world) of each body; a joint moves its whole subtree.
   for (int i = 1; i < model.nbodies(); ++i) {

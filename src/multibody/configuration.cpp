@@ -55,12 +55,12 @@ void integrate(const Model& model, const Eigen::Ref<const VectorX>& q, const Eig
     Eigen::Quaterniond out(R0 * dR);
     out.normalize();
     if (out.coeffs().dot(quat.coeffs()) < 0.0) out.coeffs() *= -1.0;  // keep the hemisphere
-    q_out.segment<4>(j.idx_q + 3) = out.coeffs();  // Eigen's coeffs() order is x y z w
+    q_out.segment<4>(j.idx_q + 3) = out.coeffs();                     // Eigen's coeffs() order is x y z w
   }
 }
 
-void difference(const Model& model, const Eigen::Ref<const VectorX>& q0,
-                const Eigen::Ref<const VectorX>& q1, Eigen::Ref<VectorX> v_out) {
+void difference(const Model& model, const Eigen::Ref<const VectorX>& q0, const Eigen::Ref<const VectorX>& q1,
+                Eigen::Ref<VectorX> v_out) {
   for (int i = 1; i < model.nbodies(); ++i) {
     const Joint& j = model.joint(i);
     if (j.type != JointType::FreeFlyer) {

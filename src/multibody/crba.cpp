@@ -27,7 +27,8 @@ const MatrixX& crba(const Model& model, Data& data, ConstVectorRef q) {
   for (int i = n - 1; i >= 1; --i) {
     const Joint& j = model.joint(i);
     const Inertia& Ic = data.Ic[i];
-    for (int k = j.idx_v; k < j.idx_v + j.nv; ++k) data.F.col(k) = (Ic * Motion(Vector6(data.J.col(k)))).vector();
+    for (int k = j.idx_v; k < j.idx_v + j.nv; ++k)
+      data.F.col(k) = (Ic * Motion(Vector6(data.J.col(k)))).vector();
     if (j.hasRotor()) {
       // Rotor on the parent, about the world axis a_W: its momentum per unit q̇ is N J_m a_W
       // (III.59), coupling q̇ to every ancestor's motion; its own spin adds N² J_m (III.61).

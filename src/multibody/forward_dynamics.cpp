@@ -5,8 +5,8 @@
 
 namespace freefloat {
 
-const VectorX& forwardDynamicsCholesky(const Model& model, Data& data, ConstVectorRef q,
-                                       ConstVectorRef v, ConstVectorRef tau) {
+const VectorX& forwardDynamicsCholesky(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v,
+                                       ConstVectorRef tau) {
   crba(model, data, q);
   nonLinearEffects(model, data, q, v);
   data.llt.compute(data.M);

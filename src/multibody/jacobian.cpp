@@ -28,11 +28,15 @@ void frameJacobian(const Model& model, const Data& data, int frame, ReferenceFra
     for (int k = j.idx_v; k < j.idx_v + j.nv; ++k) {
       const Motion m(Vector6(data.J.col(k)));
       switch (reference) {
-        case ReferenceFrame::World: J.col(k) = m.vector(); break;
+        case ReferenceFrame::World:
+          J.col(k) = m.vector();
+          break;
         case ReferenceFrame::LocalWorldAligned:
           J.col(k) << m.angular, m.linear + m.angular.cross(X_WF.translation);
           break;
-        case ReferenceFrame::Local: J.col(k) = X_WF.actInv(m).vector(); break;
+        case ReferenceFrame::Local:
+          J.col(k) = X_WF.actInv(m).vector();
+          break;
       }
     }
   }

@@ -23,8 +23,7 @@ void forwardKinematics(const Model& model, Data& data, ConstVectorRef q, ConstVe
   }
 }
 
-void forwardKinematics(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v,
-                       ConstVectorRef a) {
+void forwardKinematics(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v, ConstVectorRef a) {
   data.v[0] = Motion::Zero();
   data.a[0] = Motion::Zero();
   for (int i = 1; i < model.nbodies(); ++i) {
@@ -34,8 +33,8 @@ void forwardKinematics(const Model& model, Data& data, ConstVectorRef q, ConstVe
     data.X_world[i] = data.X_world[j.parent] * X;
     const detail::JointMotion jm = detail::jointMotion(j, q, v, data.S[i]);
     data.v[i] = X.actInv(data.v[j.parent]) + jm.vJ;
-    data.a[i] = X.actInv(data.a[j.parent]) + detail::subspaceTimes(j, data.S[i], a) + jm.cJ +
-                data.v[i].cross(jm.vJ);
+    data.a[i] =
+        X.actInv(data.a[j.parent]) + detail::subspaceTimes(j, data.S[i], a) + jm.cJ + data.v[i].cross(jm.vJ);
   }
 }
 

@@ -6,10 +6,14 @@ namespace freefloat {
 
 std::string_view toString(JointType t) {
   switch (t) {
-    case JointType::Revolute: return "revolute";
-    case JointType::Prismatic: return "prismatic";
-    case JointType::Planar: return "planar";
-    case JointType::FreeFlyer: return "floating";
+    case JointType::Revolute:
+      return "revolute";
+    case JointType::Prismatic:
+      return "prismatic";
+    case JointType::Planar:
+      return "planar";
+    case JointType::FreeFlyer:
+      return "floating";
   }
   return "unknown";
 }

@@ -8,9 +8,12 @@ namespace {
 int dofCount(JointType t, bool position) {
   switch (t) {
     case JointType::Revolute:
-    case JointType::Prismatic: return 1;
-    case JointType::Planar: return 3;
-    case JointType::FreeFlyer: return position ? 7 : 6;
+    case JointType::Prismatic:
+      return 1;
+    case JointType::Planar:
+      return 3;
+    case JointType::FreeFlyer:
+      return position ? 7 : 6;
   }
   return 0;
 }
@@ -70,7 +73,7 @@ Model ModelBuilder::build() const {
   for (int i = 1; i < n; ++i) children[nodes_[i].parent].push_back(i);
 
   // Depth-first order, children in insertion order: a subtree is then contiguous.
-  std::vector<int> order;  // new index → node
+  std::vector<int> order;         // new index → node
   std::vector<int> index(n, -1);  // node → new index
   std::function<void(int)> visit = [&](int node) {
     index[node] = static_cast<int>(order.size());
@@ -114,8 +117,7 @@ Model ModelBuilder::build() const {
     m.has_rotors_ = m.has_rotors_ || j.hasRotor();
     m.inertias_[k] = node.inertia;
     m.body_names_[k] = node.name;
-    if (!(node.inertia.mass >= 0.0))
-      throw ModelError("body '" + node.name + "': mass must be >= 0");
+    if (!(node.inertia.mass >= 0.0)) throw ModelError("body '" + node.name + "': mass must be >= 0");
     m.total_mass_ += node.inertia.mass;
   }
   m.nq_ = iq;

@@ -5,8 +5,8 @@
 
 namespace freefloat {
 
-const VectorX& rnea(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v,
-                    ConstVectorRef a, const RneaOptions& options) {
+const VectorX& rnea(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v, ConstVectorRef a,
+                    const RneaOptions& options) {
   const Vector3 gravity = options.gravity ? *options.gravity : model.gravity();
   const bool has_external = !options.external.empty();
   data.v[0] = options.base_velocity;

@@ -44,8 +44,10 @@ Model randomTree(const RandomTreeOptions& o) {
       s.type = o.root;
       parent = 0;
     } else {
-      if (u(rng) < o.branch_probability) parent = ids[1 + static_cast<std::size_t>(u(rng) * double(ids.size() - 1))];
-      s.type = k == planar_at ? JointType::Planar : (u(rng) < 0.7 ? JointType::Revolute : JointType::Prismatic);
+      if (u(rng) < o.branch_probability)
+        parent = ids[1 + static_cast<std::size_t>(u(rng) * double(ids.size() - 1))];
+      s.type =
+          k == planar_at ? JointType::Planar : (u(rng) < 0.7 ? JointType::Revolute : JointType::Prismatic);
     }
     const bool one_dof = s.type == JointType::Revolute || s.type == JointType::Prismatic;
     if (one_dof && o.rotors && u(rng) < 0.6) {
@@ -53,11 +55,13 @@ Model randomTree(const RandomTreeOptions& o) {
       s.gear_ratio = (s.type == JointType::Revolute ? 10.0 : 300.0) * (0.5 + u(rng));
     }
     if (one_dof && u(rng) < 0.3) s.armature = 0.01 * u(rng);
-    if (one_dof && o.compliant && u(rng) < 0.2) s.compliance = JointCompliance{o.max_stiffness * (0.1 + 0.9 * u(rng)), 0.0, 0.1};
+    if (one_dof && o.compliant && u(rng) < 0.2)
+      s.compliance = JointCompliance{o.max_stiffness * (0.1 + 0.9 * u(rng)), 0.0, 0.1};
     ids.push_back(b.addBody("body" + std::to_string(k), parent, s, randomInertia(rng)));
     if (o.fixed_bodies && u(rng) < 0.2) {
-      const int weld = b.addFixedBody("weld" + std::to_string(k), ids.back(),
-                                      Transform(randomRotation(rng), randomVector(rng, 0.2)), randomInertia(rng));
+      const int weld =
+          b.addFixedBody("weld" + std::to_string(k), ids.back(),
+                         Transform(randomRotation(rng), randomVector(rng, 0.2)), randomInertia(rng));
       ids.back() = weld;  // later bodies may hang on the welded one
     }
   }

@@ -69,12 +69,15 @@ const std::string kInertial =
     "<inertial><mass value=\"1\"/>"
     "<inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"/></inertial>";
 
-std::string link(const std::string& name) { return "  <link name=\"" + name + "\">" + kInertial + "</link>\n"; }
+std::string link(const std::string& name) {
+  return "  <link name=\"" + name + "\">" + kInertial + "</link>\n";
+}
 
-std::string joint(const std::string& name, const std::string& type, const std::string& parent, const std::string& child,
-                  const std::string& extra = "") {
+std::string joint(const std::string& name, const std::string& type, const std::string& parent,
+                  const std::string& child, const std::string& extra = "") {
   return "  <joint name=\"" + name + "\" type=\"" + type + "\">\n    <parent link=\"" + parent +
-         "\"/>\n    <child link=\"" + child + "\"/>\n" + (extra.empty() ? "" : "    " + extra + "\n") + "  </joint>\n";
+         "\"/>\n    <child link=\"" + child + "\"/>\n" + (extra.empty() ? "" : "    " + extra + "\n") +
+         "  </joint>\n";
 }
 
 /// A link whose inertial has the given <mass> and <inertia> elements.
@@ -224,8 +227,9 @@ TEST_F(UrdfLoader, ArmInertiasFollowTheInertialFramesAndMergeTheWeldedTool) {
   EXPECT_DOUBLE_EQ(fore.mass, 1.5);
   const Vector3 c_fore(0.15, 0.0, 0.0), c_tool(0.3, 0.05, 0.0);
   EXPECT_TRUE(fore.centerOfMass().isApprox((1.0 * c_fore + 0.5 * c_tool) / 1.5, kTight));
-  const Matrix3 I_expected = aboutOrigin(1.0, c_fore, Vector3(0.001, 0.004, 0.004).asDiagonal().toDenseMatrix()) +
-                             aboutOrigin(0.5, c_tool, 1e-4 * Matrix3::Identity());
+  const Matrix3 I_expected =
+      aboutOrigin(1.0, c_fore, Vector3(0.001, 0.004, 0.004).asDiagonal().toDenseMatrix()) +
+      aboutOrigin(0.5, c_tool, 1e-4 * Matrix3::Identity());
   EXPECT_TRUE(fore.rotational.isApprox(I_expected, kTight));
 
   // The base's 5 kg is welded to the world, so it moves with nothing.
@@ -261,7 +265,8 @@ TEST_F(UrdfLoader, ArmFramesAndPlacementsMatchAHandComputation) {
   const Transform X_upper(rotZ(kPi), Vector3(0.0, 0.0, 0.1));
   EXPECT_TRUE(data.X_world[model.bodyId("upper_arm").value()].isApprox(X_upper, kTight));
   EXPECT_TRUE(data.X_world[fore].isApprox(Transform(R_fore, Vector3(-0.5, 0.0, 0.1)), kTight));
-  EXPECT_TRUE((data.X_world[tool.body] * tool.placement).isApprox(Transform(R_tool, Vector3(-0.8, 0.0, 0.1)), kTight));
+  EXPECT_TRUE((data.X_world[tool.body] * tool.placement)
+                  .isApprox(Transform(R_tool, Vector3(-0.8, 0.0, 0.1)), kTight));
 }
 
 TEST_F(UrdfLoader, PlanarRootAddsXYPsiNamedRootOnTheRootLink) {
@@ -290,9 +295,9 @@ TEST_F(UrdfLoader, FloatingRootAddsAFreeFlyerNamedRoot) {
 
 TEST_F(UrdfLoader, JointsFollowTheFileDepthFirstNotTheirNames) {
   // urdfdom keeps a link's child joints sorted by name; q must follow the file.
-  const std::string xml =
-      robot(link("base") + joint("zulu", "continuous", "base", "z") + link("z") +
-            joint("alpha", "continuous", "base", "a") + link("a") + joint("mike", "continuous", "z", "m") + link("m"));
+  const std::string xml = robot(link("base") + joint("zulu", "continuous", "base", "z") + link("z") +
+                                joint("alpha", "continuous", "base", "a") + link("a") +
+                                joint("mike", "continuous", "z", "m") + link("m"));
   const Model model = loadUrdfString(xml, {}, kSource);
   ASSERT_EQ(model.nv(), 3);
   EXPECT_EQ(model.joint(model.jointId("zulu").value()).idx_v, 0);
@@ -302,20 +307,22 @@ TEST_F(UrdfLoader, JointsFollowTheFileDepthFirstNotTheirNames) {
 
 TEST_F(UrdfLoader, LinksWithoutInertialAreAllowedWhenWeldedOrAFixedRoot) {
   // The massless root is carried by a welded link with mass; a massless tool frame hangs on the arm.
-  const std::string xml = robot("  <link name=\"base\"/>\n" + joint("weld", "fixed", "base", "body") + link("body") +
-                                joint("j", "continuous", "body", "arm") + link("arm") +
+  const std::string xml = robot("  <link name=\"base\"/>\n" + joint("weld", "fixed", "base", "body") +
+                                link("body") + joint("j", "continuous", "body", "arm") + link("arm") +
                                 joint("tip_weld", "fixed", "arm", "tip") + "  <link name=\"tip\"/>\n");
   const Model fixed = loadUrdfString(xml, {}, kSource);
   EXPECT_EQ(fixed.nv(), 1);
   const Model floating = loadUrdfString(xml, {.root = RootJoint::FreeFlyer}, kSource);
   EXPECT_EQ(floating.nv(), 7);
   EXPECT_DOUBLE_EQ(floating.inertia(floating.bodyId("base").value()).mass, 1.0);
-  for (const char* name : {"base", "body", "arm", "tip"}) EXPECT_TRUE(floating.frameId(name).has_value()) << name;
+  for (const char* name : {"base", "body", "arm", "tip"})
+    EXPECT_TRUE(floating.frameId(name).has_value()) << name;
 }
 
 TEST_F(UrdfLoader, AFlatPlateMeetsTheTriangleInequalityWithEquality) {
-  const std::string xml = robot(linkWith("plate", R"(<mass value="1"/>)",
-                                         R"(<inertia ixx="0.01" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.03"/>)"));
+  const std::string xml =
+      robot(linkWith("plate", R"(<mass value="1"/>)",
+                     R"(<inertia ixx="0.01" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.03"/>)"));
   EXPECT_EQ(loadUrdfString(xml, {.root = RootJoint::FreeFlyer}, kSource).nv(), 6);
 }
 
@@ -331,8 +338,9 @@ TEST_F(UrdfLoader, LoadsAFileAndNamesItsPathInErrors) {
     (void)loadUrdf(bad.string());
     ADD_FAILURE() << "expected a UrdfError";
   } catch (const UrdfError& e) {
-    EXPECT_THAT(e.what(), HasSubstr(bad.string() + ":" + std::to_string(lineOf(bad_xml, "<mass", "name=\"arm\"")) +
-                                    ": <link 'arm'>: mass -1 is negative"));
+    EXPECT_THAT(e.what(),
+                HasSubstr(bad.string() + ":" + std::to_string(lineOf(bad_xml, "<mass", "name=\"arm\"")) +
+                          ": <link 'arm'>: mass -1 is negative"));
   }
   std::filesystem::remove_all(dir);
 }
@@ -350,8 +358,9 @@ TEST_F(UrdfLoader, AMissingFileCannotBeOpened) {
 
 TEST_F(UrdfLoader, MalformedXmlGivesTinyxml2sLine) {
   const std::string xml = "<robot name=\"r\">\n  <link name=\"a\">\n  <joint name=\"j\"/>\n</robot>\n";
-  EXPECT_THAT(loadError(xml), HasSubstr("test.urdf:2: malformed XML: a closing tag does not match the open element "
-                                        "(tinyxml2: XML_ERROR_MISMATCHED_ELEMENT, XMLElement name=link)"));
+  EXPECT_THAT(loadError(xml),
+              HasSubstr("test.urdf:2: malformed XML: a closing tag does not match the open element "
+                        "(tinyxml2: XML_ERROR_MISMATCHED_ELEMENT, XMLElement name=link)"));
   EXPECT_THAT(loadError(xml), HasSubstr("expected well-formed XML"));
   const std::string attribute = "<robot name=\"r\">\n  <link name=a/>\n</robot>\n";
   EXPECT_THAT(loadError(attribute), HasSubstr("test.urdf:2: malformed XML"));
@@ -359,8 +368,9 @@ TEST_F(UrdfLoader, MalformedXmlGivesTinyxml2sLine) {
 
 TEST_F(UrdfLoader, ADocumentWithoutRobotIsRejected) {
   const std::string xml = "<?xml version=\"1.0\"?>\n<model name=\"m\"/>\n";
-  EXPECT_THAT(loadError(xml), HasSubstr("test.urdf:2: <model>: no <robot>: the root element is <model>; expected a "
-                                        "URDF whose root element is <robot name=\"...\">"));
+  EXPECT_THAT(loadError(xml),
+              HasSubstr("test.urdf:2: <model>: no <robot>: the root element is <model>; expected a "
+                        "URDF whose root element is <robot name=\"...\">"));
   EXPECT_THAT(loadError(""), HasSubstr("malformed XML: the document is empty"));
 }
 
@@ -368,22 +378,24 @@ TEST_F(UrdfLoader, ADocumentWithoutRobotIsRejected) {
 
 TEST_F(UrdfLoader, ALinkMovedByAJointNeedsAnInertial) {
   const std::string xml = baseAnd("  <link name=\"arm\"/>\n");
-  EXPECT_THAT(loadError(xml),
-              HasSubstr(at(xml, "<link name=\"arm\"") + "<link 'arm'>: has no <inertial>, but joint 'j' (line " +
-                        std::to_string(lineOf(xml, "<joint")) +
-                        ") moves it; expected an <inertial> with a mass > 0 kg (only the root link, "
-                        "or a link welded by a fixed joint, may omit it)"));
+  EXPECT_THAT(
+      loadError(xml),
+      HasSubstr(at(xml, "<link name=\"arm\"") + "<link 'arm'>: has no <inertial>, but joint 'j' (line " +
+                std::to_string(lineOf(xml, "<joint")) +
+                ") moves it; expected an <inertial> with a mass > 0 kg (only the root link, "
+                "or a link welded by a fixed joint, may omit it)"));
 }
 
 TEST_F(UrdfLoader, AMissingMassIsRejected) {
-  const std::string xml =
-      baseAnd("  <link name=\"arm\">\n    <inertial>\n      " + kUnitInertia + "\n    </inertial>\n  </link>\n");
-  EXPECT_THAT(loadError(xml),
-              HasSubstr(at(xml, "<inertial>", "name=\"arm\"") + "<link 'arm'>: <inertial> has no <mass>; expected "
-                                                                "<mass value=\"...\"/> with a mass > 0 kg"));
+  const std::string xml = baseAnd("  <link name=\"arm\">\n    <inertial>\n      " + kUnitInertia +
+                                  "\n    </inertial>\n  </link>\n");
+  EXPECT_THAT(loadError(xml), HasSubstr(at(xml, "<inertial>", "name=\"arm\"") +
+                                        "<link 'arm'>: <inertial> has no <mass>; expected "
+                                        "<mass value=\"...\"/> with a mass > 0 kg"));
   const std::string no_value = baseAnd(linkWith("arm", "<mass/>", kUnitInertia));
-  EXPECT_THAT(loadError(no_value), HasSubstr(at(no_value, "<mass/>") +
-                                             "<link 'arm'>: <mass> has no value attribute; expected a mass > 0 kg"));
+  EXPECT_THAT(loadError(no_value),
+              HasSubstr(at(no_value, "<mass/>") +
+                        "<link 'arm'>: <mass> has no value attribute; expected a mass > 0 kg"));
 }
 
 TEST_F(UrdfLoader, ANegativeOrZeroMassIsRejected) {
@@ -397,8 +409,9 @@ TEST_F(UrdfLoader, ANegativeOrZeroMassIsRejected) {
 
 TEST_F(UrdfLoader, ANonNumericNumberIsRejected) {
   const std::string mass = baseAnd(linkWith("arm", R"(<mass value="heavy"/>)", kUnitInertia));
-  EXPECT_THAT(loadError(mass), HasSubstr(at(mass, "<mass", "name=\"arm\"") +
-                                         "<link 'arm'>: mass 'heavy' is not a number; expected a mass > 0 kg"));
+  EXPECT_THAT(loadError(mass),
+              HasSubstr(at(mass, "<mass", "name=\"arm\"") +
+                        "<link 'arm'>: mass 'heavy' is not a number; expected a mass > 0 kg"));
   const std::string origin = baseAnd(link("arm"), R"(<origin xyz="0 a 0"/>)");
   EXPECT_THAT(loadError(origin),
               HasSubstr(at(origin, "<origin") + "<joint 'j'>: origin xyz '0 a 0' is not three numbers "
@@ -408,7 +421,8 @@ TEST_F(UrdfLoader, ANonNumericNumberIsRejected) {
               HasSubstr(at(short_rpy, "<origin") + "<joint 'j'>: origin rpy '0 1' has 2 numbers; "
                                                    "expected three numbers roll pitch yaw in rad"));
   const std::string infinite = baseAnd(linkWith("arm", R"(<mass value="inf"/>)", kUnitInertia));
-  EXPECT_THAT(loadError(infinite), HasSubstr("<link 'arm'>: mass 'inf' is not finite; expected a mass > 0 kg"));
+  EXPECT_THAT(loadError(infinite),
+              HasSubstr("<link 'arm'>: mass 'inf' is not finite; expected a mass > 0 kg"));
 }
 
 TEST_F(UrdfLoader, NegativeFrictionAndMomentsAreRejected) {
@@ -416,19 +430,22 @@ TEST_F(UrdfLoader, NegativeFrictionAndMomentsAreRejected) {
   EXPECT_THAT(loadError(damping),
               HasSubstr(at(damping, "<dynamics") + "<joint 'j'>: damping -0.1 is negative; expected "
                                                    "a viscous friction coefficient >= 0"));
-  const std::string moment = baseAnd(linkWith(
-      "arm", R"(<mass value="1"/>)", R"(<inertia ixx="-0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/>)"));
-  EXPECT_THAT(loadError(moment),
-              HasSubstr(at(moment, "<inertia ", "name=\"arm\"") + "<link 'arm'>: ixx -0.01 is negative; expected a "
-                                                                  "principal-axis moment of inertia >= 0 kg m^2"));
+  const std::string moment =
+      baseAnd(linkWith("arm", R"(<mass value="1"/>)",
+                       R"(<inertia ixx="-0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/>)"));
+  EXPECT_THAT(loadError(moment), HasSubstr(at(moment, "<inertia ", "name=\"arm\"") +
+                                           "<link 'arm'>: ixx -0.01 is negative; expected a "
+                                           "principal-axis moment of inertia >= 0 kg m^2"));
   const std::string effort = baseAnd(link("arm"), R"(<limit effort="-1" velocity="1"/>)");
-  EXPECT_THAT(loadError(effort), HasSubstr(at(effort, "<limit") + "<joint 'j'>: effort limit -1 is negative"));
+  EXPECT_THAT(loadError(effort),
+              HasSubstr(at(effort, "<limit") + "<joint 'j'>: effort limit -1 is negative"));
 }
 
 TEST_F(UrdfLoader, AnInertiaThatIsNotPositiveDefiniteIsRejected) {
   // Principal moments 0.01 ∓ 0.02 and 0.01: one is negative.
-  const std::string xml = baseAnd(linkWith(
-      "arm", R"(<mass value="1"/>)", R"(<inertia ixx="0.01" ixy="0.02" ixz="0" iyy="0.01" iyz="0" izz="0.01"/>)"));
+  const std::string xml =
+      baseAnd(linkWith("arm", R"(<mass value="1"/>)",
+                       R"(<inertia ixx="0.01" ixy="0.02" ixz="0" iyy="0.01" iyz="0" izz="0.01"/>)"));
   EXPECT_THAT(loadError(xml), HasSubstr(at(xml, "<inertia ", "name=\"arm\"") +
                                         "<link 'arm'>: inertia is not positive definite "
                                         "(principal moments -0.01, 0.01, 0.03 kg m^2); expected a "
@@ -436,8 +453,8 @@ TEST_F(UrdfLoader, AnInertiaThatIsNotPositiveDefiniteIsRejected) {
 }
 
 TEST_F(UrdfLoader, AnInertiaViolatingTheTriangleInequalityIsRejected) {
-  const std::string xml = baseAnd(
-      linkWith("arm", R"(<mass value="1"/>)", R"(<inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="1"/>)"));
+  const std::string xml = baseAnd(linkWith(
+      "arm", R"(<mass value="1"/>)", R"(<inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="1"/>)"));
   EXPECT_THAT(loadError(xml), HasSubstr(at(xml, "<inertia ", "name=\"arm\"") +
                                         "<link 'arm'>: principal moments 0.1, 0.1, 1 kg m^2 "
                                         "violate the triangle inequality (1 > 0.1 + 0.1); expected "
@@ -446,37 +463,43 @@ TEST_F(UrdfLoader, AnInertiaViolatingTheTriangleInequalityIsRejected) {
 
 TEST_F(UrdfLoader, DuplicateLinkAndJointNamesAreRejected) {
   const std::string links = robot(link("base") + link("base"));
-  EXPECT_THAT(loadError(links), HasSubstr("test.urdf:3: <link 'base'>: link name 'base' is already used on line 2; "
-                                          "expected unique link names"));
+  EXPECT_THAT(loadError(links),
+              HasSubstr("test.urdf:3: <link 'base'>: link name 'base' is already used on line 2; "
+                        "expected unique link names"));
   const std::string joints = robot(link("base") + joint("j", "continuous", "base", "a") + link("a") +
                                    joint("j", "continuous", "base", "b") + link("b"));
-  EXPECT_THAT(loadError(joints), HasSubstr("test.urdf:8: <joint 'j'>: joint name 'j' is already used on line 3; "
-                                           "expected unique joint names"));
+  EXPECT_THAT(loadError(joints),
+              HasSubstr("test.urdf:8: <joint 'j'>: joint name 'j' is already used on line 3; "
+                        "expected unique joint names"));
 }
 
 // ---- errors: joints ------------------------------------------------------------------------
 
 TEST_F(UrdfLoader, AZeroLengthAxisIsRejected) {
   const std::string xml = baseAnd(link("arm"), R"(<axis xyz="0 0 0"/>)");
-  EXPECT_THAT(loadError(xml), HasSubstr(at(xml, "<axis") + "<joint 'j'>: axis '0 0 0' has zero length; expected a "
-                                                           "non-zero direction x y z"));
+  EXPECT_THAT(loadError(xml),
+              HasSubstr(at(xml, "<axis") + "<joint 'j'>: axis '0 0 0' has zero length; expected a "
+                                           "non-zero direction x y z"));
 }
 
 TEST_F(UrdfLoader, AnUnknownJointTypeIsRejectedWithASuggestion) {
   const std::string ball = robot(link("base") + joint("j", "ball", "base", "arm") + link("arm"));
-  EXPECT_THAT(loadError(ball), HasSubstr(at(ball, "<joint") + "<joint 'j'>: unknown joint type 'ball'; expected "
-                                                              "revolute, continuous, prismatic or fixed"));
+  EXPECT_THAT(loadError(ball),
+              HasSubstr(at(ball, "<joint") + "<joint 'j'>: unknown joint type 'ball'; expected "
+                                             "revolute, continuous, prismatic or fixed"));
   const std::string typo = robot(link("base") + joint("j", "revolut", "base", "arm") + link("arm"));
-  EXPECT_THAT(loadError(typo), HasSubstr("<joint 'j'>: unknown joint type 'revolut' (did you mean 'revolute'?)"));
+  EXPECT_THAT(loadError(typo),
+              HasSubstr("<joint 'j'>: unknown joint type 'revolut' (did you mean 'revolute'?)"));
 }
 
 TEST_F(UrdfLoader, FloatingAndPlanarJointsInsideTheTreeAreRejected) {
   for (const char* type : {"floating", "planar"}) {
     const std::string xml = robot(link("base") + joint("j", type, "base", "arm") + link("arm"));
-    EXPECT_THAT(loadError(xml), HasSubstr(at(xml, "<joint") + "<joint 'j'>: type '" + type +
-                                          "' is not supported inside the tree; expected revolute, continuous, "
-                                          "prismatic or fixed (the root joint's type is chosen by the caller, with "
-                                          "--base fixed, planar or floating)"));
+    EXPECT_THAT(loadError(xml),
+                HasSubstr(at(xml, "<joint") + "<joint 'j'>: type '" + type +
+                          "' is not supported inside the tree; expected revolute, continuous, "
+                          "prismatic or fixed (the root joint's type is chosen by the caller, with "
+                          "--base fixed, planar or floating)"));
   }
 }
 
@@ -487,7 +510,8 @@ TEST_F(UrdfLoader, ARevoluteJointNeedsPositionLimits) {
                                              "<limit lower upper effort velocity/> (or "
                                              "type=\"continuous\" for a joint without position limits)"));
   const std::string reversed = robot(
-      link("base") + joint("j", "revolute", "base", "arm", R"(<limit lower="1" upper="-1" effort="1" velocity="1"/>)") +
+      link("base") +
+      joint("j", "revolute", "base", "arm", R"(<limit lower="1" upper="-1" effort="1" velocity="1"/>)") +
       link("arm"));
   EXPECT_THAT(loadError(reversed),
               HasSubstr(at(reversed, "<limit") +
@@ -501,32 +525,36 @@ TEST_F(UrdfLoader, AJointToAMissingLinkIsRejectedWithASuggestion) {
                                                 "you mean 'base'?); expected the name of a <link> in "
                                                 "this file"));
   const std::string child = robot(link("base") + joint("j", "continuous", "base", "ghost"));
-  EXPECT_THAT(loadError(child), HasSubstr(at(child, "<child") + "<joint 'j'>: child link 'ghost' does not exist; "
-                                                                "expected the name of a <link> in this file"));
+  EXPECT_THAT(loadError(child),
+              HasSubstr(at(child, "<child") + "<joint 'j'>: child link 'ghost' does not exist; "
+                                              "expected the name of a <link> in this file"));
 }
 
 TEST_F(UrdfLoader, ALinkWithTwoParentsIsRejected) {
-  const std::string xml =
-      robot(link("base") + joint("j0", "continuous", "base", "other") + link("other") +
-            joint("j1", "continuous", "base", "arm") + link("arm") + joint("j2", "continuous", "other", "arm"));
-  EXPECT_THAT(loadError(xml), HasSubstr(at(xml, "<child", "<joint name=\"j2\"") +
-                                        "<joint 'j2'>: link 'arm' already has parent joint 'j1' (line " +
-                                        std::to_string(lineOf(xml, "<joint name=\"j1\"")) +
-                                        "), so it would have two parents; expected each link to be the child of at "
-                                        "most one joint (a tree)"));
+  const std::string xml = robot(link("base") + joint("j0", "continuous", "base", "other") + link("other") +
+                                joint("j1", "continuous", "base", "arm") + link("arm") +
+                                joint("j2", "continuous", "other", "arm"));
+  EXPECT_THAT(loadError(xml),
+              HasSubstr(at(xml, "<child", "<joint name=\"j2\"") +
+                        "<joint 'j2'>: link 'arm' already has parent joint 'j1' (line " +
+                        std::to_string(lineOf(xml, "<joint name=\"j1\"")) +
+                        "), so it would have two parents; expected each link to be the child of at "
+                        "most one joint (a tree)"));
 }
 
 TEST_F(UrdfLoader, ACycleOrSeveralRootsAreRejected) {
-  const std::string loop =
-      robot(link("a") + link("b") + joint("j1", "continuous", "a", "b") + joint("j2", "continuous", "b", "a"));
-  EXPECT_THAT(loadError(loop), HasSubstr(at(loop, "<joint name=\"j2\"") +
-                                         "<joint 'j2'>: the joints form a cycle (b -> a -> b), so no link is the root; "
-                                         "expected a tree: one root link"));
+  const std::string loop = robot(link("a") + link("b") + joint("j1", "continuous", "a", "b") +
+                                 joint("j2", "continuous", "b", "a"));
+  EXPECT_THAT(loadError(loop),
+              HasSubstr(at(loop, "<joint name=\"j2\"") +
+                        "<joint 'j2'>: the joints form a cycle (b -> a -> b), so no link is the root; "
+                        "expected a tree: one root link"));
   const std::string island =
       robot(link("base") + joint("j0", "continuous", "base", "arm") + link("arm") + link("c") + link("d") +
             joint("j1", "continuous", "c", "d") + joint("j2", "continuous", "d", "c"));
-  EXPECT_THAT(loadError(island), HasSubstr(at(island, "<joint name=\"j2\"") +
-                                           "<joint 'j2'>: the joints form a cycle (d -> c -> d); expected a tree"));
+  EXPECT_THAT(loadError(island),
+              HasSubstr(at(island, "<joint name=\"j2\"") +
+                        "<joint 'j2'>: the joints form a cycle (d -> c -> d); expected a tree"));
   const std::string two_roots =
       robot(link("base") + joint("j", "continuous", "base", "arm") + link("arm") + link("orphan"));
   EXPECT_THAT(loadError(two_roots),
@@ -536,42 +564,51 @@ TEST_F(UrdfLoader, ACycleOrSeveralRootsAreRejected) {
 }
 
 TEST_F(UrdfLoader, AMassiveRootIsNeededForAPlanarOrFloatingBase) {
-  const std::string xml = robot("  <link name=\"base\"/>\n" + joint("j", "continuous", "base", "arm") + link("arm"));
+  const std::string xml =
+      robot("  <link name=\"base\"/>\n" + joint("j", "continuous", "base", "arm") + link("arm"));
   EXPECT_EQ(loadUrdfString(xml, {}, kSource).nv(), 1);  // a fixed base may be massless
-  EXPECT_THAT(loadError(xml, {.root = RootJoint::Planar}),
-              HasSubstr("test.urdf:2: <link 'base'>: the root link has no <inertial> and no link with one is welded "
-                        "to it, but the planar base joint moves it; expected an <inertial> with a mass > 0 kg on the "
-                        "base link"));
-  EXPECT_THAT(loadError(xml, {.root = RootJoint::FreeFlyer}), HasSubstr("but the floating base joint moves it"));
+  EXPECT_THAT(
+      loadError(xml, {.root = RootJoint::Planar}),
+      HasSubstr("test.urdf:2: <link 'base'>: the root link has no <inertial> and no link with one is welded "
+                "to it, but the planar base joint moves it; expected an <inertial> with a mass > 0 kg on the "
+                "base link"));
+  EXPECT_THAT(loadError(xml, {.root = RootJoint::FreeFlyer}),
+              HasSubstr("but the floating base joint moves it"));
 }
 
 TEST_F(UrdfLoader, TheRootJointNameIsReservedForAMovingBase) {
   const std::string xml = robot(link("base") + joint("root", "continuous", "base", "arm") + link("arm"));
   EXPECT_EQ(loadUrdfString(xml, {}, kSource).nv(), 1);
-  EXPECT_THAT(loadError(xml, {.root = RootJoint::Planar}),
-              HasSubstr("test.urdf:3: <joint 'root'>: the name 'root' is reserved for the planar root joint; expected "
-                        "another joint name"));
+  EXPECT_THAT(
+      loadError(xml, {.root = RootJoint::Planar}),
+      HasSubstr(
+          "test.urdf:3: <joint 'root'>: the name 'root' is reserved for the planar root joint; expected "
+          "another joint name"));
 }
 
 // ---- errors: freefloat extensions -----------------------------------------------------------
 
 TEST_F(UrdfLoader, BadExtensionValuesAreRejected) {
   const std::string gear = baseAnd(link("arm"), R"(<freefloat:rotor inertia="1e-5" gear_ratio="0"/>)");
-  EXPECT_THAT(loadError(gear), HasSubstr(at(gear, "<freefloat:rotor") + "<joint 'j'>: freefloat:rotor gear_ratio 0 is "
-                                                                        "zero; expected a non-zero gear ratio N"));
+  EXPECT_THAT(loadError(gear),
+              HasSubstr(at(gear, "<freefloat:rotor") + "<joint 'j'>: freefloat:rotor gear_ratio 0 is "
+                                                       "zero; expected a non-zero gear ratio N"));
   const std::string rotor = baseAnd(link("arm"), R"(<freefloat:rotor inertia="-1"/>)");
   EXPECT_THAT(loadError(rotor),
               HasSubstr("<joint 'j'>: freefloat:rotor inertia -1 is negative; expected a rotor inertia "
                         "J_m >= 0 kg m^2"));
   const std::string armature = baseAnd(link("arm"), R"(<freefloat:armature value="-0.1"/>)");
-  EXPECT_THAT(loadError(armature), HasSubstr("<joint 'j'>: freefloat:armature value -0.1 is negative; expected an "
-                                             "armature >= 0"));
+  EXPECT_THAT(loadError(armature),
+              HasSubstr("<joint 'j'>: freefloat:armature value -0.1 is negative; expected an "
+                        "armature >= 0"));
   const std::string stiffness = baseAnd(link("arm"), R"(<freefloat:compliance stiffness="0" damping="1"/>)");
-  EXPECT_THAT(loadError(stiffness), HasSubstr(at(stiffness, "<freefloat:compliance") +
-                                              "<joint 'j'>: freefloat:compliance stiffness 0 is not positive; "
-                                              "expected a stiffness k > 0"));
+  EXPECT_THAT(loadError(stiffness),
+              HasSubstr(at(stiffness, "<freefloat:compliance") +
+                        "<joint 'j'>: freefloat:compliance stiffness 0 is not positive; "
+                        "expected a stiffness k > 0"));
   const std::string damping = baseAnd(link("arm"), R"(<freefloat:compliance stiffness="10" damping="-1"/>)");
-  EXPECT_THAT(loadError(damping), HasSubstr("freefloat:compliance damping -1 is negative; expected a damping d >= 0"));
+  EXPECT_THAT(loadError(damping),
+              HasSubstr("freefloat:compliance damping -1 is negative; expected a damping d >= 0"));
   const std::string missing = baseAnd(link("arm"), R"(<freefloat:compliance damping="1"/>)");
   EXPECT_THAT(loadError(missing),
               HasSubstr("<joint 'j'>: <freefloat:compliance> has no stiffness attribute; expected a "
@@ -585,32 +622,36 @@ TEST_F(UrdfLoader, UnknownExtensionsAndAttributesAreRejectedWithASuggestion) {
                                             "<freefloat:rotor>?); expected <freefloat:rotor>, "
                                             "<freefloat:armature> or <freefloat:compliance>"));
   const std::string attribute = baseAnd(link("arm"), R"(<freefloat:rotor inertia="1e-5" gear_ration="10"/>)");
-  EXPECT_THAT(loadError(attribute), HasSubstr("<joint 'j'>: <freefloat:rotor> has unknown attribute 'gear_ration' (did "
-                                              "you mean 'gear_ratio'?); expected inertia or gear_ratio"));
+  EXPECT_THAT(loadError(attribute),
+              HasSubstr("<joint 'j'>: <freefloat:rotor> has unknown attribute 'gear_ration' (did "
+                        "you mean 'gear_ratio'?); expected inertia or gear_ratio"));
   const std::string twice =
       baseAnd(link("arm"), "<freefloat:armature value=\"1\"/>\n    <freefloat:armature value=\"2\"/>");
-  EXPECT_THAT(loadError(twice), HasSubstr("<joint 'j'>: has a second <freefloat:armature> (the first is on line 6)"));
+  EXPECT_THAT(loadError(twice),
+              HasSubstr("<joint 'j'>: has a second <freefloat:armature> (the first is on line 6)"));
 }
 
 TEST_F(UrdfLoader, ExtensionsBelongOnMovingJoints) {
-  const std::string fixed =
-      robot(link("base") + joint("weld", "fixed", "base", "tool", R"(<freefloat:compliance stiffness="10"/>)") +
-            link("tool"));
+  const std::string fixed = robot(
+      link("base") + joint("weld", "fixed", "base", "tool", R"(<freefloat:compliance stiffness="10"/>)") +
+      link("tool"));
   EXPECT_THAT(loadError(fixed),
               HasSubstr(at(fixed, "<freefloat:compliance") +
                         "<joint 'weld'>: <freefloat:compliance> is on a fixed joint; expected it on a "
                         "revolute, continuous or prismatic joint"));
   const std::string outside =
       robot("  <link name=\"base\">" + kInertial + "<freefloat:armature value=\"1\"/></link>\n");
-  EXPECT_THAT(loadError(outside), HasSubstr("test.urdf:2: <link 'base'>: <freefloat:armature> is outside a <joint>"));
+  EXPECT_THAT(loadError(outside),
+              HasSubstr("test.urdf:2: <link 'base'>: <freefloat:armature> is outside a <joint>"));
 }
 
 // ---- errors: the rest ----------------------------------------------------------------------
 
 TEST_F(UrdfLoader, LikelyTyposOfStandardElementsAreRejected) {
   const std::string xml = baseAnd(link("arm"), R"(<dynamic damping="0.1"/>)");
-  EXPECT_THAT(loadError(xml), HasSubstr(at(xml, "<dynamic ") + "<joint 'j'>: unknown element <dynamic> (did you mean "
-                                                               "<dynamics>?)"));
+  EXPECT_THAT(loadError(xml),
+              HasSubstr(at(xml, "<dynamic ") + "<joint 'j'>: unknown element <dynamic> (did you mean "
+                                               "<dynamics>?)"));
   // Elements of other tools are no typo and pass.
   EXPECT_EQ(loadUrdfString(baseAnd(link("arm"), "<gazebo_plugin_stuff/>"), {}, kSource).nv(), 1);
 }
@@ -618,21 +659,24 @@ TEST_F(UrdfLoader, LikelyTyposOfStandardElementsAreRejected) {
 TEST_F(UrdfLoader, WhatOnlyUrdfdomRejectsStillNamesTheFileAndPrintsNothing) {
   // The loader does not check <safety_controller>; urdfdom needs its k_velocity and fails.
   const std::string safety = baseAnd(link("arm"), "<safety_controller soft_lower_limit=\"0\"/>");
-  EXPECT_THAT(loadError(safety), HasSubstr("test.urdf:1: <robot 'r'>: liburdfdom rejected the file: joint safety: no "
-                                           "k_velocity"));
+  EXPECT_THAT(loadError(safety),
+              HasSubstr("test.urdf:1: <robot 'r'>: liburdfdom rejected the file: joint safety: no "
+                        "k_velocity"));
   EXPECT_THAT(loadError(safety), HasSubstr("; expected a URDF that liburdfdom reads without errors"));
   // A <box> without a size: urdfdom logs an error and returns a model anyway; that fails too.
   const std::string box =
       robot("  <link name=\"base\">" + kInertial + "<visual><geometry><box/></geometry></visual></link>\n");
-  EXPECT_THAT(loadError(box), HasSubstr("test.urdf:1: <robot 'r'>: liburdfdom reports errors: Box shape has no size "
-                                        "attribute"));
+  EXPECT_THAT(loadError(box),
+              HasSubstr("test.urdf:1: <robot 'r'>: liburdfdom reports errors: Box shape has no size "
+                        "attribute"));
   // The fixture checks that nothing reached the console.
 }
 
 TEST_F(UrdfLoader, AllErrorsOfAFileAreReportedTogether) {
-  const std::string xml = robot(
-      link("base") + joint("j1", "continuous", "base", "a") + linkWith("a", R"(<mass value="-1"/>)", kUnitInertia) +
-      joint("j2", "continuous", "a", "b") + linkWith("b", R"(<mass value="0"/>)", kUnitInertia));
+  const std::string xml =
+      robot(link("base") + joint("j1", "continuous", "base", "a") +
+            linkWith("a", R"(<mass value="-1"/>)", kUnitInertia) + joint("j2", "continuous", "a", "b") +
+            linkWith("b", R"(<mass value="0"/>)", kUnitInertia));
   const std::string message = loadError(xml);
   EXPECT_THAT(message, HasSubstr(at(xml, "<mass value=\"-1\"") + "<link 'a'>: mass -1 is negative"));
   EXPECT_THAT(message, HasSubstr("\n" + at(xml, "<mass value=\"0\"") + "<link 'b'>: mass 0 is not positive"));

@@ -58,7 +58,6 @@ TEST_P(AlgorithmsAgree, NonlinearEffectsAndGravityAreRneaSlices) {
   const VectorX v = test::randomVector(model.nv(), rng, 2.0);
   const VectorX a = test::randomVector(model.nv(), rng, 2.0);
   const VectorX tau = rnea(model, data, q, v, a);
-  const VectorX M = crba(model, data, q);
   const MatrixX Mfull = crba(model, data, q);
   const VectorX nle = nonLinearEffects(model, data, q, v);
   EXPECT_LT(test::relativeError(Mfull * a + nle, tau), kAgree);
@@ -135,10 +134,10 @@ TEST(AlgorithmsAgree, RnaWithBaseMotionEqualsAFloatingBaseWithThatMotion) {
   id[1] = b.addFixedBody(floating.bodyName(1), 0, floating.joint(1).placement, Inertia::Zero());
   for (int i = 2; i < floating.nbodies(); ++i) {
     const Joint& j = floating.joint(i);
-    JointSpec s{j.name, j.type, j.placement, j.axis, j.armature, 0, 0, j.rotor_inertia, j.gear_ratio,
-                j.compliance, j.limits};
-    id[static_cast<std::size_t>(i)] = b.addBody(floating.bodyName(i), id[static_cast<std::size_t>(j.parent)], s,
-                                                floating.inertia(i));
+    JointSpec s{j.name, j.type,          j.placement,  j.axis,       j.armature, 0,
+                0,      j.rotor_inertia, j.gear_ratio, j.compliance, j.limits};
+    id[static_cast<std::size_t>(i)] =
+        b.addBody(floating.bodyName(i), id[static_cast<std::size_t>(j.parent)], s, floating.inertia(i));
   }
   const Model fixed = b.build();
   Data dx(fixed);

@@ -68,8 +68,9 @@ TEST(Analytic, DoublePendulum) {
     M(1, 1) = I2 + m2 * lc2 * lc2;
     const double h = m2 * l1 * lc2 * s2;
     const Eigen::Vector2d C(-h * (2 * v[0] * v[1] + v[1] * v[1]), h * v[0] * v[0]);
-    const Eigen::Vector2d G((m1 * lc1 + m2 * l1) * g0 * std::cos(q[0]) + m2 * lc2 * g0 * std::cos(q[0] + q[1]),
-                            m2 * lc2 * g0 * std::cos(q[0] + q[1]));
+    const Eigen::Vector2d G(
+        (m1 * lc1 + m2 * l1) * g0 * std::cos(q[0]) + m2 * lc2 * g0 * std::cos(q[0] + q[1]),
+        m2 * lc2 * g0 * std::cos(q[0] + q[1]));
     EXPECT_LT(test::relativeError(crba(model, data, q), M), kExact);
     EXPECT_LT(test::relativeError(rnea(model, data, q, v, qdd), M * qdd + C + G), kExact);
   }
@@ -84,13 +85,15 @@ TEST(Analytic, PlanarTwoBodyFloatingSystem) {
   JointSpec root;
   root.name = "root";
   root.type = JointType::Planar;
-  const int base = b.addBody("base", 0, root, Inertia::fromCenterOfMass(m0, Vector3::Zero(), Vector3(0.3, 0.3, I0).asDiagonal()));
+  const int base = b.addBody(
+      "base", 0, root, Inertia::fromCenterOfMass(m0, Vector3::Zero(), Vector3(0.3, 0.3, I0).asDiagonal()));
   b.addBody("link", base, revoluteZ("j", Vector3(bx, 0, 0)), rod(m1, lc, I1));
   const Model model = b.build();
   Data data(model);
   auto massMatrix = [&](const Eigen::Vector4d& q) {
     const double psi = q[2], th = q[3];
-    const Eigen::Vector2d a(-bx * std::sin(psi) - lc * std::sin(psi + th), bx * std::cos(psi) + lc * std::cos(psi + th));
+    const Eigen::Vector2d a(-bx * std::sin(psi) - lc * std::sin(psi + th),
+                            bx * std::cos(psi) + lc * std::cos(psi + th));
     const Eigen::Vector2d c(-lc * std::sin(psi + th), lc * std::cos(psi + th));
     Eigen::Matrix4d M = Eigen::Matrix4d::Zero();
     M(0, 0) = M(1, 1) = m0 + m1;
@@ -130,13 +133,15 @@ TEST(Analytic, RotorOnATurningBaseFeelsTheGyroscopicTorque) {
   ModelBuilder b("rotor");
   b.setGravity(Vector3::Zero());
   JointSpec base = revoluteZ("base", Vector3::Zero());
-  const int B = b.addBody("base", 0, base, Inertia::fromCenterOfMass(1.0, Vector3::Zero(), Matrix3::Identity()));
+  const int B =
+      b.addBody("base", 0, base, Inertia::fromCenterOfMass(1.0, Vector3::Zero(), Matrix3::Identity()));
   JointSpec j;
   j.name = "spin";
   j.axis = Vector3::UnitX();
   j.rotor_inertia = Jm;
   j.gear_ratio = N;
-  b.addBody("link", B, j, Inertia::fromCenterOfMass(0.5, Vector3::Zero(), Vector3(Ilink, Ilink, Ilink).asDiagonal()));
+  b.addBody("link", B, j,
+            Inertia::fromCenterOfMass(0.5, Vector3::Zero(), Vector3(Ilink, Ilink, Ilink).asDiagonal()));
   const Model model = b.build();
   Data data(model);
   Eigen::Vector2d q(0.0, 0.0), v(Omega, qd), a(0.0, 0.0);

@@ -48,11 +48,14 @@ Drift simulate(const Model& model, VectorX q, VectorX v, double h, double durati
   for (int n = 0; n < steps; ++n) {
     const double t = n * h;
     rate(t, q, v, k1q, k1v);
-    qs = q + 0.5 * h * k1q; vs = v + 0.5 * h * k1v;
+    qs = q + 0.5 * h * k1q;
+    vs = v + 0.5 * h * k1v;
     rate(t + 0.5 * h, qs, vs, k2q, k2v);
-    qs = q + 0.5 * h * k2q; vs = v + 0.5 * h * k2v;
+    qs = q + 0.5 * h * k2q;
+    vs = v + 0.5 * h * k2v;
     rate(t + 0.5 * h, qs, vs, k3q, k3v);
-    qs = q + h * k3q; vs = v + h * k3v;
+    qs = q + h * k3q;
+    vs = v + h * k3v;
     rate(t + h, qs, vs, k4q, k4v);
     q += h / 6.0 * (k1q + 2 * k2q + 2 * k3q + k4q);
     v += h / 6.0 * (k1v + 2 * k2v + 2 * k3v + k4v);

@@ -126,17 +126,18 @@ TEST_P(Kinematics, AngularMomentumMatchesPointMassSumsOfDisplacements) {
   auto points = [&](const VectorX& qq) {
     Data d(model);
     forwardKinematics(model, d, qq);
-    VectorX out(3 * 6 * (model.nbodies() - 1));
+    VectorX out(Eigen::Index{18} * (model.nbodies() - 1));  // six points of 3 coordinates a body
     int n = 0;
     for (int b = 1; b < model.nbodies(); ++b) {
       const Inertia& I = model.inertia(b);
       const Eigen::SelfAdjointEigenSolver<Matrix3> eig(I.rotationalAboutCenterOfMass());
-      const Vector3 Ik = eig.eigenvalues();
+      const Vector3& Ik = eig.eigenvalues();
       const double half_trace = 0.5 * Ik.sum();
       for (int k = 0; k < 3; ++k) {
         const double dk = std::sqrt(3.0 * (half_trace - Ik[k]) / I.mass);
         for (double s : {-1.0, 1.0}) {
-          out.segment<3>(3 * n++) = d.X_world[b].point(I.centerOfMass() + s * dk * eig.eigenvectors().col(k));
+          out.segment<3>(3 * Eigen::Index{n++}) =
+              d.X_world[b].point(I.centerOfMass() + s * dk * eig.eigenvectors().col(k));
         }
       }
     }
@@ -149,8 +150,8 @@ TEST_P(Kinematics, AngularMomentumMatchesPointMassSumsOfDisplacements) {
   for (int b = 1; b < model.nbodies(); ++b)
     for (int k = 0; k < 6; ++k, ++n) {
       const double m = model.inertia(b).mass / 6.0;
-      L += m * (r.segment<3>(3 * n) - point).cross(rdot.segment<3>(3 * n));
-      p += m * rdot.segment<3>(3 * n);
+      L += m * (r.segment<3>(3 * Eigen::Index{n}) - point).cross(rdot.segment<3>(3 * Eigen::Index{n}));
+      p += m * rdot.segment<3>(3 * Eigen::Index{n});
     }
   EXPECT_LT(test::relativeError(h.angular, L), kFd * 10);
   EXPECT_LT(test::relativeError(h.linear, p), kFd * 10);

@@ -10,7 +10,7 @@ namespace freefloat {
 /// q̈ = M⁻¹ (τ − n̂) under the model's gravity and optional external wrenches (nbodies, body
 /// coordinates), written to data.qdd (nv) and returned. τ is the total generalised force:
 /// add passiveJointForces() for springs and friction.
-const VectorX& aba(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v,
-                   ConstVectorRef tau, std::span<const Force> external = {});
+const VectorX& aba(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v, ConstVectorRef tau,
+                   std::span<const Force> external = {});
 
 }  // namespace freefloat

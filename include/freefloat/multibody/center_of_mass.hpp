@@ -13,6 +13,6 @@ double subtreeMass(const Model& model, int root = 0);
 
 /// d(com)/dq̇ (3 × nv) of the whole tree, to data.Jcom. Also updates data.J, data.com.
 const Eigen::Matrix<double, 3, Eigen::Dynamic>& centerOfMassJacobian(const Model& model, Data& data,
-                                                                    ConstVectorRef q);
+                                                                     ConstVectorRef q);
 
 }  // namespace freefloat

@@ -12,8 +12,8 @@ void integrate(const Model& model, const Eigen::Ref<const VectorX>& q, const Eig
                double dt, Eigen::Ref<VectorX> q_out);
 
 /// The velocity v with q0 ⊕ v = q1 (SE(3) logarithm for a free-flyer).
-void difference(const Model& model, const Eigen::Ref<const VectorX>& q0,
-                const Eigen::Ref<const VectorX>& q1, Eigen::Ref<VectorX> v_out);
+void difference(const Model& model, const Eigen::Ref<const VectorX>& q0, const Eigen::Ref<const VectorX>& q1,
+                Eigen::Ref<VectorX> v_out);
 
 /// q̇ (nq) from v (nv): ṗ = R v and q̇_quat = ½ q ⊗ (ω, 0) for a free-flyer, q̇ = v otherwise.
 /// For integrating in the ambient coordinates (then `normalize`).

@@ -23,28 +23,28 @@ struct Data {
   std::vector<Matrix6> S;           ///< motion subspace of multi-DOF joints (6 × nv_i used)
 
   // Articulated-body quantities (ABA), per body.
-  std::vector<Matrix6> IA;          ///< articulated inertia, body coordinates
-  std::vector<Force> pA;            ///< articulated bias force
-  std::vector<Matrix6> U;           ///< IA S (+ rotor), 6 × nv_i used
-  std::vector<Matrix6> Dinv;        ///< (Sᵀ IA S)⁻¹, nv_i × nv_i used
-  std::vector<Vector6> u;           ///< τ − Sᵀ pA, nv_i used
+  std::vector<Matrix6> IA;    ///< articulated inertia, body coordinates
+  std::vector<Force> pA;      ///< articulated bias force
+  std::vector<Matrix6> U;     ///< IA S (+ rotor), 6 × nv_i used
+  std::vector<Matrix6> Dinv;  ///< (Sᵀ IA S)⁻¹, nv_i × nv_i used
+  std::vector<Vector6> u;     ///< τ − Sᵀ pA, nv_i used
 
   // Composite and whole-tree quantities.
-  std::vector<Inertia> Ic;          ///< composite inertia of subtree i, world coordinates
-  Matrix6X J;                       ///< (6 × nv) joint motion axes in world coordinates
-  Matrix6X F;                       ///< (6 × nv) CRBA's I_c,k S_k per column, world coordinates
-  MatrixX M;                        ///< (nv × nv) joint-space mass matrix, full and symmetric
-  VectorX tau;                      ///< (nv) RNEA output
-  VectorX qdd;                      ///< (nv) forward-dynamics output
-  VectorX nle;                      ///< (nv) nonlinear effects n̂ (III.87)
-  VectorX g;                        ///< (nv) generalised gravity (III.75)
-  VectorX tmp_v;                    ///< (nv) scratch
-  VectorX tmp_zero;                 ///< (nv) zeros, for algorithms that call RNEA with q̇ = 0
-  Eigen::LLT<MatrixX> llt;          ///< Cholesky factor of M (CRBA + Cholesky dynamics)
-  std::vector<Force> fext_zero;     ///< (nbodies) zeros
+  std::vector<Inertia> Ic;       ///< composite inertia of subtree i, world coordinates
+  Matrix6X J;                    ///< (6 × nv) joint motion axes in world coordinates
+  Matrix6X F;                    ///< (6 × nv) CRBA's I_c,k S_k per column, world coordinates
+  MatrixX M;                     ///< (nv × nv) joint-space mass matrix, full and symmetric
+  VectorX tau;                   ///< (nv) RNEA output
+  VectorX qdd;                   ///< (nv) forward-dynamics output
+  VectorX nle;                   ///< (nv) nonlinear effects n̂ (III.87)
+  VectorX g;                     ///< (nv) generalised gravity (III.75)
+  VectorX tmp_v;                 ///< (nv) scratch
+  VectorX tmp_zero;              ///< (nv) zeros, for algorithms that call RNEA with q̇ = 0
+  Eigen::LLT<MatrixX> llt;       ///< Cholesky factor of M (CRBA + Cholesky dynamics)
+  std::vector<Force> fext_zero;  ///< (nbodies) zeros
 
-  Vector3 com = Vector3::Zero();    ///< centre of mass of the whole tree, world
-  Matrix6X Jframe;                  ///< (6 × nv) scratch for frame Jacobians
+  Vector3 com = Vector3::Zero();                  ///< centre of mass of the whole tree, world
+  Matrix6X Jframe;                                ///< (6 × nv) scratch for frame Jacobians
   Eigen::Matrix<double, 3, Eigen::Dynamic> Jcom;  ///< (3 × nv) centre-of-mass Jacobian
 };
 

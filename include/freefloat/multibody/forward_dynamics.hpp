@@ -6,7 +6,7 @@
 namespace freefloat {
 
 /// Writes data.M, data.nle, data.llt and data.qdd (nv); returns data.qdd.
-const VectorX& forwardDynamicsCholesky(const Model& model, Data& data, ConstVectorRef q,
-                                       ConstVectorRef v, ConstVectorRef tau);
+const VectorX& forwardDynamicsCholesky(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v,
+                                       ConstVectorRef tau);
 
 }  // namespace freefloat

@@ -37,16 +37,16 @@ struct JointLimits {
 struct Joint {
   std::string name;
   JointType type = JointType::Revolute;
-  int parent = 0;                 ///< parent body index (0 = world)
-  Transform placement;            ///< X_PJ: the joint frame in the parent body, fixed
-  Vector3 axis = Vector3::UnitZ();///< unit axis in the joint frame (revolute, prismatic)
+  int parent = 0;                   ///< parent body index (0 = world)
+  Transform placement;              ///< X_PJ: the joint frame in the parent body, fixed
+  Vector3 axis = Vector3::UnitZ();  ///< unit axis in the joint frame (revolute, prismatic)
   int idx_q = 0, idx_v = 0, nq = 1, nv = 1;
 
-  double armature = 0.0;          ///< reflected rotor inertia J·N² on q̈ only (approximation)
-  double viscous_friction = 0.0;  ///< α of III.4/III.60, N·m·s/rad or N·s/m
-  double coulomb_friction = 0.0;  ///< β of III.4/III.60, N·m or N
-  double rotor_inertia = 0.0;     ///< J_m of the drive's rotor on the parent body (III.57)
-  double gear_ratio = 1.0;        ///< N: rotor rate / joint rate (rad/m for a prismatic drive)
+  double armature = 0.0;                      ///< reflected rotor inertia J·N² on q̈ only (approximation)
+  double viscous_friction = 0.0;              ///< α of III.4/III.60, N·m·s/rad or N·s/m
+  double coulomb_friction = 0.0;              ///< β of III.4/III.60, N·m or N
+  double rotor_inertia = 0.0;                 ///< J_m of the drive's rotor on the parent body (III.57)
+  double gear_ratio = 1.0;                    ///< N: rotor rate / joint rate (rad/m for a prismatic drive)
   std::optional<JointCompliance> compliance;  ///< set for the sensor's passive joints
   JointLimits limits;
 
@@ -92,16 +92,14 @@ inline void jointPlacement(const Joint& j, const double* q, Transform& X_PC) {
       Matrix3 Rz;
       Rz << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
       X_PC.rotation.noalias() = j.placement.rotation * Rz;
-      X_PC.translation.noalias() =
-          j.placement.translation + j.placement.rotation * Vector3(q[0], q[1], 0.0);
+      X_PC.translation.noalias() = j.placement.translation + j.placement.rotation * Vector3(q[0], q[1], 0.0);
       break;
     }
     case JointType::FreeFlyer: {
       Matrix3 R;
       detail::quaternionToRotation(q + 3, R);
       X_PC.rotation.noalias() = j.placement.rotation * R;
-      X_PC.translation.noalias() =
-          j.placement.translation + j.placement.rotation * Vector3(q[0], q[1], q[2]);
+      X_PC.translation.noalias() = j.placement.translation + j.placement.rotation * Vector3(q[0], q[1], q[2]);
       break;
     }
   }
@@ -136,8 +134,7 @@ inline Motion multiDofBias(const Joint& j, const double* q, const double* v) {
 
 /// S of a 1-DOF joint in child coordinates (equal to the joint frame's for these joints).
 inline Motion jointAxisMotion(const Joint& j) {
-  return j.type == JointType::Revolute ? Motion(j.axis, Vector3::Zero())
-                                       : Motion(Vector3::Zero(), j.axis);
+  return j.type == JointType::Revolute ? Motion(j.axis, Vector3::Zero()) : Motion(Vector3::Zero(), j.axis);
 }
 
 }  // namespace freefloat

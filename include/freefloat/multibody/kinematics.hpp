@@ -13,8 +13,7 @@ void forwardKinematics(const Model& model, Data& data, ConstVectorRef q);
 void forwardKinematics(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v);
 
 /// Also data.a: body spatial accelerations in body coordinates (no gravity), for a (nv).
-void forwardKinematics(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v,
-                       ConstVectorRef a);
+void forwardKinematics(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v, ConstVectorRef a);
 
 /// The world-frame spatial velocity of body i, after forwardKinematics(q, v).
 inline Motion worldVelocity(const Data& data, int body) { return data.X_world[body].act(data.v[body]); }

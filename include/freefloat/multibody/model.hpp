@@ -15,8 +15,8 @@ namespace freefloat {
 /// point, a sensor origin).
 struct Frame {
   std::string name;
-  int body = 0;           ///< body index (0 = world)
-  Transform placement;    ///< X_BF: the frame in its body
+  int body = 0;         ///< body index (0 = world)
+  Transform placement;  ///< X_BF: the frame in its body
 };
 
 class ModelBuilder;
@@ -71,12 +71,12 @@ class Model {
   friend class ModelBuilder;
   std::string name_;
   int nq_ = 0, nv_ = 0;
-  std::vector<Joint> joints_;             // (nbodies), joints_[0] is the world's placeholder
-  std::vector<Inertia> inertias_;         // (nbodies)
-  std::vector<std::string> body_names_;   // (nbodies)
-  std::vector<int> subtree_end_;          // (nbodies)
-  std::vector<int> parent_dof_;           // (nv)
-  std::vector<int> dof_body_;             // (nv)
+  std::vector<Joint> joints_;            // (nbodies), joints_[0] is the world's placeholder
+  std::vector<Inertia> inertias_;        // (nbodies)
+  std::vector<std::string> body_names_;  // (nbodies)
+  std::vector<int> subtree_end_;         // (nbodies)
+  std::vector<int> parent_dof_;          // (nv)
+  std::vector<int> dof_body_;            // (nv)
   std::vector<Frame> frames_;
   Vector3 gravity_{0.0, 0.0, -9.81};
   double total_mass_ = 0.0;

@@ -51,18 +51,18 @@ class ModelBuilder {
  private:
   struct Node {
     std::string name;
-    int parent = 0;        // builder id of the moving ancestor (0 = world)
+    int parent = 0;  // builder id of the moving ancestor (0 = world)
     JointSpec joint;
-    Inertia inertia;       // in the node's own frame
+    Inertia inertia;  // in the node's own frame
   };
-  struct Weld {            // a fixed body: builder id → (moving body, X_BF)
+  struct Weld {  // a fixed body: builder id → (moving body, X_BF)
     int body;
     Transform X_BF;
   };
   std::string name_;
-  std::vector<Node> nodes_;          // nodes_[0] = world
-  std::vector<Weld> ids_;            // builder id → where it lives
-  std::vector<Frame> frames_;        // body fields are builder node indices until build()
+  std::vector<Node> nodes_;    // nodes_[0] = world
+  std::vector<Weld> ids_;      // builder id → where it lives
+  std::vector<Frame> frames_;  // body fields are builder node indices until build()
   Vector3 gravity_{0.0, 0.0, -9.81};
 };
 

@@ -21,8 +21,8 @@ struct RneaOptions {
 
 /// τ = M(q) q̈ + C(q, q̇) q̇ + g(q) − Σ Jᵀ f_ext, written to data.tau (nv) and returned.
 /// Joint friction and springs are not included (see passive_forces.hpp).
-const VectorX& rnea(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v,
-                    ConstVectorRef a, const RneaOptions& options = {});
+const VectorX& rnea(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v, ConstVectorRef a,
+                    const RneaOptions& options = {});
 
 /// n̂ = NE0(q, q̇, 0, g) (III.87), written to data.nle.
 const VectorX& nonLinearEffects(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v);

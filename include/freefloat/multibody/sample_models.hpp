@@ -8,14 +8,14 @@
 namespace freefloat {
 
 struct RandomTreeOptions {
-  int bodies = 12;             ///< moving bodies
+  int bodies = 12;                        ///< moving bodies
   JointType root = JointType::FreeFlyer;  ///< root joint (Revolute for a fixed base)
   double branch_probability = 0.35;       ///< chance a body hangs on a random earlier one
-  bool rotors = true;          ///< drive rotors on the 1-DOF joints
-  bool compliant = true;       ///< some passive compliant joints
-  double max_stiffness = 1100.0;  ///< their stiffness is uniform in [0.1, 1] × this
-  bool planar_joints = true;   ///< a planar joint inside the tree
-  bool fixed_bodies = true;    ///< welded bodies merged into their parents
+  bool rotors = true;                     ///< drive rotors on the 1-DOF joints
+  bool compliant = true;                  ///< some passive compliant joints
+  double max_stiffness = 1100.0;          ///< their stiffness is uniform in [0.1, 1] × this
+  bool planar_joints = true;              ///< a planar joint inside the tree
+  bool fixed_bodies = true;               ///< welded bodies merged into their parents
   Vector3 gravity{0.0, 0.0, -9.81};
   unsigned seed = 1;
 };

@@ -38,9 +38,7 @@ struct Force {
   friend Force operator-(const Force& f) { return {-f.angular, -f.linear}; }
 };
 
-inline double Motion::dot(const Force& f) const {
-  return angular.dot(f.angular) + linear.dot(f.linear);
-}
+inline double Motion::dot(const Force& f) const { return angular.dot(f.angular) + linear.dot(f.linear); }
 
 /// Force cross product m ×* f (Featherstone's crf): the rate of change of a force (or
 /// momentum) f fixed in a frame moving with m.

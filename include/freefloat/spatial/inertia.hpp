@@ -9,9 +9,9 @@ namespace freefloat {
 /// mass m, first mass moment h = m c, rotational inertia Ī about the origin. Composite
 /// inertias of several bodies add in this form (CRBA).
 struct Inertia {
-  double mass = 0.0;                        ///< kg
-  Vector3 first_moment = Vector3::Zero();   ///< h = m c, kg·m
-  Matrix3 rotational = Matrix3::Zero();     ///< Ī about the origin, kg·m²
+  double mass = 0.0;                       ///< kg
+  Vector3 first_moment = Vector3::Zero();  ///< h = m c, kg·m
+  Matrix3 rotational = Matrix3::Zero();    ///< Ī about the origin, kg·m²
 
   Inertia() = default;
   Inertia(double m, const Vector3& h, const Matrix3& I) : mass(m), first_moment(h), rotational(I) {}
@@ -55,8 +55,8 @@ struct Inertia {
     Matrix3 I = X_AB.rotation * rotational * X_AB.rotation.transpose();
     const double pp = p.squaredNorm();
     const double ph = p.dot(h);
-    I += (mass * pp + 2.0 * ph) * Matrix3::Identity() - mass * p * p.transpose() -
-         p * h.transpose() - h * p.transpose();
+    I += (mass * pp + 2.0 * ph) * Matrix3::Identity() - mass * p * p.transpose() - p * h.transpose() -
+         h * p.transpose();
     return {mass, h + mass * p, I};
   }
 

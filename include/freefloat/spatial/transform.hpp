@@ -9,8 +9,8 @@ namespace freefloat {
 
 /// Pose of frame B in frame A: a point with coordinates r_B in B has r_A = R r_B + p in A.
 struct Transform {
-  Matrix3 rotation = Matrix3::Identity();     ///< R_AB: B's axes in A's coordinates
-  Vector3 translation = Vector3::Zero();      ///< p_AB: B's origin in A's coordinates
+  Matrix3 rotation = Matrix3::Identity();  ///< R_AB: B's axes in A's coordinates
+  Vector3 translation = Vector3::Zero();   ///< p_AB: B's origin in A's coordinates
 
   Transform() = default;
   Transform(const Matrix3& R, const Vector3& p) : rotation(R), translation(p) {}
