@@ -21,3 +21,10 @@ freefloat_test(io_tests
 # Its own executable: it replaces the global operator new to count allocations.
 freefloat_test(no_allocation_tests
   multibody/no_allocation_test.cpp)
+# The command line, run as a user runs it.
+freefloat_test(apps_tests
+  apps/eval_command_test.cpp)
+target_link_libraries(apps_tests PRIVATE GTest::gmock nlohmann_json::nlohmann_json)
+target_compile_definitions(apps_tests PRIVATE FREEFLOAT_BINARY="$<TARGET_FILE:freefloat>"
+                                              FREEFLOAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(apps_tests freefloat)

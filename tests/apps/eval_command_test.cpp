@@ -1,0 +1,148 @@
+// `freefloat eval` as a user runs it: the binary, its JSON, its errors and exit statuses.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include <Eigen/Core>
+
+namespace {
+
+struct CommandResult {
+  int status = -1;
+  std::string out;  // stdout and stderr together
+};
+
+CommandResult runFreefloat(const std::string& args) {
+  const std::string cmd = std::string(FREEFLOAT_BINARY) + " " + args + " 2>&1";
+  CommandResult r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n = 0;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
+  const int raw = pclose(pipe);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return r;
+}
+
+std::string model(const char* file) { return std::string(FREEFLOAT_SOURCE_DIR) + "/models/" + file; }
+
+Eigen::MatrixXd matrix(const nlohmann::json& j) {
+  Eigen::MatrixXd m(j.size(), j[0].size());
+  for (std::size_t r = 0; r < j.size(); ++r)
+    for (std::size_t c = 0; c < j[r].size(); ++c)
+      m(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = j[r][c].get<double>();
+  return m;
+}
+Eigen::VectorXd vector(const nlohmann::json& j) {
+  Eigen::VectorXd v(j.size());
+  for (std::size_t k = 0; k < j.size(); ++k) v[static_cast<Eigen::Index>(k)] = j[k].get<double>();
+  return v;
+}
+
+using ::testing::HasSubstr;
+
+TEST(EvalCommand, JsonHasEveryKeyAndItsDynamicsAreConsistent) {
+  // The 12-DOF floating SR at a non-trivial state: M q̈ + n = τ must hold on the output.
+  const std::string q = "0.1,0.2,0.3,0,0,0.3826834,0.9238795,0.3,-0.4,0.5,0.2,-0.1,0.7";
+  const std::string v = "0.1,-0.2,0.05,0.3,0.1,-0.2,1,0.5,-0.5,0.2,0.1,-0.3";
+  const std::string tau = "0,0,0,0,0,0,1,-1,0.5,0.2,0.1,0.05";
+  const CommandResult r = runFreefloat("eval " + model("space_robot_spatial.urdf") + " --base floating --q " +
+                                       q + " --v " + v + " --tau " + tau + " --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"nq", "nv", "mass", "com", "joints", "qdd", "M", "nle", "momentum", "energy"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["nq"], 13);
+  EXPECT_EQ(j["nv"], 12);
+  EXPECT_EQ(j["joints"][0]["name"], "root");
+  EXPECT_EQ(j["joints"][0]["type"], "floating");
+  EXPECT_EQ(j["joints"][0]["nq"], 7);
+  EXPECT_EQ(j["joints"][1]["idx_q"], 7);
+  EXPECT_EQ(j["joints"][1]["idx_v"], 6);
+  const Eigen::MatrixXd M = matrix(j["M"]);
+  EXPECT_LT((M - M.transpose()).norm(), 1e-15 * M.norm());
+  const Eigen::VectorXd residual = M * vector(j["qdd"]) + vector(j["nle"]) - vector(j["tau"]);
+  EXPECT_LT(residual.norm(), 1e-9 * (1.0 + vector(j["nle"]).norm()));  // 17 printed digits
+  EXPECT_EQ(j["momentum"]["linear"].size(), 3U);
+  EXPECT_GT(j["energy"]["kinetic"].get<double>(), 0.0);
+}
+
+TEST(EvalCommand, GravityOptionAndDefaults) {
+  // A fixed-base planar testbed at rest under gravity along −z: the plane is horizontal, so
+  // no joint of it feels gravity, and q̈ = 0. Tilting gravity into x moves the x axis.
+  CommandResult r = runFreefloat("eval " + model("planar_testbed.urdf") + " --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_LT(vector(j["qdd"]).norm(), 1e-12);
+  EXPECT_EQ(j["gravity"][2], -9.81);
+  r = runFreefloat("eval " + model("planar_testbed.urdf") + " --gravity 1,0,-9.81 --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_GT(vector(j["qdd"])[0], 0.0);  // rp_x is a prismatic axis along x
+}
+
+TEST(EvalCommand, BenchReportsThreeTimings) {
+  const CommandResult r =
+      runFreefloat("eval " + model("space_robot_planar.urdf") + " --base planar --json --bench");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"aba", "crba", "rnea"}) EXPECT_GT(j["bench_ns"][key].get<double>(), 0.0) << key;
+}
+
+TEST(EvalCommand, SummaryListsTheJoints) {
+  const CommandResult r = runFreefloat("eval " + model("space_robot_planar.urdf") + " --base planar");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("nq = 8, nv = 8"));
+  EXPECT_THAT(r.out, HasSubstr("sr_wheel"));
+  EXPECT_THAT(r.out, HasSubstr("planar"));
+}
+
+TEST(EvalCommand, AWrongVectorLengthSaysWhatWasExpected) {
+  const CommandResult r =
+      runFreefloat("eval " + model("space_robot_planar.urdf") + " --base planar --v 1,2,3");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.out, HasSubstr("--v: expected 8 numbers (nv = 8), got 3"));
+}
+
+TEST(EvalCommand, ANonNumberIsNamed) {
+  const CommandResult r = runFreefloat("eval " + model("space_robot_planar.urdf") + " --tau 1,x,3");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.out, HasSubstr("--tau: 'x' (item 2) is not a finite number"));
+}
+
+TEST(EvalCommand, AnUnknownOptionListsTheKnownOnes) {
+  const CommandResult r = runFreefloat("eval " + model("space_robot_planar.urdf") + " --frobnicate");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.out, HasSubstr("unknown option '--frobnicate'; expected one of --base"));
+}
+
+TEST(EvalCommand, ABadBaseAndANonUnitQuaternionAreUsageErrors) {
+  CommandResult r = runFreefloat("eval " + model("space_robot_spatial.urdf") + " --base wobbly");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.out, HasSubstr("expected fixed, planar or floating"));
+  r = runFreefloat("eval " + model("space_robot_spatial.urdf") +
+                   " --base floating --q 0,0,0,0,0,0,2,0,0,0,0,0,0");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.out, HasSubstr("expected a unit quaternion"));
+}
+
+TEST(EvalCommand, AMissingModelFileFailsWithItsPath) {
+  const CommandResult r = runFreefloat("eval /nonexistent/robot.urdf");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.out, HasSubstr("/nonexistent/robot.urdf: cannot open file"));
+}
+
+TEST(EvalCommand, HelpAndUnknownCommand) {
+  EXPECT_EQ(runFreefloat("--help").status, 0);
+  EXPECT_THAT(runFreefloat("eval --help").out, HasSubstr("Usage: freefloat eval MODEL.urdf"));
+  const CommandResult r = runFreefloat("evaluate x");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.out, HasSubstr("unknown command 'evaluate'"));
+}
+
+}  // namespace
