@@ -101,6 +101,8 @@ Model ModelBuilder::build() const {
     j.parent = index[node.parent];
     j.placement = s.placement;
     j.axis = s.axis;
+    for (int a = 0; a < 3; ++a)
+      if (s.axis == Vector3::Unit(a)) j.aligned_axis = a;
     j.nq = dofCount(s.type, true);
     j.nv = dofCount(s.type, false);
     j.idx_q = iq;

@@ -39,6 +39,8 @@ Model randomTree(const RandomTreeOptions& o) {
     s.name = "joint" + std::to_string(k);
     s.placement = Transform(randomRotation(rng), randomVector(rng, 0.3));
     s.axis = randomVector(rng, 1.0);
+    if (o.aligned_axes)
+      s.axis = (u(rng) < 0.5 ? -1.0 : 1.0) * Vector3::Unit(static_cast<int>(3.0 * u(rng)) % 3);
     int parent = ids.back();
     if (k == 1) {
       s.type = o.root;

@@ -29,6 +29,7 @@ inline std::vector<RandomTreeOptions> agreementTrees() {
     o.seed = seed;
     o.bodies = 6 + static_cast<int>(seed) * 3;
     o.root = seed % 3 == 0 ? JointType::Revolute : (seed % 3 == 1 ? JointType::FreeFlyer : JointType::Planar);
+    o.aligned_axes = seed > 3;  // the specialised rotations of ±x/y/z axes, as URDFs have
     trees.push_back(o);
   }
   return trees;

@@ -40,6 +40,9 @@ struct Joint {
   int parent = 0;                   ///< parent body index (0 = world)
   Transform placement;              ///< X_PJ: the joint frame in the parent body, fixed
   Vector3 axis = Vector3::UnitZ();  ///< unit axis in the joint frame (revolute, prismatic)
+  /// 0, 1, 2 when `axis` is +x, +y or +z exactly (URDF's usual case), else −1: the rotation
+  /// then needs no Rodrigues formula.
+  int aligned_axis = -1;
   int idx_q = 0, idx_v = 0, nq = 1, nv = 1;
 
   double armature = 0.0;                      ///< reflected rotor inertia J·N² on q̈ only (approximation)
@@ -78,7 +81,15 @@ inline void jointPlacement(const Joint& j, const double* q, Transform& X_PC) {
     case JointType::Revolute: {
       double s, c;
       detail::sinCos(q[0], s, c);
-      X_PC.rotation.noalias() = j.placement.rotation * axisRotation(j.axis, c, s);
+      const Matrix3& R = j.placement.rotation;
+      if (j.aligned_axis >= 0) {  // R · R_axis(q) touches only the two other columns
+        const int a = j.aligned_axis, b = (a + 1) % 3, d = (a + 2) % 3;
+        X_PC.rotation.col(a) = R.col(a);
+        X_PC.rotation.col(b) = c * R.col(b) + s * R.col(d);
+        X_PC.rotation.col(d) = c * R.col(d) - s * R.col(b);
+      } else {
+        X_PC.rotation.noalias() = R * axisRotation(j.axis, c, s);
+      }
       X_PC.translation = j.placement.translation;
       break;
     }

@@ -16,6 +16,7 @@ struct RandomTreeOptions {
   double max_stiffness = 1100.0;          ///< their stiffness is uniform in [0.1, 1] × this
   bool planar_joints = true;              ///< a planar joint inside the tree
   bool fixed_bodies = true;               ///< welded bodies merged into their parents
+  bool aligned_axes = false;  ///< joint axes ±x, ±y or ±z (URDF's usual case) instead of random
   Vector3 gravity{0.0, 0.0, -9.81};
   unsigned seed = 1;
 };

@@ -5,6 +5,27 @@
 
 namespace freefloat {
 
+namespace detail {
+/// R S Rᵀ for a symmetric S: T = R S, then the six distinct entries of T Rᵀ (45 FMAs;
+/// Eigen's generic 3×3 products take about twice the instructions here).
+inline Matrix3 rotateSymmetric(const Matrix3& R, const Matrix3& S) {
+  double T[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) T[i][j] = R(i, 0) * S(0, j) + R(i, 1) * S(1, j) + R(i, 2) * S(2, j);
+  Matrix3 out;
+  for (int i = 0; i < 3; ++i)
+    for (int j = i; j < 3; ++j)
+      out(j, i) = out(i, j) = T[i][0] * R(j, 0) + T[i][1] * R(j, 1) + T[i][2] * R(j, 2);
+  return out;
+}
+/// M [p]x, row by row: row_i(M) [p]x = (row_i(M) × p)ᵀ.
+inline Matrix3 timesSkew(const Matrix3& M, const Vector3& p) {
+  Matrix3 out;
+  for (int i = 0; i < 3; ++i) out.row(i) = M.row(i).cross(p.transpose());
+  return out;
+}
+}  // namespace detail
+
 /// Rigid-body spatial inertia about a frame's origin, in that frame's coordinates:
 /// mass m, first mass moment h = m c, rotational inertia Ī about the origin. Composite
 /// inertias of several bodies add in this form (CRBA).
@@ -52,7 +73,7 @@ struct Inertia {
   [[nodiscard]] Inertia expressedIn(const Transform& X_AB) const {
     const Vector3& p = X_AB.translation;
     const Vector3 h = X_AB.rotation * first_moment;
-    Matrix3 I = X_AB.rotation * rotational * X_AB.rotation.transpose();
+    Matrix3 I = detail::rotateSymmetric(X_AB.rotation, rotational);
     const double pp = p.squaredNorm();
     const double ph = p.dot(h);
     I += (mass * pp + 2.0 * ph) * Matrix3::Identity() - mass * p * p.transpose() - p * h.transpose() -
@@ -73,23 +94,6 @@ struct Inertia {
     return M;
   }
 };
-
-namespace detail {
-/// R S Rᵀ for a symmetric S: one full product, then the upper triangle mirrored.
-inline Matrix3 rotateSymmetric(const Matrix3& R, const Matrix3& S) {
-  const Matrix3 T = S * R.transpose();
-  Matrix3 out;
-  for (int j = 0; j < 3; ++j)
-    for (int i = 0; i <= j; ++i) out(j, i) = out(i, j) = R.row(i).dot(T.col(j));
-  return out;
-}
-/// M [p]x, row by row: row_i(M) [p]x = (row_i(M) × p)ᵀ.
-inline Matrix3 timesSkew(const Matrix3& M, const Vector3& p) {
-  Matrix3 out;
-  for (int i = 0; i < 3; ++i) out.row(i) = M.row(i).cross(p.transpose());
-  return out;
-}
-}  // namespace detail
 
 /// Xᵀ I X: a symmetric 6×6 inertia given in child frame C, expressed in parent frame P, for
 /// X_PC the pose of C in P. Block form, far cheaper than two 6×6 products (ABA's inbound
