@@ -92,7 +92,7 @@ EvalOptions parseArguments(std::span<const std::string> args) {
     std::optional<std::string> inline_value;
     if (arg.rfind("--", 0) == 0 && arg.find('=') != std::string::npos) {
       inline_value = arg.substr(arg.find('=') + 1);
-      arg = arg.substr(0, arg.find('='));
+      arg.resize(arg.find('='));
     }
     auto value = [&]() -> std::string {
       if (inline_value) return *inline_value;

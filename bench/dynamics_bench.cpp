@@ -239,8 +239,8 @@ void registerMujoco(const std::string& prefix, const Case& c, bool with_from_q) 
 }
 
 Case& addCase(std::string key, std::string source, ff::Model model, unsigned seed) {
-  Case& c = g_cases.emplace_back(
-      Case{std::move(key), std::move(source), std::move(model), std::nullopt, {}, nullptr});
+  g_cases.push_back(Case{std::move(key), std::move(source), std::move(model), std::nullopt, {}, nullptr});
+  Case& c = g_cases.back();
   if (c.exact.hasRotors()) c.armature = fb::rotorsAsArmature(c.exact);
   c.state = randomState(c.exact, seed);
   try {

@@ -12,7 +12,7 @@ packages=(
   libgtest-dev libgmock-dev googletest
   libbenchmark-dev         # bench/
   libmujoco-dev            # the peer timed beside us in bench/
-  clang-format clang-tidy
+  clang-format clang-tidy cppcheck
 )
 
 missing=()
