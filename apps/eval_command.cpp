@@ -216,9 +216,10 @@ nlohmann::json jointsJson(const Model& model) {
 void printSummary(const Model& model, const Vector3& com) {
   std::cout << "model " << model.name() << ": nq = " << model.nq() << ", nv = " << model.nv() << ", "
             << model.njoints() << " moving bodies, " << model.frames().size() << " frames\n"
-            << "mass " << model.totalMass() << " kg, centre of mass at q0 (" << com.x() << ", " << com.y()
-            << ", " << com.z() << ") m, gravity (" << model.gravity().x() << ", " << model.gravity().y()
-            << ", " << model.gravity().z() << ") m/s^2\n\n";
+            << "moving mass " << model.totalMass()
+            << " kg (a fixed root link belongs to the world), centre of mass at q (" << com.x() << ", "
+            << com.y() << ", " << com.z() << ") m, gravity (" << model.gravity().x() << ", "
+            << model.gravity().y() << ", " << model.gravity().z() << ") m/s^2\n\n";
   std::cout << std::left << std::setw(4) << "#" << std::setw(20) << "joint" << std::setw(11) << "type"
             << std::setw(8) << "q" << std::setw(8) << "v" << std::setw(18) << "parent" << std::setw(18)
             << "body" << std::setw(10) << "mass kg"
