@@ -4,9 +4,10 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake ninja-build clang lld libclang-rt-dev
+  build-essential cmake ninja-build clang libclang-rt-dev   # clang-rt: the sanitizers
   libeigen3-dev            # spatial algebra on fixed-size types
   liburdfdom-dev           # URDF import (robots as the field writes them)
+  libconsole-bridge-dev    # urdfdom's logger, which the loader silences
   libtinyxml2-dev          # line numbers and freefloat's URDF extensions
   nlohmann-json3-dev       # `--json` output
   libgtest-dev libgmock-dev googletest
