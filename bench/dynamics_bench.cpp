@@ -419,10 +419,13 @@ int repetitionsFromArgs(const std::vector<char*>& args) {
 int main(int argc, char** argv) {
   // Defaults first, so that the same flags given on the command line win.
   std::vector<char*> args{argv[0]};
-  static char reps[] = "--benchmark_repetitions=5";
-  static char interleave[] = "--benchmark_enable_random_interleaving=true";  // drift hits all alike
+  // Many short repetitions, shuffled across all benchmarks: this machine kind switches between
+  // a fast and a slow state every few tens of seconds, and each median should see both alike.
+  static char reps[] = "--benchmark_repetitions=10";
+  static char min_time[] = "--benchmark_min_time=0.2";
+  static char interleave[] = "--benchmark_enable_random_interleaving=true";
   static char aggregates[] = "--benchmark_display_aggregates_only=true";
-  args.insert(args.end(), {reps, interleave, aggregates});
+  args.insert(args.end(), {reps, min_time, interleave, aggregates});
   bool cross_check_only = false;
   for (int k = 1; k < argc; ++k) {
     if (std::strcmp(argv[k], "--cross_check_only") == 0)
