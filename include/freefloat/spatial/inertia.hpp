@@ -73,12 +73,20 @@ struct Inertia {
   [[nodiscard]] Inertia expressedIn(const Transform& X_AB) const {
     const Vector3& p = X_AB.translation;
     const Vector3 h = X_AB.rotation * first_moment;
-    Matrix3 I = detail::rotateSymmetric(X_AB.rotation, rotational);
-    const double pp = p.squaredNorm();
-    const double ph = p.dot(h);
-    I += (mass * pp + 2.0 * ph) * Matrix3::Identity() - mass * p * p.transpose() - p * h.transpose() -
-         h * p.transpose();
-    return {mass, h + mass * p, I};
+    Inertia out;
+    out.mass = mass;
+    out.first_moment = h + mass * p;
+    out.rotational = detail::rotateSymmetric(X_AB.rotation, rotational);
+    // Parallel axis with a first moment: (m|p|² + 2 p·h) 1 − m p pᵀ − p hᵀ − h pᵀ, entry by entry
+    // (Eigen's outer-product temporaries cost more than the arithmetic here).
+    const double d = mass * p.squaredNorm() + 2.0 * p.dot(h);
+    for (int c = 0; c < 3; ++c)
+      for (int r = c; r < 3; ++r) {
+        const double e = (r == c ? d : 0.0) - mass * p[r] * p[c] - p[r] * h[c] - h[r] * p[c];
+        out.rotational(r, c) += e;
+        if (r != c) out.rotational(c, r) += e;
+      }
+    return out;
   }
 
   [[nodiscard]] double kineticEnergy(const Motion& v) const { return 0.5 * v.dot(*this * v); }
