@@ -1,6 +1,7 @@
 #include "freefloat/multibody/crba.hpp"
 
 #include "freefloat/multibody/rnea.hpp"
+#include "joint_motion.hpp"
 
 namespace freefloat {
 
@@ -12,13 +13,7 @@ const MatrixX& crba(const Model& model, Data& data, ConstVectorRef q) {
     jointPlacement(j, q.data() + j.idx_q, data.X_parent[i]);
     const Transform& X_W = data.X_world[i] = data.X_world[j.parent] * data.X_parent[i];
     data.Ic[i] = model.inertia(i).expressedIn(X_W);
-    if (j.nv == 1) {
-      data.J.col(j.idx_v) = X_W.act(jointAxisMotion(j)).vector();
-    } else {
-      multiDofSubspace(j, q.data() + j.idx_q, data.S[i]);
-      for (int k = 0; k < j.nv; ++k)
-        data.J.col(j.idx_v + k) = X_W.act(Motion(Vector6(data.S[i].col(k)))).vector();
-    }
+    detail::worldJointAxes(j, q, X_W, data.S[i], data.J);
   }
 
   // Inbound: composite inertias. For k in the subtree of i, M_ki = S_iᵀ I_c,k S_k (all in
@@ -29,10 +24,10 @@ const MatrixX& crba(const Model& model, Data& data, ConstVectorRef q) {
     const Inertia& Ic = data.Ic[i];
     for (int k = j.idx_v; k < j.idx_v + j.nv; ++k)
       data.F.col(k) = (Ic * Motion(Vector6(data.J.col(k)))).vector();
+    const Vector3 a_W = data.X_world[i].rotation * j.axis;  // the rotor's axis, if any
     if (j.hasRotor()) {
       // Rotor on the parent, about the world axis a_W: its momentum per unit q̇ is N J_m a_W
       // (III.59), coupling q̇ to every ancestor's motion; its own spin adds N² J_m (III.61).
-      const Vector3 a_W = data.X_world[i].rotation * j.axis;
       data.F.col(j.idx_v).head<3>() += (j.gear_ratio * j.rotor_inertia) * a_W;
     }
     // Column k of the lower triangle: contiguous in memory, a 6-dot per entry.
@@ -45,14 +40,11 @@ const MatrixX& crba(const Model& model, Data& data, ConstVectorRef q) {
       double& Mii = data.M(j.idx_v, j.idx_v);
       Mii += j.armature;
       if (j.hasRotor())  // replace the coupling term the product put on the diagonal
-        Mii += j.gear_ratio * j.rotor_inertia *
-               (j.gear_ratio - (data.X_world[i].rotation * j.axis).dot(data.J.col(j.idx_v).head<3>()));
+        Mii += j.gear_ratio * j.rotor_inertia * (j.gear_ratio - a_W.dot(data.J.col(j.idx_v).head<3>()));
     }
     if (j.parent > 0) {
       data.Ic[j.parent] += Ic;
-      if (j.hasRotor())
-        data.Ic[j.parent].rotational +=
-            Inertia::rotor(j.rotor_inertia, data.X_world[i].rotation * j.axis).rotational;
+      if (j.hasRotor()) data.Ic[j.parent].rotational += Inertia::rotor(j.rotor_inertia, a_W).rotational;
     }
   }
   // Entries between unrelated branches were never written: zero them, then mirror.

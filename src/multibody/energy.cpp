@@ -1,5 +1,7 @@
 #include "freefloat/multibody/energy.hpp"
 
+#include "rotor.hpp"
+
 namespace freefloat {
 
 double kineticEnergy(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v) {
@@ -12,8 +14,7 @@ double kineticEnergy(const Model& model, Data& data, ConstVectorRef q, ConstVect
     const double qd = v[j.idx_v];
     T += 0.5 * j.armature * qd * qd;
     if (j.hasRotor()) {
-      const Vector3 w_parent = data.v[i].angular - (j.type == JointType::Revolute ? qd : 0.0) * j.axis;
-      const double spin = j.axis.dot(w_parent) + j.gear_ratio * qd;
+      const double spin = detail::rotorSpinRate(j, data.v[i], qd);
       T += 0.5 * j.rotor_inertia * spin * spin;
     }
   }

@@ -1,5 +1,7 @@
 #include "freefloat/multibody/jacobian.hpp"
 
+#include "joint_motion.hpp"
+
 namespace freefloat {
 
 const Matrix6X& computeJointJacobians(const Model& model, Data& data, ConstVectorRef q) {
@@ -7,13 +9,7 @@ const Matrix6X& computeJointJacobians(const Model& model, Data& data, ConstVecto
     const Joint& j = model.joint(i);
     jointPlacement(j, q.data() + j.idx_q, data.X_parent[i]);
     const Transform& X_W = data.X_world[i] = data.X_world[j.parent] * data.X_parent[i];
-    if (j.nv == 1) {
-      data.J.col(j.idx_v) = X_W.act(jointAxisMotion(j)).vector();
-    } else {
-      multiDofSubspace(j, q.data() + j.idx_q, data.S[i]);
-      for (int k = 0; k < j.nv; ++k)
-        data.J.col(j.idx_v + k) = X_W.act(Motion(Vector6(data.S[i].col(k)))).vector();
-    }
+    detail::worldJointAxes(j, q, X_W, data.S[i], data.J);
   }
   return data.J;
 }

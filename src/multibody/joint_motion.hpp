@@ -33,4 +33,16 @@ inline Motion subspaceTimes(const Joint& j, const Matrix6& S, const Eigen::Ref<c
   return Motion(Vector6(S * x.segment<6>(j.idx_v)));
 }
 
+/// Joint i's motion axes in world coordinates into data.J (its nv columns), given
+/// data.X_world[i]; shared by CRBA and the Jacobians.
+inline void worldJointAxes(const Joint& j, const Eigen::Ref<const VectorX>& q, const Transform& X_W,
+                           Matrix6& S, Matrix6X& J) {
+  if (j.nv == 1) {
+    J.col(j.idx_v) = X_W.act(jointAxisMotion(j)).vector();
+    return;
+  }
+  multiDofSubspace(j, q.data() + j.idx_q, S);
+  for (int k = 0; k < j.nv; ++k) J.col(j.idx_v + k) = X_W.act(Motion(Vector6(S.col(k)))).vector();
+}
+
 }  // namespace freefloat::detail

@@ -1,5 +1,7 @@
 #include "freefloat/multibody/momentum.hpp"
 
+#include "rotor.hpp"
+
 namespace freefloat {
 
 Force momentum(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v, int root,
@@ -14,9 +16,7 @@ Force momentum(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef 
     const bool rotor_on_subtree = root == 0 || i != root;
     if (j.hasRotor() && rotor_on_subtree) {
       // Rotor angular momentum J_m a (a·ω_parent + N q̇), axis a in body i coordinates.
-      const Vector3 w_parent =
-          data.v[i].angular - (j.type == JointType::Revolute ? v[j.idx_v] : 0.0) * j.axis;
-      h.angular += j.rotor_inertia * (j.axis.dot(w_parent) + j.gear_ratio * v[j.idx_v]) * j.axis;
+      h.angular += j.rotor_inertia * detail::rotorSpinRate(j, data.v[i], v[j.idx_v]) * j.axis;
     }
     h_O += data.X_world[i].act(h);
   }

@@ -26,4 +26,11 @@ inline Force rotorBiasForce(const Joint& j, const Motion& v_parent, double qd) {
   return {spin * v_parent.angular.cross(axis), Vector3::Zero()};
 }
 
+/// The rotor's spin rate about its axis, a·ω_parent + N q̇, from body i's velocity v_i (body
+/// coordinates): ω_parent = ω_i − q̇ a for a revolute joint, ω_i for a prismatic one.
+inline double rotorSpinRate(const Joint& j, const Motion& v_body, double qd) {
+  const double own = j.type == JointType::Revolute ? qd : 0.0;
+  return j.axis.dot(v_body.angular) - own + j.gear_ratio * qd;
+}
+
 }  // namespace freefloat::detail
