@@ -11,6 +11,7 @@ add_library(freefloat_multibody
   multibody/kinematics.cpp
   multibody/model.cpp
   multibody/model_builder.cpp
+  multibody/model_error.cpp
   multibody/momentum.cpp
   multibody/passive_forces.cpp
   multibody/rnea.cpp
@@ -26,3 +27,9 @@ target_include_directories(freefloat_io PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_include_directories(freefloat_io SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(freefloat_io PUBLIC freefloat_multibody PRIVATE ${urdfdom_LIBRARIES} tinyxml2::tinyxml2 freefloat_warnings)
 add_library(freefloat::io ALIAS freefloat_io)
+
+# Layers actuation, sensing, plant, integrate (DESIGN.md), each with its own list.
+add_subdirectory(actuation)
+add_subdirectory(sensing)
+add_subdirectory(plant)
+add_subdirectory(integrate)

@@ -28,3 +28,8 @@ target_link_libraries(apps_tests PRIVATE GTest::gmock nlohmann_json::nlohmann_js
 target_compile_definitions(apps_tests PRIVATE FREEFLOAT_BINARY="$<TARGET_FILE:freefloat>"
                                               FREEFLOAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(apps_tests freefloat)
+
+add_subdirectory(actuation)
+add_subdirectory(sensing)
+add_subdirectory(plant)
+add_subdirectory(integrate)

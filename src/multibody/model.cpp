@@ -35,6 +35,13 @@ std::optional<int> Model::jointId(std::string_view name) const {
   if (id && *id == 0) return std::nullopt;  // the world has no joint
   return id;
 }
+Model Model::withInertia(int body, const Inertia& inertia) const {
+  Model m = *this;
+  m.total_mass_ += inertia.mass - inertias_.at(body).mass;
+  m.inertias_.at(body) = inertia;
+  return m;
+}
+
 std::optional<int> Model::frameId(std::string_view name) const {
   return findByName(frames_, name, [](const Frame& f) -> const std::string& { return f.name; });
 }

@@ -1,6 +1,6 @@
 #include "freefloat/multibody/passive_forces.hpp"
 
-#include <cmath>
+#include "freefloat/multibody/friction.hpp"
 
 namespace freefloat {
 
@@ -13,11 +13,7 @@ void passiveJointForces(const Model& model, const Eigen::Ref<const VectorX>& q,
     if (j.nv != 1) continue;
     const double qd = v[j.idx_v];
     double t = -j.viscous_friction * qd;
-    if (j.coulomb_friction != 0.0) {
-      const double sgn = coulomb_velocity > 0.0 ? std::tanh(qd / coulomb_velocity)
-                                                : static_cast<double>((qd > 0.0) - (qd < 0.0));
-      t -= j.coulomb_friction * sgn;
-    }
+    if (j.coulomb_friction != 0.0) t -= j.coulomb_friction * coulombSign(qd, coulomb_velocity);
     if (j.compliance)
       t -= j.compliance->stiffness * (q[j.idx_q] - j.compliance->rest) + j.compliance->damping * qd;
     tau_out[j.idx_v] = t;

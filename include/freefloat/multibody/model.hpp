@@ -67,6 +67,10 @@ class Model {
     return m;
   }
 
+  /// A copy of this model with body i's inertia replaced (i ≥ 1): a model error (MSR) or an
+  /// identified value. The total mass follows.
+  [[nodiscard]] Model withInertia(int body, const Inertia& inertia) const;
+
  private:
   friend class ModelBuilder;
   std::string name_;

@@ -1,0 +1,105 @@
+#pragma once
+// The plant: a Model with its drives, thrusters and force-torque sensor, as the thesis's
+// dynamics(x, u) (III.36-III.42): inputs in volts and newtons, the true sensor wrench out.
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "freefloat/actuation/dc_motor.hpp"
+#include "freefloat/actuation/thrusters.hpp"
+#include "freefloat/multibody/data.hpp"
+#include "freefloat/plant/second_order_system.hpp"
+
+namespace freefloat {
+
+/// A model that cannot make a plant (unknown joint, a drive on a multi-DOF joint, ...).
+class PlantError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A drive bound to the 1-DOF joint it turns.
+struct DriveSpec {
+  std::string joint;
+  DcDrive drive;
+};
+
+/// What a plant is made of. Inputs u, in this order: one voltage per drive (in `drives`
+/// order), then one thrust per thruster.
+struct PlantDescription {
+  Model model;
+  std::vector<DriveSpec> drives;
+  std::string thruster_body;  ///< body carrying `thrusters` (empty: none)
+  ThrusterSet thrusters;
+  /// The force-torque sensor's compliant joints, base to tip: 3 (planar: dx dy dψ, III.25-27)
+  /// or 6 (dx dy dz dψ dθ dφ, III.66-70). Frame e is the first joint's frame. Empty: none.
+  std::vector<std::string> sensor_joints;
+  /// Width of the smoothed Coulomb sign (coulombSign), joint velocity units (m/s or rad/s).
+  double coulomb_width = 1e-3;
+};
+
+/// The sensor's true reading: the spring-damper wrench, ATI order [Fx Fy Fz Tx Ty Tz].
+using Wrench6 = Vector6;
+
+class Plant final : public SecondOrderSystem {
+ public:
+  /// Checks the description against the model; throws PlantError naming what is wrong.
+  explicit Plant(PlantDescription description);
+
+  [[nodiscard]] const Model& model() const override { return desc_.model; }
+  [[nodiscard]] const PlantDescription& description() const { return desc_; }
+  [[nodiscard]] int nu() const { return static_cast<int>(desc_.drives.size()) + desc_.thrusters.size(); }
+  [[nodiscard]] int ndrives() const { return static_cast<int>(desc_.drives.size()); }
+  /// Velocity index of drive k's joint.
+  [[nodiscard]] int driveDof(int k) const { return drive_dof_[k]; }
+  /// The names of the inputs, in u order ("V:<joint>", "T<k>").
+  [[nodiscard]] std::vector<std::string> inputNames() const;
+
+  /// Holds u (nu) until the next call (zero-order hold between control ticks).
+  void setInput(ConstVectorRef u);
+  [[nodiscard]] const VectorX& input() const { return u_; }
+
+  /// q̈ under the held input: drives, passive joint forces (sensor springs, friction),
+  /// thrusters and gravity, by ABA with the exact rotor model.
+  void acceleration(double t, ConstVectorRef q, ConstVectorRef v, Eigen::Ref<VectorX> qdd) override;
+
+  /// III.42 as the thesis writes it: x = [q; v] (nq + nv), ẋ = [q̇; q̈] under input u.
+  void dynamics(ConstVectorRef x, ConstVectorRef u, Eigen::Ref<VectorX> xdot);
+
+  /// M(q), and the diagonal stiffness and damping of the sensor springs, viscous friction,
+  /// the drives' back-EMF (C²N²/R) and the Coulomb slope at v: the W matrix of ROS2.
+  void stiffApproximation(ConstVectorRef q, ConstVectorRef v, Eigen::Ref<MatrixX> M, Eigen::Ref<VectorX> k,
+                          Eigen::Ref<VectorX> d) override;
+
+  /// Generalised force of every drive under the held input at velocity v (nv), and each
+  /// drive's state (current, torque) in `driveOutputs()` afterwards.
+  void driveForces(ConstVectorRef v, Eigen::Ref<VectorX> tau);
+  [[nodiscard]] const std::vector<DriveOutput>& driveOutputs() const { return drive_out_; }
+
+  /// External wrench of the thrusters on their body (body coordinates) under the held input.
+  [[nodiscard]] Force thrusterWrench() const;
+
+  [[nodiscard]] bool hasSensor() const { return !sensor_dofs_.empty(); }
+  /// The sensor's true reading at (q, v): the wrench the SR side applies to the sensor,
+  /// in frame e, about e's origin, [F; τ] (III.25-27 for small deflections, exact for any:
+  /// it solves sᵢᵀ w = kᵢ dᵢ + bᵢ ḋᵢ over the joint axes sᵢ expressed in e). Axes the sensor
+  /// does not model (Fz, Tx, Ty of a 3-axis sensor) read zero.
+  [[nodiscard]] Wrench6 sensorWrench(ConstVectorRef q, ConstVectorRef v);
+  /// The sensor frame e in the world, at q.
+  [[nodiscard]] Transform sensorFrame(ConstVectorRef q);
+
+  [[nodiscard]] Data& data() { return data_; }
+
+ private:
+  PlantDescription desc_;
+  Data data_;
+  std::vector<int> drive_dof_;
+  std::vector<DriveOutput> drive_out_;
+  int thruster_body_ = -1;
+  std::vector<int> sensor_dofs_;  // velocity index of each sensor joint, base to tip
+  std::vector<int> sensor_bodies_;
+  VectorX u_, tau_, tau_drive_;
+  std::vector<Force> external_;
+};
+
+}  // namespace freefloat

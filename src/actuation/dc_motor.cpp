@@ -1,0 +1,22 @@
+#include "freefloat/actuation/dc_motor.hpp"
+
+#include <algorithm>
+
+namespace freefloat {
+
+DriveOutput evaluateDrive(const DcDrive& drive, double commanded_voltage, double joint_velocity,
+                          double coulomb_width) {
+  const DcMotorParameters& m = drive.motor;
+  const double motor_rate = drive.transmission.ratio * joint_velocity;
+  DriveOutput out;
+  out.voltage = std::clamp(commanded_voltage, -m.voltage_limit, m.voltage_limit);
+  // III.12 with the erratum: the back-EMF C·N·q̇ opposes the supply.
+  out.current = std::clamp((out.voltage - m.torque_constant * motor_rate) / m.resistance, -m.current_limit,
+                           m.current_limit);
+  out.motor_torque = m.torque_constant * out.current - m.viscous_friction * motor_rate -
+                     m.coulomb_friction * coulombSign(joint_velocity, coulomb_width);
+  out.joint_force = drive.transmission.jointForce(out.motor_torque, joint_velocity, coulomb_width);
+  return out;
+}
+
+}  // namespace freefloat
