@@ -13,7 +13,8 @@ Model withScaledBodies(const Model& model, std::span<const std::string> bodies, 
       throw std::invalid_argument("withScaledBodies: no body '" + name + "' in model '" + model.name() + "'");
     const Inertia& I = model.inertia(*id);
     // Scaling m, h = m·c and Ī together keeps the centre of mass and the radii of gyration.
-    scaled = scaled.withInertia(*id, Inertia(factor * I.mass, factor * I.first_moment, factor * I.rotational));
+    scaled =
+        scaled.withInertia(*id, Inertia(factor * I.mass, factor * I.first_moment, factor * I.rotational));
   }
   return scaled;
 }

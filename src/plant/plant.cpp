@@ -13,7 +13,8 @@ namespace {
 
 int oneDofJoint(const Model& model, const std::string& name, const char* role) {
   const auto id = model.jointId(name);
-  if (!id) throw PlantError(std::string(role) + " '" + name + "': no such joint in model '" + model.name() + "'");
+  if (!id)
+    throw PlantError(std::string(role) + " '" + name + "': no such joint in model '" + model.name() + "'");
   if (!model.joint(*id).isOneDof())
     throw PlantError(std::string(role) + " '" + name + "': expected a revolute or prismatic joint, got " +
                      std::string(toString(model.joint(*id).type)));
@@ -29,7 +30,19 @@ double coulombSlope(double force, double x, double width) {
 
 }  // namespace
 
-Plant::Plant(PlantDescription description) : desc_(std::move(description)), data_(desc_.model) {
+namespace {
+
+PlantDescription tilted(PlantDescription d) {
+  if (!d.platform_tilt.isZero()) {
+    const Matrix3 R = rpyRotation(d.platform_tilt[0], d.platform_tilt[1], d.platform_tilt[2]);
+    d.model = d.model.withGravity(R.transpose() * d.model.gravity());
+  }
+  return d;
+}
+
+}  // namespace
+
+Plant::Plant(PlantDescription description) : desc_(tilted(std::move(description))), data_(desc_.model) {
   const Model& model = desc_.model;
   for (const DriveSpec& d : desc_.drives) {
     const Joint& j = model.joint(oneDofJoint(model, d.joint, "drive"));
@@ -41,14 +54,16 @@ Plant::Plant(PlantDescription description) : desc_(std::move(description)), data
       throw PlantError("drive '" + d.joint + "': expected a ratio > 0 and an efficiency in (0, 1]");
     // The rotor lives in the model; its ratio and the drive's must be one number.
     if (j.hasRotor() && std::abs(j.gear_ratio - d.drive.transmission.ratio) > 1e-6 * std::abs(j.gear_ratio))
-      throw PlantError("drive '" + d.joint + "': transmission ratio " + std::to_string(d.drive.transmission.ratio) +
+      throw PlantError("drive '" + d.joint + "': transmission ratio " +
+                       std::to_string(d.drive.transmission.ratio) +
                        " differs from the joint's rotor gear_ratio " + std::to_string(j.gear_ratio));
     drive_dof_.push_back(j.idx_v);
   }
   drive_out_.resize(desc_.drives.size());
   if (desc_.thrusters.size() > 0) {
     const auto body = model.bodyId(desc_.thruster_body);
-    if (!body || *body == 0) throw PlantError("thrusters: no body '" + desc_.thruster_body + "' in the model");
+    if (!body || *body == 0)
+      throw PlantError("thrusters: no body '" + desc_.thruster_body + "' in the model");
     thruster_body_ = *body;
   }
   const auto nsensor = desc_.sensor_joints.size();
@@ -87,7 +102,8 @@ void Plant::driveForces(ConstVectorRef v, Eigen::Ref<VectorX> tau) {
   tau.setZero();
   for (std::size_t k = 0; k < desc_.drives.size(); ++k) {
     const int dof = drive_dof_[k];
-    drive_out_[k] = evaluateDrive(desc_.drives[k].drive, u_[static_cast<Eigen::Index>(k)], v[dof], desc_.coulomb_width);
+    drive_out_[k] =
+        evaluateDrive(desc_.drives[k].drive, u_[static_cast<Eigen::Index>(k)], v[dof], desc_.coulomb_width);
     tau[dof] += drive_out_[k].joint_force;
   }
 }
@@ -117,8 +133,8 @@ void Plant::dynamics(ConstVectorRef x, ConstVectorRef u, Eigen::Ref<VectorX> xdo
   acceleration(0.0, x.head(nq), x.tail(nv), xdot.tail(nv));
 }
 
-void Plant::stiffApproximation(ConstVectorRef q, ConstVectorRef v, Eigen::Ref<MatrixX> M, Eigen::Ref<VectorX> k,
-                               Eigen::Ref<VectorX> d) {
+void Plant::stiffApproximation(ConstVectorRef q, ConstVectorRef v, Eigen::Ref<MatrixX> M,
+                               Eigen::Ref<VectorX> k, Eigen::Ref<VectorX> d) {
   const Model& model = desc_.model;
   M = crba(model, data_, q);
   k.setZero();
@@ -163,7 +179,8 @@ Wrench6 Plant::sensorWrench(ConstVectorRef q, ConstVectorRef v) {
     const Motion s = X_e_joint.act(jointAxisMotion(j));
     S.col(k) << s.linear, s.angular;  // pairs with [F; τ]: sᵀw = v·F + ω·τ
     // III.25-27: the spring-damper's load; minus the passive force it puts on the SR.
-    sigma[k] = j.compliance->stiffness * (q[j.idx_q] - j.compliance->rest) + j.compliance->damping * v[j.idx_v];
+    sigma[k] =
+        j.compliance->stiffness * (q[j.idx_q] - j.compliance->rest) + j.compliance->damping * v[j.idx_v];
   }
   // w in the span of the axes (all of R⁶ for six joints): Sᵀ S α = σ, w = S α.
   const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> StS = S.transpose() * S;

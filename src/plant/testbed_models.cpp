@@ -68,7 +68,8 @@ ThrusterSet planarSpaceRobotThrusters() {
 }
 
 PlantDescription planarSpaceRobot(Model model) {
-  PlantDescription d{std::move(model), {}, "sr_base", planarSpaceRobotThrusters(), {}, 1e-3};
+  PlantDescription d{
+      .model = std::move(model), .thruster_body = "sr_base", .thrusters = planarSpaceRobotThrusters()};
   d.drives.push_back({"sr_wheel", {wheelMotor24V(), gearhead(4.3, 0.90)}});
   for (const char* j : {"sr_joint1", "sr_joint2", "sr_joint3", "sr_joint4"})
     d.drives.push_back({j, {mx28Motor12V(), gearhead(193.0, 1.0)}});
@@ -77,7 +78,10 @@ PlantDescription planarSpaceRobot(Model model) {
 
 PlantDescription planarTestbed(Model model) {
   PlantDescription sr = planarSpaceRobot(std::move(model));
-  PlantDescription d{std::move(sr.model), {}, "sr_base", sr.thrusters, {"ft_x", "ft_y", "ft_rz"}, sr.coulomb_width};
+  PlantDescription d{.model = std::move(sr.model),
+                     .thruster_body = "sr_base",
+                     .thrusters = sr.thrusters,
+                     .sensor_joints = {"ft_x", "ft_y", "ft_rz"}};
   d.drives.push_back(leadScrewAxis("rp_x"));
   d.drives.push_back(leadScrewAxis("rp_y"));
   // GP 52 C 12:1 (order 223083 [H4.3]), 2 stages, η = 0.83 (EST [H4.3]).
@@ -87,12 +91,14 @@ PlantDescription planarTestbed(Model model) {
 }
 
 PlantDescription spatialTestbed(Model model) {
-  PlantDescription d{std::move(model), {}, "", {}, {"ft_x", "ft_y", "ft_z", "ft_rz", "ft_ry", "ft_rx"}, 1e-3};
+  PlantDescription d{.model = std::move(model),
+                     .sensor_joints = {"ft_x", "ft_y", "ft_z", "ft_rz", "ft_ry", "ft_rx"}};
   for (int i = 1; i <= 7; ++i) d.drives.push_back({"rp_joint" + std::to_string(i), {}});
   for (int i = 1; i <= 6; ++i) d.drives.push_back({"sr_joint" + std::to_string(i), {}});
   for (DriveSpec& s : d.drives) {
     const auto id = d.model.jointId(s.joint);
-    if (!id) throw PlantError("spatial testbed: no joint '" + s.joint + "' in model '" + d.model.name() + "'");
+    if (!id)
+      throw PlantError("spatial testbed: no joint '" + s.joint + "' in model '" + d.model.name() + "'");
     s.drive = sizedDrive(d.model.joint(*id), kRe65Supply);
   }
   return d;

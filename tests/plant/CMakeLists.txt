@@ -1,1 +1,4 @@
 # Tests of layer plant.
+freefloat_test(plant_tests
+  plant_test.cpp)
+target_link_libraries(plant_tests PRIVATE freefloat_plant)

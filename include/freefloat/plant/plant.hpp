@@ -34,6 +34,9 @@ struct PlantDescription {
   /// The force-torque sensor's compliant joints, base to tip: 3 (planar: dx dy dψ, III.25-27)
   /// or 6 (dx dy dz dψ dθ dφ, III.66-70). Frame e is the first joint's frame. Empty: none.
   std::vector<std::string> sensor_joints;
+  /// Misalignment of the platform: roll, pitch, yaw (rad) of its base frame in the lab. Gravity
+  /// is rotated into it, so a tilt lets the weight into the planar axes (Chapter III's drift).
+  Vector3 platform_tilt = Vector3::Zero();
   /// Width of the smoothed Coulomb sign (coulombSign), joint velocity units (m/s or rad/s).
   double coulomb_width = 1e-3;
 };
