@@ -32,3 +32,8 @@ add_executable(freefloat_bench
 target_compile_definitions(freefloat_bench PRIVATE FREEFLOAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Imported targets' include directories are SYSTEM already: -Werror stays on our code only.
 target_link_libraries(freefloat_bench PRIVATE freefloat_io benchmark::benchmark mujoco::mujoco freefloat_warnings)
+
+# freefloat_plant_bench: the plant layer's dynamics(x, u) beside ABA alone.
+add_executable(freefloat_plant_bench plant_bench.cpp)
+target_compile_definitions(freefloat_plant_bench PRIVATE FREEFLOAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(freefloat_plant_bench PRIVATE freefloat_plant freefloat_io benchmark::benchmark freefloat_warnings)

@@ -13,9 +13,9 @@ DriveOutput evaluateDrive(const DcDrive& drive, double commanded_voltage, double
   // III.12 with the erratum: the back-EMF C·N·q̇ opposes the supply.
   out.current = std::clamp((out.voltage - m.torque_constant * motor_rate) / m.resistance, -m.current_limit,
                            m.current_limit);
-  out.motor_torque = m.torque_constant * out.current - m.viscous_friction * motor_rate -
-                     m.coulomb_friction * coulombSign(joint_velocity, coulomb_width);
-  out.joint_force = drive.transmission.jointForce(out.motor_torque, joint_velocity, coulomb_width);
+  const double sgn = coulombSign(joint_velocity, coulomb_width);
+  out.motor_torque = m.torque_constant * out.current - m.viscous_friction * motor_rate - m.coulomb_friction * sgn;
+  out.joint_force = drive.transmission.jointForceAt(out.motor_torque, sgn);
   return out;
 }
 

@@ -20,19 +20,26 @@ struct Transmission {
   /// motor (τ_m q̇ < 0): F = N τ_m / η. The regime turns over |q̇| ≲ width (coulombSign), so
   /// F stays continuous in q̇.
   [[nodiscard]] double jointForce(double motor_torque, double joint_velocity, double width) const {
-    return ratio * motor_torque * std::pow(efficiency, regime(motor_torque, joint_velocity, width));
+    return jointForceAt(motor_torque, coulombSign(joint_velocity, width));
+  }
+
+  /// jointForce with the smoothed sign of the joint velocity, s = coulombSign(q̇, width),
+  /// already at hand (a drive shares it with its Coulomb friction).
+  [[nodiscard]] double jointForceAt(double motor_torque, double velocity_sign) const {
+    return ratio * motor_torque * lossFactor(motor_torque, velocity_sign);
   }
 
   /// The motor torque that makes joint force F at joint velocity q̇ (jointForce's inverse).
   [[nodiscard]] double motorTorque(double joint_force, double joint_velocity, double width) const {
-    return joint_force / (ratio * std::pow(efficiency, regime(joint_force, joint_velocity, width)));
+    return joint_force / (ratio * lossFactor(joint_force, coulombSign(joint_velocity, width)));
   }
 
  private:
-  // +1 while power flows motor → joint (or nothing moves), −1 when the joint back-drives.
-  static double regime(double torque, double velocity, double width) {
-    const double back = std::max(0.0, coulombSign(-coulombSign(torque, 0.0) * velocity, width));
-    return 1.0 - 2.0 * back;
+  // η while power flows motor → joint (or nothing moves), 1/η when the joint back-drives the
+  // motor, blended linearly in between (b = how far the back-driving regime is reached).
+  [[nodiscard]] double lossFactor(double torque, double velocity_sign) const {
+    const double back = std::max(0.0, torque >= 0.0 ? -velocity_sign : velocity_sign);
+    return efficiency + back * (1.0 / efficiency - efficiency);
   }
 };
 
