@@ -1,4 +1,5 @@
 # Tests of layer plant.
 freefloat_test(plant_tests
-  plant_test.cpp)
+  plant_test.cpp
+  instruments_test.cpp)
 target_link_libraries(plant_tests PRIVATE freefloat_plant)

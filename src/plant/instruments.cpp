@@ -1,0 +1,56 @@
+#include "freefloat/plant/instruments.hpp"
+
+namespace freefloat {
+
+namespace {
+
+// The gauge path's noise stream must not repeat the wrench path's.
+constexpr std::uint64_t kGaugeSeedOffset = 0x9E3779B97F4A7C15ULL;
+
+}  // namespace
+
+Instruments::Instruments(const Plant& plant, InstrumentsDescription description)
+    : desc_(std::move(description)), has_sensor_(plant.hasSensor()), wrench_(desc_.wrench, desc_.seed) {
+  if (desc_.gauge) {
+    if (!has_sensor_) throw PlantError("instruments: a gauge path needs a plant with a force-torque sensor");
+    gauge_.emplace(desc_.gauge->calibration, desc_.gauge->imperfections, desc_.seed + kGaugeSeedOffset);
+  }
+  const Model& model = plant.model();
+  for (const EncoderSpec& e : desc_.encoders) {
+    const auto id = model.jointId(e.joint);
+    if (!id) throw PlantError("encoder '" + e.joint + "': no such joint in model '" + model.name() + "'");
+    if (!model.joint(*id).isOneDof())
+      throw PlantError("encoder '" + e.joint + "': expected a revolute or prismatic joint");
+    encoder_q_.push_back(model.joint(*id).idx_q);
+  }
+}
+
+void Instruments::sample(Plant& plant, double t, ConstVectorRef q, ConstVectorRef v, Measurement& out) {
+  out.t = t;
+  if (has_sensor_) {
+    const Wrench6 truth = plant.sensorWrench(q, v);
+    out.wrench = wrench_.sample(t, truth);
+    if (gauge_) out.gauge_voltages = gauge_->sample(t, truth);
+  }
+  out.joint_positions.resize(static_cast<Eigen::Index>(encoder_q_.size()));
+  for (std::size_t k = 0; k < encoder_q_.size(); ++k)
+    out.joint_positions[static_cast<Eigen::Index>(k)] = desc_.encoders[k].encoder.reading(q[encoder_q_[k]]);
+}
+
+void Instruments::reset() {
+  wrench_.reset();
+  if (gauge_) gauge_->reset();
+}
+
+InstrumentsDescription planarTestbedInstruments() {
+  const double counts_per_motor_turn = kRe65EncoderLines * kQuadratureEdgesPerLine;
+  InstrumentsDescription d;
+  d.encoders.push_back({"rp_x", leadScrewEncoder(counts_per_motor_turn, 4.3, 0.010)});
+  d.encoders.push_back({"rp_y", leadScrewEncoder(counts_per_motor_turn, 4.3, 0.010)});
+  d.encoders.push_back({"rp_psi", re65JointEncoder(12.0)});
+  for (const char* j : {"sr_joint1", "sr_joint2", "sr_joint3", "sr_joint4"})
+    d.encoders.push_back({j, mx28Encoder()});
+  return d;
+}
+
+}  // namespace freefloat
