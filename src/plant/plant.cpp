@@ -79,6 +79,13 @@ Plant::Plant(PlantDescription description) : desc_(tilted(std::move(description)
     sensor_bodies_.push_back(id);
     sensor_dofs_.push_back(model.joint(id).idx_v);
   }
+  coulomb_width_.assign(model.nv(), 0.0);
+  for (int i = 1; i < model.nbodies(); ++i) {
+    const Joint& j = model.joint(i);
+    if (j.isOneDof())
+      coulomb_width_[j.idx_v] =
+          j.type == JointType::Prismatic ? desc_.coulomb_width_linear : desc_.coulomb_width_rotary;
+  }
   u_ = VectorX::Zero(nu());
   tau_ = VectorX::Zero(model.nv());
   tau_drive_ = VectorX::Zero(model.nv());
@@ -103,7 +110,7 @@ void Plant::driveForces(ConstVectorRef v, Eigen::Ref<VectorX> tau) {
   for (std::size_t k = 0; k < desc_.drives.size(); ++k) {
     const int dof = drive_dof_[k];
     drive_out_[k] =
-        evaluateDrive(desc_.drives[k].drive, u_[static_cast<Eigen::Index>(k)], v[dof], desc_.coulomb_width);
+        evaluateDrive(desc_.drives[k].drive, u_[static_cast<Eigen::Index>(k)], v[dof], coulomb_width_[dof]);
     tau[dof] += drive_out_[k].joint_force;
   }
 }
@@ -114,7 +121,7 @@ Force Plant::thrusterWrench() const {
 }
 
 void Plant::acceleration(double /*t*/, ConstVectorRef q, ConstVectorRef v, Eigen::Ref<VectorX> qdd) {
-  passiveJointForces(desc_.model, q, v, tau_, desc_.coulomb_width);
+  passiveJointForces(desc_.model, q, v, tau_, coulomb_width_);
   driveForces(v, tau_drive_);
   tau_ += tau_drive_;
   if (thruster_body_ >= 0) {
@@ -139,12 +146,11 @@ void Plant::stiffApproximation(ConstVectorRef q, ConstVectorRef v, Eigen::Ref<Ma
   M = crba(model, data_, q);
   k.setZero();
   d.setZero();
-  const double w = desc_.coulomb_width;
   for (int i = 1; i < model.nbodies(); ++i) {
     const Joint& j = model.joint(i);
     if (!j.isOneDof()) continue;
     const double qd = v[j.idx_v];
-    d[j.idx_v] = j.viscous_friction + coulombSlope(j.coulomb_friction, qd, w);
+    d[j.idx_v] = j.viscous_friction + coulombSlope(j.coulomb_friction, qd, coulomb_width_[j.idx_v]);
     if (j.compliance) {
       k[j.idx_v] = j.compliance->stiffness;
       d[j.idx_v] += j.compliance->damping;
@@ -156,7 +162,7 @@ void Plant::stiffApproximation(ConstVectorRef q, ConstVectorRef v, Eigen::Ref<Ma
     const int dof = drive_dof_[n];
     // Back-EMF and motor friction seen at the joint: −∂F/∂q̇ of III.12 (efficiency ignored).
     d[dof] += N * N * (C * C / drive.motor.resistance + drive.motor.viscous_friction) +
-              coulombSlope(N * drive.motor.coulomb_friction, v[dof], w);
+              coulombSlope(N * drive.motor.coulomb_friction, v[dof], coulomb_width_[dof]);
   }
 }
 

@@ -1,5 +1,6 @@
 # Tests of layer plant.
 freefloat_test(plant_tests
   plant_test.cpp
-  instruments_test.cpp)
-target_link_libraries(plant_tests PRIVATE freefloat_plant)
+  instruments_test.cpp
+  plant_dynamics_test.cpp)
+target_link_libraries(plant_tests PRIVATE freefloat_plant freefloat_integrate)

@@ -106,7 +106,9 @@ TEST(Plant, AccelerationSatisfiesTheEquationsOfMotionWithEveryForce) {
     plant.acceleration(0.0, q, v, qdd);
     // RNEA(q, v, q̈) = drives + springs + friction + thrusters.
     VectorX tau(model.nv()), tau_drive(model.nv());
-    passiveJointForces(model, q, v, tau, plant.description().coulomb_width);
+    std::vector<double> widths(model.nv());
+    for (int k = 0; k < model.nv(); ++k) widths[k] = plant.coulombWidth(k);
+    passiveJointForces(model, q, v, tau, widths);
     plant.driveForces(v, tau_drive);
     Data data(model);
     std::vector<Force> ext(model.nbodies(), Force::Zero());

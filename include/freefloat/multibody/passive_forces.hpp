@@ -1,6 +1,8 @@
 #pragma once
 // Generalised forces the joints exert by themselves: compliant springs and dampers
 // (III.25-III.27) and joint friction (III.4, III.60-III.61).
+#include <span>
+
 #include "freefloat/multibody/model.hpp"
 
 namespace freefloat {
@@ -11,5 +13,11 @@ namespace freefloat {
 void passiveJointForces(const Model& model, const Eigen::Ref<const VectorX>& q,
                         const Eigen::Ref<const VectorX>& v, Eigen::Ref<VectorX> tau_out,
                         double coulomb_velocity = 0.0);
+
+/// The same with a smoothing width per velocity index (nv): joints of different units and
+/// inertias need different widths to stay stable at one step (docs/plant.md).
+void passiveJointForces(const Model& model, const Eigen::Ref<const VectorX>& q,
+                        const Eigen::Ref<const VectorX>& v, Eigen::Ref<VectorX> tau_out,
+                        std::span<const double> coulomb_velocity_per_dof);
 
 }  // namespace freefloat

@@ -37,8 +37,12 @@ struct PlantDescription {
   /// Misalignment of the platform: roll, pitch, yaw (rad) of its base frame in the lab. Gravity
   /// is rotated into it, so a tilt lets the weight into the planar axes (Chapter III's drift).
   Vector3 platform_tilt = Vector3::Zero();
-  /// Width of the smoothed Coulomb sign (coulombSign), joint velocity units (m/s or rad/s).
-  double coulomb_width = 1e-3;
+  /// Widths of the smoothed Coulomb sign (coulombSign) of joint friction, motor friction and
+  /// the transmission's loss regime: rad/s on revolute joints, m/s on prismatic ones. Friction
+  /// reverses over |q̇| ≲ width; the slope β/(w J) it puts on a joint of inertia J bounds an
+  /// explicit integrator's step (docs/plant.md has the study behind these defaults).
+  double coulomb_width_rotary = 0.05;
+  double coulomb_width_linear = 1e-3;
 };
 
 /// The sensor's true reading: the spring-damper wrench, ATI order [Fx Fy Fz Tx Ty Tz].
@@ -55,6 +59,8 @@ class Plant final : public SecondOrderSystem {
   [[nodiscard]] int ndrives() const { return static_cast<int>(desc_.drives.size()); }
   /// Velocity index of drive k's joint.
   [[nodiscard]] int driveDof(int k) const { return drive_dof_[k]; }
+  /// The Coulomb smoothing width of velocity index k (0 on multi-DOF joints).
+  [[nodiscard]] double coulombWidth(int k) const { return coulomb_width_[k]; }
   /// The names of the inputs, in u order ("V:<joint>", "T<k>").
   [[nodiscard]] std::vector<std::string> inputNames() const;
 
@@ -97,6 +103,7 @@ class Plant final : public SecondOrderSystem {
   PlantDescription desc_;
   Data data_;
   std::vector<int> drive_dof_;
+  std::vector<double> coulomb_width_;  // (nv)
   std::vector<DriveOutput> drive_out_;
   int thruster_body_ = -1;
   std::vector<int> sensor_dofs_;  // velocity index of each sensor joint, base to tip
