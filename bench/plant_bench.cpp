@@ -62,8 +62,8 @@ void registerCase(const std::string& key, ff::PlantDescription d) {
 int main(int argc, char** argv) {
   registerCase("planar11", ff::planarTestbed(ff::loadUrdf(modelPath("planar_testbed.urdf"))));
   registerCase("spatial19", ff::spatialTestbed(ff::loadUrdf(modelPath("spatial_testbed.urdf"))));
-  registerCase("planar_sr8",
-               ff::planarSpaceRobot(ff::loadUrdf(modelPath("space_robot_planar.urdf"), {ff::RootJoint::Planar})));
+  registerCase("planar_sr8", ff::planarSpaceRobot(ff::loadUrdf(modelPath("space_robot_planar.urdf"),
+                                                               {ff::RootJoint::Planar})));
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

@@ -41,7 +41,7 @@ struct PlantDescription {
   /// the transmission's loss regime: rad/s on revolute joints, m/s on prismatic ones. Friction
   /// reverses over |q̇| ≲ width; the slope β/(w J) it puts on a joint of inertia J bounds an
   /// explicit integrator's step (docs/plant.md has the study behind these defaults).
-  double coulomb_width_rotary = 0.05;
+  double coulomb_width_rotary = 0.01;
   double coulomb_width_linear = 1e-3;
 };
 
