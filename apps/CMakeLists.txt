@@ -1,5 +1,9 @@
 add_executable(freefloat
   freefloat_main.cpp
-  eval_command.cpp)
-target_compile_definitions(freefloat PRIVATE FREEFLOAT_VERSION="${PROJECT_VERSION}")
-target_link_libraries(freefloat PRIVATE freefloat_io nlohmann_json::nlohmann_json freefloat_warnings)
+  arguments.cpp
+  eval_command.cpp
+  simulate_command.cpp)
+target_compile_definitions(freefloat PRIVATE FREEFLOAT_VERSION="${PROJECT_VERSION}"
+                                            FREEFLOAT_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+target_link_libraries(freefloat PRIVATE freefloat_io freefloat_plant freefloat_integrate nlohmann_json::nlohmann_json
+                                        freefloat_warnings)

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "arguments.hpp"
 #include "commands.hpp"
 #include "freefloat/io/urdf_loader.hpp"
 #include "freefloat/multibody/aba.hpp"
@@ -58,32 +59,6 @@ struct EvalOptions {
   bool json = false;
   bool bench = false;
 };
-
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-std::vector<double> parseList(const std::string& option, const std::string& text) {
-  std::vector<double> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    std::size_t used = 0;
-    double x = 0.0;
-    try {
-      x = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != item.size() || !std::isfinite(x))
-      throw UsageError(option + ": '" + item + "' (item " + std::to_string(out.size() + 1) +
-                       ") is not a finite number; expected a comma-separated list of numbers");
-    out.push_back(x);
-  }
-  if (out.empty()) throw UsageError(option + ": expected a comma-separated list of numbers, got ''");
-  return out;
-}
 
 EvalOptions parseArguments(std::span<const std::string> args) {
   EvalOptions o;

@@ -2,32 +2,17 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include <Eigen/Core>
 
+#include "command_runner.hpp"
+
 namespace {
 
-struct CommandResult {
-  int status = -1;
-  std::string out;  // stdout and stderr together
-};
-
-CommandResult runFreefloat(const std::string& args) {
-  const std::string cmd = std::string(FREEFLOAT_BINARY) + " " + args + " 2>&1";
-  CommandResult r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int raw = pclose(pipe);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return r;
-}
+using freefloat::test::CommandResult;
+using freefloat::test::runFreefloat;
 
 std::string model(const char* file) { return std::string(FREEFLOAT_SOURCE_DIR) + "/models/" + file; }
 

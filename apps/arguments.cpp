@@ -1,0 +1,43 @@
+#include "arguments.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace freefloat::apps {
+
+namespace {
+
+bool toFinite(const std::string& text, double& x) {
+  std::size_t used = 0;
+  try {
+    x = std::stod(text, &used);
+  } catch (const std::exception&) {
+    return false;
+  }
+  return used != 0 && used == text.size() && std::isfinite(x);
+}
+
+}  // namespace
+
+std::vector<double> parseList(const std::string& option, const std::string& text) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    double x = 0.0;
+    if (!toFinite(item, x))
+      throw UsageError(option + ": '" + item + "' (item " + std::to_string(out.size() + 1) +
+                       ") is not a finite number; expected a comma-separated list of numbers");
+    out.push_back(x);
+  }
+  if (out.empty()) throw UsageError(option + ": expected a comma-separated list of numbers, got ''");
+  return out;
+}
+
+double parseNumber(const std::string& option, const std::string& text) {
+  double x = 0.0;
+  if (!toFinite(text, x)) throw UsageError(option + ": '" + text + "' is not a finite number");
+  return x;
+}
+
+}  // namespace freefloat::apps
