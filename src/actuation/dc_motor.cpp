@@ -14,7 +14,8 @@ DriveOutput evaluateDrive(const DcDrive& drive, double commanded_voltage, double
   out.current = std::clamp((out.voltage - m.torque_constant * motor_rate) / m.resistance, -m.current_limit,
                            m.current_limit);
   const double sgn = coulombSign(joint_velocity, coulomb_width);
-  out.motor_torque = m.torque_constant * out.current - m.viscous_friction * motor_rate - m.coulomb_friction * sgn;
+  out.motor_torque =
+      m.torque_constant * out.current - m.viscous_friction * motor_rate - m.coulomb_friction * sgn;
   out.joint_force = drive.transmission.jointForceAt(out.motor_torque, sgn);
   return out;
 }
