@@ -8,7 +8,7 @@ namespace {
 
 template <class Width>
 void passiveForces(const Model& model, const Eigen::Ref<const VectorX>& q, const Eigen::Ref<const VectorX>& v,
-                   Eigen::Ref<VectorX> tau_out, Width width) {
+                   Eigen::Ref<VectorX>& tau_out, Width width) {
   tau_out.setZero();
   for (int i = 1; i < model.nbodies(); ++i) {
     const Joint& j = model.joint(i);

@@ -59,7 +59,7 @@ Vector6 ChannelChain::process(double t, const Vector6& x) {
     for (Vector6& slot : delay_line_) slot = r;
     primed_ = true;
   }
-  const Vector6 out = delay_line_[head_];
+  Vector6 out = delay_line_[head_];
   delay_line_[head_] = r;
   head_ = head_ + 1 == delay_line_.size() ? 0 : head_ + 1;
   return out;

@@ -2,9 +2,7 @@
 // call to operator new. This executable replaces the global allocator to count calls.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#include "allocation_counter.hpp"
 
 #include "freefloat/multibody/aba.hpp"
 #include "freefloat/multibody/center_of_mass.hpp"
@@ -16,32 +14,6 @@
 #include "freefloat/multibody/passive_forces.hpp"
 #include "freefloat/multibody/rnea.hpp"
 #include "test_support.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void* operator new(std::size_t n, std::align_val_t al) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  const auto a = static_cast<std::size_t>(al);
-  if (void* p = std::aligned_alloc(a, (n + a - 1) / a * a)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n, std::align_val_t al) { return operator new(n, al); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
 namespace freefloat {
 namespace {
@@ -60,7 +32,7 @@ TEST(NoAllocation, EveryAlgorithmRunsOnPreallocatedData) {
     const int frame = static_cast<int>(model.frames().size()) - 1;
     const RneaOptions no_gravity{.gravity = Vector3::Zero()};
 
-    const long before = g_allocations.load();
+    const long before = test::allocationCount();
     aba(model, data, q, v, tau);
     aba(model, data, q, v, tau, fext);
     rnea(model, data, q, v, tau);
@@ -82,17 +54,17 @@ TEST(NoAllocation, EveryAlgorithmRunsOnPreallocatedData) {
     integrate(model, q, v, 1e-3, q_next);
     difference(model, q, q_next, out);
     configurationRate(model, q, v, q_next);
-    const long after = g_allocations.load();
+    const long after = test::allocationCount();
     EXPECT_EQ(after - before, 0) << "allocations on tree seed " << options.seed;
   }
 }
 
 TEST(NoAllocation, TheCounterSeesAnAllocation) {
   // Guards the test above against a counter that never counts.
-  const long before = g_allocations.load();
+  const long before = test::allocationCount();
   auto* p = new std::vector<double>(100);
   delete p;
-  EXPECT_GE(g_allocations.load() - before, 2);
+  EXPECT_GE(test::allocationCount() - before, 2);
 }
 
 }  // namespace

@@ -4,3 +4,7 @@ freefloat_test(plant_tests
   instruments_test.cpp
   plant_dynamics_test.cpp)
 target_link_libraries(plant_tests PRIVATE freefloat_plant freefloat_integrate)
+# Its own executable: it replaces the global operator new to count allocations.
+freefloat_test(plant_no_allocation_tests
+  no_allocation_test.cpp)
+target_link_libraries(plant_no_allocation_tests PRIVATE freefloat_plant freefloat_integrate)

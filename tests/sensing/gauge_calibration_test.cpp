@@ -105,6 +105,7 @@ TEST(GaugeCalibration, RoundTripThroughTaredDecoderReturnsTheWrench) {
   GaugeSampler sensor(cal, GaugeImperfections{}, 1);
   GaugeDecoder station(cal);
   std::vector<Vector6> unloaded;
+  unloaded.reserve(100);
   for (int k = 0; k < 100; ++k) unloaded.push_back(sensor.sample(1e-3 * k, Vector6::Zero()));
   station.tare(unloaded);
   EXPECT_LE((station.unloadedEstimate() - cal.unloadedVoltage()).norm(),

@@ -2,9 +2,8 @@
 // encoder reads make no call to operator new. This executable replaces the global allocator.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#include "allocation_counter.hpp"
+
 #include <vector>
 
 #include "freefloat/sensing/encoder.hpp"
@@ -13,32 +12,6 @@
 #include "freefloat/sensing/mini40.hpp"
 #include "freefloat/sensing/wrench_reading.hpp"
 #include "freefloat/sensing/wrench_sampler.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void* operator new(std::size_t n, std::align_val_t al) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  const auto a = static_cast<std::size_t>(al);
-  if (void* p = std::aligned_alloc(a, (n + a - 1) / a * a)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n, std::align_val_t al) { return operator new(n, al); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
 namespace freefloat {
 namespace {
@@ -60,7 +33,7 @@ TEST(SensingNoAllocation, SamplingDecodingAndEncodersRunWithoutOperatorNew) {
   Vector6 w;
   w << 1.0, -2.0, -30.0, 0.1, 0.05, -0.02;
 
-  const long before = g_allocations.load();
+  const long before = test::allocationCount();
   for (Vector6& v : unloaded) v = gauge_sensor.sample(0.0, Vector6::Zero());
   station.tare(unloaded);
   double sink = 0.0;
@@ -73,7 +46,7 @@ TEST(SensingNoAllocation, SamplingDecodingAndEncodersRunWithoutOperatorNew) {
   wrench_sensor.reset();
   gauge_sensor.reset();
   sink += wrench_sensor.sample(0.0, w).sum();
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(test::allocationCount() - before, 0);
   EXPECT_TRUE(std::isfinite(sink));
 }
 

@@ -1,0 +1,34 @@
+#pragma once
+// Replaces the global allocator to count its calls. Include it in exactly one source file of
+// a test executable of its own: the replacement applies to the whole program.
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+namespace freefloat::test {
+inline std::atomic<long> g_allocations{0};
+/// Calls of operator new so far in this program.
+inline long allocationCount() { return g_allocations.load(std::memory_order_relaxed); }
+}  // namespace freefloat::test
+
+void* operator new(std::size_t n) {
+  freefloat::test::g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void* operator new(std::size_t n, std::align_val_t al) {
+  freefloat::test::g_allocations.fetch_add(1, std::memory_order_relaxed);
+  const auto a = static_cast<std::size_t>(al);
+  if (void* p = std::aligned_alloc(a, (n + a - 1) / a * a)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n, std::align_val_t al) { return operator new(n, al); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
