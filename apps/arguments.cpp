@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 namespace freefloat::apps {
 
@@ -18,6 +19,23 @@ bool toFinite(const std::string& text, double& x) {
 }
 
 }  // namespace
+
+bool ArgumentCursor::next() {
+  if (next_ >= args_.size()) return false;
+  name_ = args_[next_++];
+  inline_value_.reset();
+  if (name_.rfind("--", 0) == 0 && name_.find('=') != std::string::npos) {
+    inline_value_ = name_.substr(name_.find('=') + 1);
+    name_.resize(name_.find('='));
+  }
+  return true;
+}
+
+std::string ArgumentCursor::value() {
+  if (inline_value_) return *std::exchange(inline_value_, std::nullopt);
+  if (next_ >= args_.size()) throw UsageError(name_ + ": expected a value after it");
+  return args_[next_++];
+}
 
 std::vector<double> parseList(const std::string& option, const std::string& text) {
   std::vector<double> out;

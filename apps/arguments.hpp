@@ -1,8 +1,14 @@
 #pragma once
 // What every command's argument parsing shares: the usage error and number parsing.
+#include <cstddef>
+#include <iostream>
+#include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "commands.hpp"
 
 namespace freefloat::apps {
 
@@ -11,6 +17,40 @@ class UsageError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+/// Walks a command's arguments: `--name value`, `--name=value`, flags and positionals.
+class ArgumentCursor {
+ public:
+  explicit ArgumentCursor(std::span<const std::string> args) : args_(args) {}
+  /// Moves to the next argument; false when there is none.
+  bool next();
+  /// The argument, without an inline `=value`.
+  [[nodiscard]] const std::string& name() const { return name_; }
+  [[nodiscard]] bool isOption() const { return name_.rfind('-', 0) == 0; }
+  /// The option's value: the inline one, or the next argument (UsageError if none).
+  std::string value();
+
+ private:
+  std::span<const std::string> args_;
+  std::size_t next_ = 0;
+  std::string name_;
+  std::optional<std::string> inline_value_;
+};
+
+/// Runs a command's body and turns its errors into the shared exit statuses: a UsageError is
+/// kUsage, any other exception kFailure, each printed as "freefloat COMMAND: message".
+template <class Body>
+int runCommand(const char* command, Body body) {
+  try {
+    return body();
+  } catch (const UsageError& e) {
+    std::cerr << "freefloat " << command << ": " << e.what() << "\n";
+    return kUsage;
+  } catch (const std::exception& e) {
+    std::cerr << "freefloat " << command << ": " << e.what() << "\n";
+    return kFailure;
+  }
+}
 
 /// "a,b,c" → numbers; names `option` and the bad item in the error.
 std::vector<double> parseList(const std::string& option, const std::string& text);

@@ -62,18 +62,10 @@ struct EvalOptions {
 
 EvalOptions parseArguments(std::span<const std::string> args) {
   EvalOptions o;
-  for (std::size_t k = 0; k < args.size(); ++k) {
-    std::string arg = args[k];
-    std::optional<std::string> inline_value;
-    if (arg.rfind("--", 0) == 0 && arg.find('=') != std::string::npos) {
-      inline_value = arg.substr(arg.find('=') + 1);
-      arg.resize(arg.find('='));
-    }
-    auto value = [&]() -> std::string {
-      if (inline_value) return *inline_value;
-      if (k + 1 >= args.size()) throw UsageError(arg + ": expected a value after it");
-      return args[++k];
-    };
+  ArgumentCursor cursor(args);
+  while (cursor.next()) {
+    const std::string& arg = cursor.name();
+    auto value = [&cursor] { return cursor.value(); };
     if (arg == "--base") {
       try {
         o.root = parseRootJoint(value());
@@ -95,7 +87,7 @@ EvalOptions parseArguments(std::span<const std::string> args) {
       o.json = true;
     } else if (arg == "--bench") {
       o.bench = true;
-    } else if (arg.rfind('-', 0) == 0) {
+    } else if (cursor.isOption()) {
       throw UsageError("unknown option '" + arg +
                        "'; expected one of --base, --q, --v, --tau, --gravity, --json, --bench, --help");
     } else if (o.model_path.empty()) {
@@ -233,14 +225,8 @@ int evalCommand(std::span<const std::string> args) {
     std::cout << kHelp;
     return kOk;
   }
-  EvalOptions o;
-  try {
-    o = parseArguments(args);
-  } catch (const UsageError& e) {
-    std::cerr << "freefloat eval: " << e.what() << "\n";
-    return kUsage;
-  }
-  try {
+  return runCommand("eval", [&] {
+    const EvalOptions o = parseArguments(args);
     Model model = loadUrdf(o.model_path, UrdfOptions{.root = o.root});
     if (o.gravity) model = model.withGravity(*o.gravity);
     Data data(model);
@@ -325,13 +311,7 @@ int evalCommand(std::span<const std::string> args) {
       std::cout << "median ns per call: aba " << (*bench)["aba"].get<double>() << ", crba "
                 << (*bench)["crba"].get<double>() << ", rnea " << (*bench)["rnea"].get<double>() << "\n";
     return kOk;
-  } catch (const UsageError& e) {
-    std::cerr << "freefloat eval: " << e.what() << "\n";
-    return kUsage;
-  } catch (const std::exception& e) {
-    std::cerr << "freefloat eval: " << e.what() << "\n";
-    return kFailure;
-  }
+  });
 }
 
 }  // namespace freefloat::apps

@@ -69,18 +69,10 @@ struct SimulateOptions {
 
 SimulateOptions parseArguments(std::span<const std::string> args) {
   SimulateOptions o;
-  for (std::size_t k = 0; k < args.size(); ++k) {
-    std::string arg = args[k];
-    std::optional<std::string> inline_value;
-    if (arg.rfind("--", 0) == 0 && arg.find('=') != std::string::npos) {  // --option=value
-      inline_value = arg.substr(arg.find('=') + 1);
-      arg.resize(arg.find('='));
-    }
-    auto value = [&]() -> std::string {
-      if (inline_value) return *inline_value;
-      if (k + 1 >= args.size()) throw UsageError(arg + ": expected a value after it");
-      return args[++k];
-    };
+  ArgumentCursor cursor(args);
+  while (cursor.next()) {
+    const std::string& arg = cursor.name();
+    auto value = [&cursor] { return cursor.value(); };
     auto positive = [&](const std::string& option) {
       const double x = parseNumber(option, value());
       if (!(x > 0.0)) throw UsageError(option + ": expected a number > 0");
@@ -119,7 +111,7 @@ SimulateOptions parseArguments(std::span<const std::string> args) {
       o.csv = value();
     } else if (arg == "--json") {
       o.json = true;
-    } else if (arg.rfind('-', 0) == 0) {
+    } else if (cursor.isOption()) {
       throw UsageError("unknown option '" + arg +
                        "'; expected one of --input, --duration, --period, --integrator, --step, --rtol, "
                        "--atol, --tilt, --models, --csv, --json, --help");
@@ -216,7 +208,7 @@ int simulateCommand(std::span<const std::string> args) {
       std::cout << kHelp;
       return kOk;
     }
-  try {
+  return runCommand("simulate", [&] {
     const SimulateOptions o = parseArguments(args);
     Plant plant(shippedPlant(o));
     const Model& model = plant.model();
@@ -297,13 +289,7 @@ int simulateCommand(std::span<const std::string> args) {
     std::cout << "\n";
     if (log) std::cout << "log: " << *o.csv << " (" << periods + 1 << " rows)\n";
     return kOk;
-  } catch (const UsageError& e) {
-    std::cerr << "freefloat simulate: " << e.what() << "\n";
-    return kUsage;
-  } catch (const std::exception& e) {
-    std::cerr << "freefloat simulate: " << e.what() << "\n";
-    return kFailure;
-  }
+  });
 }
 
 }  // namespace freefloat::apps

@@ -1,9 +1,13 @@
 #pragma once
 // Replaces the global allocator to count its calls. Include it in exactly one source file of
-// a test executable of its own: the replacement applies to the whole program.
+// a test executable of its own: the replacement applies to the whole program, and the guard
+// test below runs in each such executable.
+#include <gtest/gtest.h>
+
 #include <atomic>
 #include <cstdlib>
 #include <new>
+#include <vector>
 
 namespace freefloat::test {
 inline std::atomic<long> g_allocations{0};
@@ -32,3 +36,11 @@ void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
+// Guards every no-allocation test of the executable against a counter that never counts.
+TEST(AllocationCounter, SeesAnAllocation) {
+  const long before = freefloat::test::allocationCount();
+  auto* p = new std::vector<double>(100);
+  delete p;
+  EXPECT_GE(freefloat::test::allocationCount() - before, 2);
+}
