@@ -19,6 +19,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 # Warnings for the project's own code only: dependencies come in as SYSTEM includes.
 add_library(freefloat_warnings INTERFACE)

@@ -10,6 +10,7 @@ packages=(
   libconsole-bridge-dev    # urdfdom's logger, which the loader silences
   libtinyxml2-dev          # line numbers and freefloat's URDF extensions
   nlohmann-json3-dev       # `--json` output
+  libyaml-cpp-dev          # scenario files (YAML, as ros2_control configs are)
   libgtest-dev libgmock-dev googletest
   libbenchmark-dev         # bench/
   libmujoco-dev            # the peer timed beside us in bench/

@@ -18,6 +18,9 @@ freefloat_test(multibody_tests
   multibody/analytic_test.cpp)
 freefloat_test(io_tests
   io/urdf_loader_test.cpp)
+freefloat_test(scenario_tests
+  io/scenario_test.cpp)
+target_link_libraries(scenario_tests PRIVATE freefloat_scenario GTest::gmock)
 # Its own executable: it replaces the global operator new to count allocations.
 freefloat_test(no_allocation_tests
   multibody/no_allocation_test.cpp)

@@ -1,0 +1,153 @@
+#include "freefloat/io/config_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace freefloat {
+
+namespace {
+
+std::string kindName(const ConfigNode& n) {
+  switch (n.kind) {
+    case ConfigNode::Kind::Scalar:
+      return "'" + n.scalar + "'";
+    case ConfigNode::Kind::Sequence:
+      return "a list";
+    case ConfigNode::Kind::Map:
+      return "a map";
+    case ConfigNode::Kind::Null:
+      break;
+  }
+  return "nothing";
+}
+
+std::string fmt(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+
+std::string join(std::initializer_list<const char*> words) {
+  std::string out;
+  for (const char* w : words) out += (out.empty() ? "" : ", ") + std::string(w);
+  return out;
+}
+
+}  // namespace
+
+ConfigError ConfigReader::error(const std::string& problem, const std::string& expected) const {
+  return {node_->source, path_, problem, expected};
+}
+
+bool ConfigReader::has(const std::string& key) const { return node_->isMap() && node_->find(key) != nullptr; }
+
+ConfigReader ConfigReader::at(const std::string& key) const {
+  if (!node_->isMap()) throw error("is " + kindName(*node_), "a map with key '" + key + "'");
+  const ConfigNode* child = node_->find(key);
+  const std::string child_path = path_.empty() ? key : path_ + "." + key;
+  if (child == nullptr) throw ConfigError(node_->source, child_path, "missing required value");
+  return {*child, child_path};
+}
+
+std::optional<ConfigReader> ConfigReader::optional(const std::string& key) const {
+  if (!has(key)) return std::nullopt;
+  return at(key);
+}
+
+void ConfigReader::expectKeys(std::initializer_list<const char*> allowed) const {
+  if (!node_->isMap()) throw error("is " + kindName(*node_), "a map with keys " + join(allowed));
+  std::vector<std::string> names(allowed.begin(), allowed.end());
+  for (const auto& [key, value] : node_->entries) {
+    if (std::find(names.begin(), names.end(), key) != names.end()) continue;
+    const auto suggestion = didYouMean(key, names);
+    throw ConfigError(value.source, path_.empty() ? key : path_ + "." + key,
+                      "unknown key" + (suggestion ? " (did you mean '" + *suggestion + "'?)" : std::string()),
+                      "one of " + join(allowed));
+  }
+}
+
+std::vector<std::string> ConfigReader::keys() const {
+  if (!node_->isMap()) throw error("is " + kindName(*node_), "a map");
+  std::vector<std::string> out;
+  for (const auto& [key, value] : node_->entries) out.push_back(key);
+  return out;
+}
+
+std::vector<ConfigReader> ConfigReader::items() const {
+  if (!node_->isSequence()) throw error("is " + kindName(*node_), "a list");
+  std::vector<ConfigReader> out;
+  for (std::size_t k = 0; k < node_->items.size(); ++k)
+    out.emplace_back(node_->items[k], path_ + "[" + std::to_string(k) + "]");
+  return out;
+}
+
+std::string ConfigReader::string() const {
+  if (!node_->isScalar()) throw error("is " + kindName(*node_), "a string");
+  return node_->scalar;
+}
+
+double ConfigReader::number() const {
+  if (!node_->isScalar()) throw error("is " + kindName(*node_), "a number");
+  const std::string& s = node_->scalar;
+  std::size_t used = 0;
+  double x = std::numeric_limits<double>::quiet_NaN();
+  try {
+    x = std::stod(s, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != s.size() || !std::isfinite(x))
+    throw error("'" + s + "' is not a finite number", "a number");
+  return x;
+}
+
+bool ConfigReader::boolean() const {
+  const std::string s = string();
+  if (s == "true") return true;
+  if (s == "false") return false;
+  throw error("'" + s + "' is not a boolean", "true or false");
+}
+
+double ConfigReader::number(double lo, double hi, const char* unit, bool open_lo) const {
+  const double x = number();
+  const bool low_ok = open_lo ? x > lo : x >= lo;
+  if (!low_ok || x > hi) {
+    std::string range = std::string(open_lo ? "(" : "[") + fmt(lo) + ", " + fmt(hi) + "]";
+    if (hi == std::numeric_limits<double>::infinity()) range = std::string(open_lo ? "> " : ">= ") + fmt(lo);
+    throw error(node_->scalar + " " + unit + " is out of range",
+                "a value " + range + (unit[0] ? std::string(" ") + unit : ""));
+  }
+  return x;
+}
+
+double ConfigReader::positive(const char* unit) const {
+  return number(0.0, std::numeric_limits<double>::infinity(), unit, true);
+}
+
+double ConfigReader::nonNegative(const char* unit) const {
+  return number(0.0, std::numeric_limits<double>::infinity(), unit);
+}
+
+std::vector<double> ConfigReader::numbers(int size) const {
+  std::vector<double> out;
+  for (const ConfigReader& item : items()) out.push_back(item.number());
+  if (size >= 0 && static_cast<int>(out.size()) != size)
+    throw error("has " + std::to_string(out.size()) + " numbers",
+                "a list of " + std::to_string(size) + " numbers");
+  return out;
+}
+
+std::string ConfigReader::choice(std::initializer_list<const char*> choices) const {
+  const std::string s = string();
+  for (const char* c : choices)
+    if (s == c) return s;
+  std::vector<std::string> names(choices.begin(), choices.end());
+  const auto suggestion = didYouMean(s, names);
+  throw error("'" + s + "' is not a valid choice" +
+                  (suggestion ? " (did you mean '" + *suggestion + "'?)" : std::string()),
+              "one of " + join(choices));
+}
+
+}  // namespace freefloat

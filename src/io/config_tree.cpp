@@ -1,0 +1,237 @@
+#include "freefloat/io/config_tree.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+namespace freefloat {
+
+std::string ConfigSource::str() const {
+  if (line == 0) return file;
+  return file + ":" + std::to_string(line) + ":" + std::to_string(column);
+}
+
+namespace {
+
+std::string message(const ConfigSource& where, const std::string& key_path, const std::string& problem,
+                    const std::string& expected) {
+  std::string m = where.str() + ": ";
+  if (!key_path.empty()) m += key_path + ": ";
+  m += problem;
+  if (!expected.empty()) m += "; expected " + expected;
+  return m;
+}
+
+ConfigNode convert(const YAML::Node& y, const std::string& file) {
+  ConfigNode n;
+  const YAML::Mark mark = y.Mark();
+  n.source = {file, mark.line + 1, mark.column + 1};
+  switch (y.Type()) {
+    case YAML::NodeType::Scalar:
+      n.kind = ConfigNode::Kind::Scalar;
+      n.scalar = y.Scalar();
+      break;
+    case YAML::NodeType::Sequence:
+      n.kind = ConfigNode::Kind::Sequence;
+      for (const YAML::Node& item : y) n.items.push_back(convert(item, file));
+      break;
+    case YAML::NodeType::Map:
+      n.kind = ConfigNode::Kind::Map;
+      for (const auto& kv : y) {
+        const std::string key = kv.first.Scalar();
+        if (n.find(key) != nullptr) {
+          const YAML::Mark k = kv.first.Mark();
+          throw ConfigError({file, k.line + 1, k.column + 1}, key, "duplicate key", "each key once in a map");
+        }
+        n.entries.push_back({key, convert(kv.second, file)});
+      }
+      break;
+    default:
+      n.kind = ConfigNode::Kind::Null;
+  }
+  return n;
+}
+
+ConfigNode parse(const std::string& text, const std::string& source) {
+  try {
+    const YAML::Node y = YAML::Load(text);
+    if (!y.IsDefined() || y.IsNull()) {
+      ConfigNode empty;
+      empty.kind = ConfigNode::Kind::Map;
+      empty.source = {source, 1, 1};
+      return empty;
+    }
+    return convert(y, source);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError({source, e.mark.line + 1, e.mark.column + 1}, "", "not valid YAML: " + e.msg);
+  }
+}
+
+std::string readFile(const std::filesystem::path& path, const ConfigSource& from) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(from, "", "cannot read '" + path.string() + "'", "an existing, readable file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+ConfigNode loadWithIncludes(const std::string& text, const std::string& source,
+                            const std::filesystem::path& dir, std::vector<std::filesystem::path>& chain) {
+  ConfigNode self = parse(text, source);
+  if (!self.isMap())
+    throw ConfigError(self.source, "", "the document is not a map", "key: value pairs at the top");
+  const auto it = std::find_if(self.entries.begin(), self.entries.end(),
+                               [](const ConfigEntry& e) { return e.key == "include"; });
+  if (it == self.entries.end()) return self;
+  std::vector<const ConfigNode*> paths;  // into self, which outlives them
+  if (it->value.isScalar()) {
+    paths.push_back(&it->value);
+  } else if (it->value.isSequence()) {
+    for (const ConfigNode& p : it->value.items) paths.push_back(&p);
+  } else {
+    throw ConfigError(it->value.source, "include", "not a path", "a file path or a list of file paths");
+  }
+  ConfigNode merged;
+  merged.kind = ConfigNode::Kind::Map;
+  merged.source = self.source;
+  for (const ConfigNode* p : paths) {
+    if (!p->isScalar()) throw ConfigError(p->source, "include", "not a path", "a file path");
+    const std::filesystem::path file = dir / p->scalar;
+    std::error_code ec;
+    const std::filesystem::path canonical = std::filesystem::weakly_canonical(file, ec);
+    if (std::find(chain.begin(), chain.end(), canonical) != chain.end()) {
+      std::string cycle;
+      for (const auto& c : chain) cycle += c.filename().string() + " -> ";
+      throw ConfigError(p->source, "include", "cyclic include: " + cycle + canonical.filename().string(),
+                        "a file that does not include itself");
+    }
+    chain.push_back(canonical);
+    const ConfigNode inner =
+        loadWithIncludes(readFile(file, p->source), file.string(), file.parent_path(), chain);
+    chain.pop_back();
+    mergeConfig(merged, inner);
+  }
+  self.entries.erase(it);
+  mergeConfig(merged, self);
+  return merged;
+}
+
+}  // namespace
+
+ConfigError::ConfigError(const ConfigSource& where, const std::string& key_path, const std::string& problem,
+                         const std::string& expected)
+    : std::runtime_error(message(where, key_path, problem, expected)) {}
+
+const ConfigNode* ConfigNode::find(std::string_view key) const {
+  for (const auto& [k, v] : entries)
+    if (k == key) return &v;
+  return nullptr;
+}
+ConfigNode* ConfigNode::find(std::string_view key) {
+  for (auto& [k, v] : entries)
+    if (k == key) return &v;
+  return nullptr;
+}
+
+ConfigNode parseYamlFile(const std::filesystem::path& path) {
+  return parse(readFile(path, {path.string()}), path.string());
+}
+
+ConfigNode parseYamlString(const std::string& text, const std::string& source) { return parse(text, source); }
+
+ConfigNode loadConfigFile(const std::filesystem::path& path) {
+  std::error_code ec;
+  std::vector<std::filesystem::path> chain{std::filesystem::weakly_canonical(path, ec)};
+  return loadWithIncludes(readFile(path, {path.string()}), path.string(), path.parent_path(), chain);
+}
+
+ConfigNode loadConfigString(const std::string& text, const std::string& source,
+                            const std::filesystem::path& base_dir) {
+  std::vector<std::filesystem::path> chain;
+  return loadWithIncludes(text, source, base_dir, chain);
+}
+
+void mergeConfig(ConfigNode& base, const ConfigNode& over) {
+  if (!base.isMap() || !over.isMap()) {
+    base = over;
+    return;
+  }
+  for (const auto& [key, value] : over.entries) {
+    if (ConfigNode* mine = base.find(key)) {
+      mergeConfig(*mine, value);
+    } else {
+      base.entries.push_back({key, value});
+    }
+  }
+}
+
+void applyOverride(ConfigNode& root, const std::string& assignment) {
+  const ConfigSource from{"--set " + assignment};
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw ConfigError(from, "", "not an assignment", "KEY.PATH=VALUE, e.g. simulation.duration=5");
+  const std::string path = assignment.substr(0, eq);
+  ConfigNode value = parse(assignment.substr(eq + 1), from.file);
+  std::string walked;
+  std::stringstream ss(path);
+  std::string key;
+  std::vector<std::string> keys;
+  while (std::getline(ss, key, '.')) {
+    if (key.empty()) throw ConfigError(from, path, "empty key in the path", "keys separated by single dots");
+    keys.push_back(key);
+  }
+  ConfigNode* node = &root;
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    if (node->kind == ConfigNode::Kind::Null) node->kind = ConfigNode::Kind::Map;
+    if (!node->isMap())
+      throw ConfigError(from, walked, "is not a map, so it has no key '" + keys[k] + "'",
+                        "a path through maps");
+    walked += (walked.empty() ? "" : ".") + keys[k];
+    ConfigNode* child = node->find(keys[k]);
+    if (child == nullptr) {
+      node->entries.push_back({keys[k], ConfigNode{}});
+      child = &node->entries.back().value;
+      child->source = from;
+    }
+    node = child;
+  }
+  // Keep the --set as the source of everything it wrote, so errors point at the argument.
+  std::vector<ConfigNode*> todo{&value};
+  while (!todo.empty()) {
+    ConfigNode* n = todo.back();
+    todo.pop_back();
+    n->source = from;
+    for (auto& item : n->items) todo.push_back(&item);
+    for (auto& [k, v] : n->entries) todo.push_back(&v);
+  }
+  if (value.isMap() && node->isMap()) {
+    mergeConfig(*node, value);
+  } else {
+    *node = std::move(value);
+  }
+}
+
+std::optional<std::string> didYouMean(std::string_view word, std::span<const std::string> candidates) {
+  std::optional<std::string> best;
+  std::size_t best_distance = std::max<std::size_t>(2, word.size() / 3) + 1;  // suggest only near misses
+  for (const std::string& c : candidates) {
+    // Levenshtein distance, two rows.
+    std::vector<std::size_t> prev(c.size() + 1), cur(c.size() + 1);
+    for (std::size_t j = 0; j <= c.size(); ++j) prev[j] = j;
+    for (std::size_t i = 1; i <= word.size(); ++i) {
+      cur[0] = i;
+      for (std::size_t j = 1; j <= c.size(); ++j)
+        cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (word[i - 1] == c[j - 1] ? 0 : 1)});
+      std::swap(prev, cur);
+    }
+    if (prev[c.size()] < best_distance) {
+      best_distance = prev[c.size()];
+      best = c;
+    }
+  }
+  return best;
+}
+
+}  // namespace freefloat

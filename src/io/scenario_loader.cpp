@@ -1,0 +1,389 @@
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "freefloat/io/config_reader.hpp"
+#include "freefloat/io/scenario.hpp"
+#include "freefloat/multibody/model_error.hpp"
+
+namespace freefloat {
+
+double Excitation::at(double t) const {
+  switch (kind) {
+    case Kind::Sine:
+      return offset + amplitude * std::sin(2.0 * std::numbers::pi * frequency * t + phase);
+    case Kind::Step:
+      return t >= time ? value : initial;
+    case Kind::Constant:
+      break;
+  }
+  return value;
+}
+
+namespace {
+
+std::filesystem::path besideItsFile(const ConfigReader& r) {
+  const std::filesystem::path named(r.string());
+  if (named.is_absolute()) return named;
+  return std::filesystem::path(r.node().source.file).parent_path() / named;
+}
+
+std::vector<std::string> jointNames(const Model& m) {
+  std::vector<std::string> names;
+  for (int i = 1; i < m.nbodies(); ++i) names.push_back(m.joint(i).name);
+  return names;
+}
+
+std::vector<std::string> bodyNames(const Model& m) {
+  std::vector<std::string> names;
+  for (const Frame& f : m.frames()) names.push_back(f.name);
+  return names;
+}
+
+// An entry (a map key) that must name something of the model.
+ConfigError unknownName(const ConfigReader& entry, const std::string& what, const std::string& name,
+                        const std::vector<std::string>& valid, const std::string& urdf) {
+  const auto suggestion = didYouMean(name, valid);
+  return entry.error("no " + what + " '" + name + "' in " + urdf +
+                         (suggestion ? " (did you mean '" + *suggestion + "'?)" : std::string()),
+                     "a " + what + " of the URDF");
+}
+
+int oneDofJoint(const Model& m, const ConfigReader& entry, const std::string& name, const std::string& urdf) {
+  const auto id = m.jointId(name);
+  if (!id) throw unknownName(entry, "joint", name, jointNames(m), urdf);
+  if (!m.joint(*id).isOneDof())
+    throw entry.error("joint '" + name + "' is " + std::string(toString(m.joint(*id).type)),
+                      "a revolute or prismatic joint");
+  return *id;
+}
+
+DcMotorParameters readMotor(const ConfigReader& r) {
+  r.expectKeys({"torque_constant", "resistance", "viscous_friction", "coulomb_friction", "voltage_limit",
+                "current_limit"});
+  DcMotorParameters m;
+  m.torque_constant = r.at("torque_constant").positive("N m/A");
+  m.resistance = r.at("resistance").positive("ohm");
+  if (auto x = r.optional("viscous_friction")) m.viscous_friction = x->nonNegative("N m s/rad");
+  if (auto x = r.optional("coulomb_friction")) m.coulomb_friction = x->nonNegative("N m");
+  if (auto x = r.optional("voltage_limit")) m.voltage_limit = x->positive("V");
+  if (auto x = r.optional("current_limit")) m.current_limit = x->positive("A");
+  return m;
+}
+
+double efficiency(const ConfigReader& r) { return r.number(0.0, 1.0, "", /*open_lo=*/true); }
+
+DcDrive readDrive(const ConfigReader& r,
+                  const std::vector<std::pair<std::string, DcMotorParameters>>& motors) {
+  r.expectKeys({"motor", "gearhead", "lead_screw"});
+  DcDrive d;
+  const ConfigReader motor = r.at("motor");
+  if (motor.node().isScalar()) {
+    const std::string name = motor.string();
+    const auto it =
+        std::find_if(motors.begin(), motors.end(), [&](const auto& m) { return m.first == name; });
+    if (it == motors.end()) {
+      std::vector<std::string> names;
+      for (const auto& m : motors) names.push_back(m.first);
+      const auto suggestion = didYouMean(name, names);
+      throw motor.error("no motor '" + name + "' in plant.motors" +
+                            (suggestion ? " (did you mean '" + *suggestion + "'?)" : std::string()),
+                        "the name of a motor defined under plant.motors, or a motor's parameters");
+    }
+    d.motor = it->second;
+  } else {
+    d.motor = readMotor(motor);
+  }
+  d.transmission = {1.0, 1.0};
+  if (auto g = r.optional("gearhead")) {
+    g->expectKeys({"ratio", "efficiency"});
+    d.transmission = d.transmission * gearhead(g->at("ratio").positive(""), efficiency(g->at("efficiency")));
+  }
+  if (auto s = r.optional("lead_screw")) {
+    s->expectKeys({"lead", "efficiency"});
+    d.transmission = d.transmission * leadScrew(s->at("lead").positive("m"), efficiency(s->at("efficiency")));
+  }
+  return d;
+}
+
+Vector3 vector3(const ConfigReader& r) {
+  const auto x = r.numbers(3);
+  return {x[0], x[1], x[2]};
+}
+
+ThrusterSet readThrusters(const ConfigReader& r) {
+  if (auto eight = r.optional("planar_eight")) {
+    eight->expectKeys({"moment_arm", "height", "max_thrust"});
+    return planarEightThrusters(eight->at("moment_arm").positive("m"), eight->at("height").number(),
+                                eight->at("max_thrust").nonNegative("N"));
+  }
+  const ConfigReader list = r.at("list");
+  std::vector<Thruster> thrusters;
+  for (const ConfigReader& t : list.items()) {
+    t.expectKeys({"position", "direction", "max_thrust"});
+    const Vector3 d = vector3(t.at("direction"));
+    if (std::abs(d.norm() - 1.0) > 1e-9)
+      throw t.at("direction").error("is not a unit vector", "a unit direction");
+    thrusters.push_back({vector3(t.at("position")), d, t.at("max_thrust").nonNegative("N")});
+  }
+  return ThrusterSet(std::move(thrusters));
+}
+
+void readPlant(const ConfigReader& r, Scenario& s) {
+  r.expectKeys({"urdf", "root", "coulomb_width", "platform_tilt", "motors", "drives", "thrusters", "sensor",
+                "bodies"});
+  const ConfigReader urdf = r.at("urdf");
+  s.urdf = besideItsFile(urdf);
+  if (auto root = r.optional("root")) s.root = parseRootJoint(root->choice({"fixed", "planar", "floating"}));
+  Model model = loadUrdf(s.urdf.string(), {s.root});
+  const std::string urdf_name = urdf.string();
+
+  if (auto bodies = r.optional("bodies")) {
+    for (const std::string& name : bodies->keys()) {
+      const ConfigReader b = bodies->at(name);
+      b.expectKeys({"mass", "scale"});
+      const auto id = model.bodyId(name);
+      if (!id || *id == 0) throw unknownName(b, "moving body", name, bodyNames(model), urdf_name);
+      if (b.has("mass") == b.has("scale"))
+        throw b.error("sets " + std::string(b.has("mass") ? "both" : "neither") + " of mass and scale",
+                      "one of them");
+      // Both scale m, m·c and Ī together: the CoM and the radii of gyration stay (the MSR's rule).
+      const double factor =
+          b.has("scale") ? b.at("scale").positive("") : b.at("mass").positive("kg") / model.inertia(*id).mass;
+      const std::vector<std::string> one{name};
+      model = withScaledBodies(model, one, factor);
+    }
+  }
+
+  PlantDescription& d = s.plant;
+  if (auto w = r.optional("coulomb_width")) {
+    w->expectKeys({"rotary", "linear"});
+    if (auto x = w->optional("rotary")) d.coulomb_width_rotary = x->nonNegative("rad/s");
+    if (auto x = w->optional("linear")) d.coulomb_width_linear = x->nonNegative("m/s");
+  }
+  if (auto t = r.optional("platform_tilt")) d.platform_tilt = vector3(*t);
+
+  std::vector<std::pair<std::string, DcMotorParameters>> motors;
+  if (auto m = r.optional("motors"))
+    for (const std::string& name : m->keys()) motors.emplace_back(name, readMotor(m->at(name)));
+  if (auto drives = r.optional("drives")) {
+    for (const std::string& joint : drives->keys()) {
+      const ConfigReader entry = drives->at(joint);
+      const Joint& j = model.joint(oneDofJoint(model, entry, joint, urdf_name));
+      DcDrive drive = readDrive(entry, motors);
+      if (j.hasRotor() && std::abs(j.gear_ratio - drive.transmission.ratio) > 1e-6 * j.gear_ratio)
+        throw entry.error("the transmission's ratio " + std::to_string(drive.transmission.ratio) +
+                              " differs from the joint's rotor gear_ratio " + std::to_string(j.gear_ratio) +
+                              " in " + urdf_name,
+                          "gearhead ratio × 2π/lead equal to the URDF's <freefloat:rotor gear_ratio>");
+      d.drives.push_back({joint, drive});
+    }
+    // Inputs follow the URDF's coordinates, not the order in which (included) files name
+    // the drives: u = [V of the first driven joint in q, ...].
+    std::stable_sort(d.drives.begin(), d.drives.end(), [&model](const DriveSpec& a, const DriveSpec& b) {
+      return model.joint(*model.jointId(a.joint)).idx_v < model.joint(*model.jointId(b.joint)).idx_v;
+    });
+  }
+  if (auto t = r.optional("thrusters")) {
+    t->expectKeys({"body", "planar_eight", "list"});
+    const ConfigReader body = t->at("body");
+    const auto id = model.bodyId(body.string());
+    if (!id || *id == 0) throw unknownName(body, "moving body", body.string(), bodyNames(model), urdf_name);
+    d.thruster_body = body.string();
+    d.thrusters = readThrusters(*t);
+  }
+  if (auto sensor = r.optional("sensor")) {
+    sensor->expectKeys({"joints"});
+    for (const ConfigReader& j : sensor->at("joints").items()) {
+      const int id = oneDofJoint(model, j, j.string(), urdf_name);
+      if (!model.joint(id).compliance)
+        throw j.error("joint '" + j.string() + "' has no <freefloat:compliance> in " + urdf_name,
+                      "a compliant joint");
+      d.sensor_joints.push_back(j.string());
+    }
+  }
+  d.model = std::move(model);
+  try {
+    const Plant check(d);  // the plant's own checks: the sensor joints' chain, counts
+  } catch (const PlantError& e) {
+    throw r.error(e.what());
+  }
+}
+
+Excitation readExcitation(const ConfigReader& r) {
+  r.expectKeys({"constant", "sine", "step"});
+  if (r.keys().size() != 1)
+    throw r.error("has " + std::to_string(r.keys().size()) + " kinds", "exactly one of constant, sine, step");
+  Excitation e;
+  if (auto c = r.optional("constant")) {
+    e.value = c->number();
+  } else if (auto s = r.optional("sine")) {
+    s->expectKeys({"amplitude", "frequency", "phase", "offset"});
+    e.kind = Excitation::Kind::Sine;
+    e.amplitude = s->at("amplitude").number();
+    e.frequency = s->at("frequency").nonNegative("Hz");
+    if (auto p = s->optional("phase")) e.phase = p->number();
+    if (auto o = s->optional("offset")) e.offset = o->number();
+  } else {
+    const ConfigReader st = r.at("step");
+    st.expectKeys({"time", "value", "initial"});
+    e.kind = Excitation::Kind::Step;
+    e.time = st.at("time").nonNegative("s");
+    e.value = st.at("value").number();
+    if (auto i = st.optional("initial")) e.initial = i->number();
+  }
+  return e;
+}
+
+void readInputs(const ConfigReader& r, const std::vector<std::string>& names, Scenario& s) {
+  for (const std::string& name : names) s.inputs.push_back({.name = name});
+  for (const std::string& name : r.keys()) {
+    const ConfigReader in = r.at(name);
+    const auto it = std::find(names.begin(), names.end(), name);
+    if (it == names.end()) {
+      const auto suggestion = didYouMean(name, names);
+      throw in.error("no input '" + name + "' on this plant" +
+                         (suggestion ? " (did you mean '" + *suggestion + "'?)" : std::string()),
+                     "V:<joint> of a drive or T<k> of a thruster");
+    }
+    in.expectKeys({"min", "max", "excitation"});
+    InputSpec& spec = s.inputs[static_cast<std::size_t>(it - names.begin())];
+    if (auto x = in.optional("min")) spec.min = x->number();
+    if (auto x = in.optional("max")) spec.max = x->number();
+    if (spec.min > spec.max) throw in.error("min > max", "min ≤ max");
+    if (auto e = in.optional("excitation")) spec.excitation = readExcitation(*e);
+  }
+}
+
+void readInitialState(const ConfigReader& r, Scenario& s) {
+  r.expectKeys({"q", "v"});
+  const Model& m = s.plant.model;
+  s.q0 = m.neutralConfiguration();
+  s.v0 = VectorX::Zero(m.nv());
+  for (const char* part : {"q", "v"}) {
+    const auto section = r.optional(part);
+    if (!section) continue;
+    const bool is_q = part[0] == 'q';
+    for (const std::string& name : section->keys()) {
+      const ConfigReader entry = section->at(name);
+      const auto id = m.jointId(name);
+      if (!id) throw unknownName(entry, "joint", name, jointNames(m), s.urdf.filename().string());
+      const Joint& j = m.joint(*id);
+      const int n = is_q ? j.nq : j.nv;
+      const std::vector<double> x = n == 1 ? std::vector<double>{entry.number()} : entry.numbers(n);
+      for (int k = 0; k < n; ++k)
+        (is_q ? s.q0 : s.v0)[(is_q ? j.idx_q : j.idx_v) + k] = x[static_cast<std::size_t>(k)];
+    }
+  }
+}
+
+void readSimulation(const ConfigReader& r, SimulationSpec& sim) {
+  r.expectKeys({"duration", "control_period", "integrator", "step", "rtol", "atol", "hmax"});
+  if (auto x = r.optional("duration")) sim.duration = x->positive("s");
+  if (auto x = r.optional("control_period")) sim.control_period = x->positive("s");
+  if (auto x = r.optional("integrator"))
+    sim.integrator.kind = parseIntegratorKind(x->choice({"rk4", "dopri5", "ros2"}));
+  if (auto x = r.optional("step")) sim.integrator.step = x->positive("s");
+  if (auto x = r.optional("rtol")) sim.integrator.rtol = x->positive("");
+  if (auto x = r.optional("atol")) sim.integrator.atol = x->positive("");
+  if (auto x = r.optional("hmax")) sim.integrator.hmax = x->positive("s");
+  if (sim.duration < sim.control_period)
+    throw r.error("duration is shorter than one control period", "duration ≥ control_period");
+}
+
+void readLog(const ConfigReader& r, Scenario& s) {
+  r.expectKeys({"file", "period", "signals"});
+  if (auto f = r.optional("file")) s.log.file = besideItsFile(*f).string();
+  if (auto p = r.optional("period")) {
+    s.log.period = p->positive("s");
+    const double ratio = s.log.period / s.simulation.control_period;
+    if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || ratio < 1.0 - 1e-9)
+      throw p->error("is not a whole multiple of simulation.control_period (" +
+                         std::to_string(s.simulation.control_period) + " s)",
+                     "a log period of k control periods");
+  } else {
+    s.log.period = s.simulation.control_period;
+  }
+  if (auto sig = r.optional("signals"))
+    for (const ConfigReader& g : sig->items()) s.log.signals.push_back(g.string());
+}
+
+void readVisuals(const ConfigReader& r, Scenario& s) {
+  const Model& m = s.plant.model;
+  for (const std::string& body : r.keys()) {
+    const ConfigReader v = r.at(body);
+    if (!m.frameId(body)) throw unknownName(v, "link", body, bodyNames(m), s.urdf.filename().string());
+    v.expectKeys({"mesh", "primitive", "size", "color", "scale"});
+    VisualSpec spec{.body = body};
+    if (auto mesh = v.optional("mesh")) spec.mesh = besideItsFile(*mesh).string();
+    if (auto p = v.optional("primitive")) {
+      spec.primitive = p->choice({"box", "cylinder", "sphere"});
+      const int n = spec.primitive == "box" ? 3 : (spec.primitive == "cylinder" ? 2 : 1);
+      spec.size = v.at("size").numbers(n);
+      for (double x : spec.size)
+        if (!(x > 0.0)) throw v.at("size").error("has a size that is not > 0", "positive sizes in m");
+    }
+    if (spec.mesh.empty() == spec.primitive.empty())
+      throw v.error("sets " + std::string(spec.mesh.empty() ? "neither" : "both") + " of mesh and primitive",
+                    "one of them");
+    if (auto c = v.optional("color")) {
+      const auto rgba = c->numbers(4);
+      for (std::size_t k = 0; k < 4; ++k) {
+        if (rgba[k] < 0.0 || rgba[k] > 1.0)
+          throw c->error("has a component outside [0, 1]", "r, g, b, a in [0, 1]");
+        spec.color[k] = rgba[k];
+      }
+    }
+    if (auto sc = v.optional("scale")) spec.scale = sc->positive("");
+    s.visuals.push_back(spec);
+  }
+}
+
+}  // namespace
+
+Scenario interpretScenario(const ConfigNode& root, const std::filesystem::path& file) {
+  const ConfigReader r(root, "");
+  r.expectKeys({"name", "plant", "inputs", "initial_state", "coordinates", "simulation", "log", "visual",
+                "controller"});
+  Scenario s;
+  s.file = file;
+  if (auto n = r.optional("name")) s.name = n->string();
+  readPlant(r.at("plant"), s);
+  const Plant plant(s.plant);
+  ConfigNode no_inputs;
+  no_inputs.kind = ConfigNode::Kind::Map;
+  no_inputs.source = root.source;
+  readInputs(r.has("inputs") ? r.at("inputs") : ConfigReader(no_inputs, "inputs"), plant.inputNames(), s);
+  s.q0 = s.plant.model.neutralConfiguration();
+  s.v0 = VectorX::Zero(s.plant.model.nv());
+  if (auto st = r.optional("initial_state")) readInitialState(*st, s);
+  if (auto c = r.optional("coordinates")) {
+    c->expectKeys({"wrap"});
+    for (const ConfigReader& j : c->at("wrap").items()) {
+      const int id = oneDofJoint(s.plant.model, j, j.string(), s.urdf.filename().string());
+      if (s.plant.model.joint(id).type != JointType::Revolute)
+        throw j.error("is not revolute", "a revolute joint to wrap");
+      s.wrapped.push_back(j.string());
+    }
+  }
+  if (auto sim = r.optional("simulation")) readSimulation(*sim, s.simulation);
+  if (auto log = r.optional("log")) readLog(*log, s);
+  if (auto vis = r.optional("visual")) readVisuals(*vis, s);
+  if (auto c = r.optional("controller")) s.controller = c->choice({"none"});
+  return s;
+}
+
+Scenario loadScenario(const std::filesystem::path& path, std::span<const std::string> overrides) {
+  ConfigNode root = loadConfigFile(path);
+  for (const std::string& o : overrides) applyOverride(root, o);
+  return interpretScenario(root, path);
+}
+
+Scenario loadScenarioString(const std::string& text, const std::string& source,
+                            const std::filesystem::path& base_dir, std::span<const std::string> overrides) {
+  ConfigNode root = loadConfigString(text, source, base_dir);
+  for (const std::string& o : overrides) applyOverride(root, o);
+  return interpretScenario(root, "");
+}
+
+}  // namespace freefloat

@@ -1,0 +1,203 @@
+// Scenario files: the shipped ones build the same plants as the code did, includes and
+// --set overrides merge, and every malformed input gets file, line, column, key and what was
+// expected (one test per kind of mistake, on the message's text).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "freefloat/io/scenario.hpp"
+#include "freefloat/multibody/configuration.hpp"
+#include "freefloat/plant/testbed_models.hpp"
+
+namespace freefloat {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::filesystem::path source(const std::string& rel) {
+  const char* dir = std::getenv("FREEFLOAT_SOURCE_DIR");
+  return std::filesystem::path(dir ? dir : ".") / rel;
+}
+
+// The plants the YAML files describe are the plants testbed_models.cpp builds: same inputs,
+// same q̈ at random states and inputs.
+void expectSamePlant(const PlantDescription& from_file, const PlantDescription& from_code) {
+  Plant a(from_file), b(from_code);
+  ASSERT_EQ(a.inputNames(), b.inputNames());
+  std::mt19937 rng(3);
+  for (int trial = 0; trial < 3; ++trial) {
+    VectorX q = randomConfiguration(a.model(), rng);
+    for (int i = 1; i < a.model().nbodies(); ++i)
+      if (a.model().joint(i).compliance) q[a.model().joint(i).idx_q] *= 1e-4;
+    const VectorX v = VectorX::Random(a.model().nv());
+    const VectorX u = 5.0 * VectorX::Random(a.nu());
+    VectorX qa(a.model().nv()), qb(b.model().nv());
+    a.setInput(u);
+    b.setInput(u);
+    a.acceleration(0.0, q, v, qa);
+    b.acceleration(0.0, q, v, qb);
+    EXPECT_LT((qa - qb).norm(), 1e-12 * std::max(1.0, qb.norm())) << (qa - qb).transpose();
+  }
+}
+
+TEST(Scenario, ShippedScenariosBuildTheShippedPlants) {
+  const Scenario sr = loadScenario(source("scenarios/planar_space_robot.yaml"));
+  expectSamePlant(sr.plant, planarSpaceRobot(loadUrdf(source("models/space_robot_planar.urdf").string(),
+                                                      {RootJoint::Planar})));
+  EXPECT_EQ(sr.root, RootJoint::Planar);
+  ASSERT_EQ(sr.inputs.size(), 13u);
+  EXPECT_EQ(sr.inputs[1].name, "V:sr_joint1");
+  EXPECT_EQ(sr.inputs[1].max, 12.0);
+  EXPECT_NEAR(sr.inputs[1].excitation.at(1.25), 4.0 * std::sin(2 * M_PI * 0.2 * 1.25), 1e-15);
+  EXPECT_EQ(sr.inputs[4].excitation.at(1.9), 0.0);
+  EXPECT_EQ(sr.inputs[4].excitation.at(2.0), 2.0);
+  EXPECT_EQ(sr.simulation.integrator.kind, IntegratorKind::Rosenbrock2);
+  EXPECT_EQ(sr.log.period, 0.01);
+  EXPECT_EQ(sr.wrapped, std::vector<std::string>{"sr_wheel"});
+  ASSERT_EQ(sr.visuals.size(), 2u);
+
+  const Scenario tb = loadScenario(source("scenarios/planar_testbed.yaml"));
+  expectSamePlant(tb.plant, planarTestbed(loadUrdf(source("models/planar_testbed.urdf").string())));
+  EXPECT_EQ(tb.inputs[0].name, "V:rp_x");  // the URDF's order, whatever the include order
+}
+
+TEST(Scenario, TheSpatialPlantFileBuildsTheSpatialTestbed) {
+  const std::string text = "include: ../models/spatial_testbed.yaml\n";
+  const Scenario s = loadScenarioString(text, "inline.yaml", source("scenarios"));
+  expectSamePlant(s.plant, spatialTestbed(loadUrdf(source("models/spatial_testbed.urdf").string())));
+}
+
+TEST(Scenario, OverridesReplaceMergeAndCreateValues) {
+  const std::vector<std::string> sets{"simulation.duration=2.5", "inputs.V:sr_joint1.max=6",
+                                      "plant.bodies.sr_link2.mass=0.21", "simulation={integrator: rk4}"};
+  const Scenario s = loadScenario(source("scenarios/planar_space_robot.yaml"), sets);
+  EXPECT_EQ(s.simulation.duration, 2.5);
+  EXPECT_EQ(s.simulation.integrator.kind, IntegratorKind::RungeKutta4);  // a map merges
+  EXPECT_EQ(s.simulation.control_period, 0.001);                         // and keeps the rest
+  EXPECT_EQ(s.inputs[1].max, 6.0);
+  EXPECT_EQ(s.inputs[1].min, -12.0);
+  const Model& m = s.plant.model;
+  EXPECT_NEAR(m.inertia(*m.bodyId("sr_link2")).mass, 0.21, 1e-15);
+}
+
+// Every malformed input: the error's text names where and what.
+std::string errorOf(const std::string& text, const std::vector<std::string>& sets = {}) {
+  try {
+    (void)loadScenarioString(text, "bad.yaml", source("scenarios"), sets);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+const char* kBase = "include: ../models/planar_space_robot.yaml\n";
+
+TEST(ScenarioErrors, UnknownKeyGetsDidYouMean) {
+  EXPECT_THAT(
+      errorOf(std::string(kBase) + "simulation:\n  duraton: 3\n"),
+      HasSubstr("bad.yaml:3:12: simulation.duraton: unknown key (did you mean 'duration'?); expected one of "
+                "duration, control_period"));
+}
+
+TEST(ScenarioErrors, WrongType) {
+  EXPECT_THAT(errorOf(std::string(kBase) + "simulation: {duration: [1, 2]}\n"),
+              HasSubstr("bad.yaml:2:24: simulation.duration: is a list; expected a number"));
+  EXPECT_THAT(errorOf(std::string(kBase) + "simulation: {duration: fast}\n"),
+              HasSubstr("simulation.duration: 'fast' is not a finite number; expected a number"));
+}
+
+TEST(ScenarioErrors, MissingRequiredValue) {
+  EXPECT_THAT(errorOf("plant: {root: planar}\n"),
+              HasSubstr("bad.yaml:1:8: plant.urdf: missing required value"));
+}
+
+TEST(ScenarioErrors, RangeViolations) {
+  EXPECT_THAT(
+      errorOf(kBase, {"plant.bodies.sr_link2.mass=-0.2"}),
+      HasSubstr("--set plant.bodies.sr_link2.mass=-0.2: plant.bodies.sr_link2.mass: -0.2 kg is out of range; "
+                "expected a value > 0 kg"));
+  EXPECT_THAT(errorOf(kBase, {"plant.motors.mx28_12v.resistance=0"}),
+              HasSubstr("plant.motors.mx28_12v.resistance: 0 ohm is out of range; expected a value > 0 ohm"));
+  EXPECT_THAT(
+      errorOf(kBase, {"plant.drives.sr_wheel.gearhead.efficiency=1.2"}),
+      HasSubstr("plant.drives.sr_wheel.gearhead.efficiency: 1.2  is out of range; expected a value (0, 1]"));
+}
+
+// The URDF's own checks (stiffness > 0, the triangle inequality) name the URDF file and line.
+std::string errorOfEditedUrdf(const std::string& model, const std::string& from, const std::string& to,
+                              const std::string& root) {
+  const auto dir = std::filesystem::temp_directory_path() / "freefloat_scenario_test";
+  std::filesystem::create_directories(dir);
+  std::ifstream in(source("models/" + model));
+  std::string urdf((std::istreambuf_iterator<char>(in)), {});
+  const auto at = urdf.find(from);
+  if (at == std::string::npos) return "(" + from + " not found)";
+  urdf.replace(at, from.size(), to);
+  std::ofstream(dir / "bad.urdf") << urdf;
+  try {
+    (void)loadScenarioString("plant: {urdf: bad.urdf, root: " + root + "}\n", (dir / "s.yaml").string(), dir);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(ScenarioErrors, ANonPositiveStiffnessOrAnImpossibleInertiaInTheUrdfIsNamedThere) {
+  const std::string inertia =
+      errorOfEditedUrdf("space_robot_planar.urdf", "ixx=\"2.4552e-5\"", "ixx=\"2.4552\"", "planar");
+  EXPECT_THAT(inertia, HasSubstr("bad.urdf:52:"));
+  EXPECT_THAT(inertia, HasSubstr("triangle inequality"));
+  const std::string stiffness =
+      errorOfEditedUrdf("planar_testbed.urdf", "stiffness=\"8.2e6\"", "stiffness=\"-8.2e6\"", "fixed");
+  EXPECT_THAT(stiffness, HasSubstr("bad.urdf:78:"));
+  EXPECT_THAT(stiffness, HasSubstr("stiffness"));
+}
+
+TEST(ScenarioErrors, AnActuatorOnAJointThatDoesNotExist) {
+  EXPECT_THAT(
+      errorOf(std::string(kBase) + "plant:\n  drives:\n    sr_joint5: {motor: mx28_12v}\n"),
+      HasSubstr("bad.yaml:4:16: plant.drives.sr_joint5: no joint 'sr_joint5' in space_robot_planar.urdf (did "
+                "you mean 'sr_joint1'?); expected a joint of the URDF"));
+}
+
+TEST(ScenarioErrors, CyclicInclude) {
+  const auto dir = std::filesystem::temp_directory_path() / "freefloat_cycle_test";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "a.yaml") << "include: b.yaml\n";
+  std::ofstream(dir / "b.yaml") << "include: [a.yaml]\n";
+  try {
+    (void)loadScenario(dir / "a.yaml");
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("b.yaml:1:11: include: cyclic include: a.yaml -> b.yaml -> a.yaml"));
+  }
+}
+
+TEST(ScenarioErrors, BadSetPathOrValue) {
+  EXPECT_THAT(errorOf(kBase, {"simulation.duration"}),
+              HasSubstr("--set simulation.duration: not an assignment; expected KEY.PATH=VALUE"));
+  EXPECT_THAT(errorOf(kBase, {"plant.urdf.x=1"}),
+              HasSubstr("plant.urdf: is not a map, so it has no key 'x'"));
+  EXPECT_THAT(errorOf(kBase, {"simulation.steps=4"}),
+              HasSubstr("--set simulation.steps=4: simulation.steps: unknown key (did you mean 'step'?)"));
+  EXPECT_THAT(errorOf(kBase, {"simulation.duration=[1"}), HasSubstr("--set simulation.duration=[1"));
+}
+
+TEST(ScenarioErrors, UnknownInputAndBody) {
+  EXPECT_THAT(
+      errorOf(std::string(kBase) + "inputs:\n  V:sr_joint9: {max: 1}\n"),
+      HasSubstr("inputs.V:sr_joint9: no input 'V:sr_joint9' on this plant (did you mean 'V:sr_joint1'?)"));
+  EXPECT_THAT(
+      errorOf(std::string(kBase) + "visual:\n  sr_bas: {primitive: sphere, size: [0.1]}\n"),
+      HasSubstr("visual.sr_bas: no link 'sr_bas' in space_robot_planar.urdf (did you mean 'sr_base'?)"));
+}
+
+TEST(ScenarioErrors, NotYaml) {
+  EXPECT_THAT(errorOf("plant: {urdf: [\n"), HasSubstr("bad.yaml:2:1: not valid YAML"));
+}
+
+}  // namespace
+}  // namespace freefloat
