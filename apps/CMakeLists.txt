@@ -2,8 +2,9 @@ add_executable(freefloat
   freefloat_main.cpp
   arguments.cpp
   eval_command.cpp
+  run_command.cpp
   simulate_command.cpp)
 target_compile_definitions(freefloat PRIVATE FREEFLOAT_VERSION="${PROJECT_VERSION}"
                                             FREEFLOAT_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
-target_link_libraries(freefloat PRIVATE freefloat_io freefloat_plant freefloat_integrate nlohmann_json::nlohmann_json
+target_link_libraries(freefloat PRIVATE freefloat_scenario nlohmann_json::nlohmann_json
                                         freefloat_warnings)

@@ -15,6 +15,8 @@ Usage: freefloat COMMAND [ARGS...]
 Commands:
   eval MODEL.urdf   Print a model's summary, or evaluate its dynamics at a state
                     (mass matrix, forward dynamics, momentum, energy; --json, --bench)
+  run SCENARIO.yaml       Run a scenario file: progress, summary, CSV log (--set, --log)
+  validate SCENARIO.yaml  Check a scenario file without running it
   simulate SYSTEM   Integrate a shipped plant (planar-sr, planar-testbed,
                     spatial-testbed) under constant inputs (--json, --csv)
 
@@ -40,7 +42,9 @@ int main(int argc, char** argv) {
   const std::span<const std::string> rest(args.begin() + 1, args.end());
   if (args[0] == "eval") return freefloat::apps::evalCommand(rest);
   if (args[0] == "simulate") return freefloat::apps::simulateCommand(rest);
+  if (args[0] == "run") return freefloat::apps::runScenarioCommand(rest);
+  if (args[0] == "validate") return freefloat::apps::validateCommand(rest);
   std::cerr << "freefloat: unknown command '" << args[0]
-            << "'; expected one of: eval, simulate (see freefloat --help)\n";
+            << "'; expected one of: eval, run, validate, simulate (see freefloat --help)\n";
   return freefloat::apps::kUsage;
 }

@@ -18,7 +18,7 @@ simulation:
 log:
   file: planar_space_robot.csv
   period: 0.01
-  signals: ["/sr/q/*", "/sr/momentum/**", "/energy/*", "/u/*"]
+  signals: ["/q/**", "/sr/momentum/**", "/energy/*", "/u/**"]
 visual:
   sr_base: {primitive: box, size: [0.26, 0.22, 0.08], color: [0.8, 0.8, 0.85, 1]}
   sr_wheel_link: {primitive: cylinder, size: [0.06, 0.015], color: [0.9, 0.6, 0.1, 1]}

@@ -14,6 +14,6 @@ simulation:
 log:
   file: planar_testbed.csv
   period: 0.001
-  signals: ["/rp/q/*", "/ft/wrench/*", "/sr/momentum/linear/*", "/drive/*/current"]
+  signals: ["/q/rp_*", "/ft/wrench/*", "/sr/momentum/linear/*", "/drive/current/*"]
 visual:
   sr_base: {primitive: box, size: [0.26, 0.22, 0.08], color: [0.8, 0.8, 0.85, 1]}

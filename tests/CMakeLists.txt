@@ -27,7 +27,8 @@ freefloat_test(no_allocation_tests
 # The command line, run as a user runs it.
 freefloat_test(apps_tests
   apps/eval_command_test.cpp
-  apps/simulate_command_test.cpp)
+  apps/simulate_command_test.cpp
+  apps/run_command_test.cpp)
 target_link_libraries(apps_tests PRIVATE GTest::gmock nlohmann_json::nlohmann_json)
 target_compile_definitions(apps_tests PRIVATE FREEFLOAT_BINARY="$<TARGET_FILE:freefloat>"
                                               FREEFLOAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -37,3 +38,4 @@ add_subdirectory(actuation)
 add_subdirectory(sensing)
 add_subdirectory(plant)
 add_subdirectory(integrate)
+add_subdirectory(sim)

@@ -1,24 +1,11 @@
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "freefloat/io/config_reader.hpp"
 #include "freefloat/io/scenario.hpp"
 #include "freefloat/multibody/model_error.hpp"
 
 namespace freefloat {
-
-double Excitation::at(double t) const {
-  switch (kind) {
-    case Kind::Sine:
-      return offset + amplitude * std::sin(2.0 * std::numbers::pi * frequency * t + phase);
-    case Kind::Step:
-      return t >= time ? value : initial;
-    case Kind::Constant:
-      break;
-  }
-  return value;
-}
 
 namespace {
 
@@ -236,7 +223,7 @@ Excitation readExcitation(const ConfigReader& r) {
 }
 
 void readInputs(const ConfigReader& r, const std::vector<std::string>& names, Scenario& s) {
-  for (const std::string& name : names) s.inputs.push_back({.name = name});
+  for (const std::string& name : names) s.run.inputs.push_back({.name = name});
   for (const std::string& name : r.keys()) {
     const ConfigReader in = r.at(name);
     const auto it = std::find(names.begin(), names.end(), name);
@@ -247,7 +234,7 @@ void readInputs(const ConfigReader& r, const std::vector<std::string>& names, Sc
                      "V:<joint> of a drive or T<k> of a thruster");
     }
     in.expectKeys({"min", "max", "excitation"});
-    InputSpec& spec = s.inputs[static_cast<std::size_t>(it - names.begin())];
+    InputSpec& spec = s.run.inputs[static_cast<std::size_t>(it - names.begin())];
     if (auto x = in.optional("min")) spec.min = x->number();
     if (auto x = in.optional("max")) spec.max = x->number();
     if (spec.min > spec.max) throw in.error("min > max", "min ≤ max");
@@ -258,8 +245,8 @@ void readInputs(const ConfigReader& r, const std::vector<std::string>& names, Sc
 void readInitialState(const ConfigReader& r, Scenario& s) {
   r.expectKeys({"q", "v"});
   const Model& m = s.plant.model;
-  s.q0 = m.neutralConfiguration();
-  s.v0 = VectorX::Zero(m.nv());
+  s.run.q0 = m.neutralConfiguration();
+  s.run.v0 = VectorX::Zero(m.nv());
   for (const char* part : {"q", "v"}) {
     const auto section = r.optional(part);
     if (!section) continue;
@@ -272,13 +259,13 @@ void readInitialState(const ConfigReader& r, Scenario& s) {
       const int n = is_q ? j.nq : j.nv;
       const std::vector<double> x = n == 1 ? std::vector<double>{entry.number()} : entry.numbers(n);
       for (int k = 0; k < n; ++k)
-        (is_q ? s.q0 : s.v0)[(is_q ? j.idx_q : j.idx_v) + k] = x[static_cast<std::size_t>(k)];
+        (is_q ? s.run.q0 : s.run.v0)[(is_q ? j.idx_q : j.idx_v) + k] = x[static_cast<std::size_t>(k)];
     }
   }
 }
 
 void readSimulation(const ConfigReader& r, SimulationSpec& sim) {
-  r.expectKeys({"duration", "control_period", "integrator", "step", "rtol", "atol", "hmax"});
+  r.expectKeys({"duration", "control_period", "integrator", "step", "rtol", "atol", "hmax", "max_energy"});
   if (auto x = r.optional("duration")) sim.duration = x->positive("s");
   if (auto x = r.optional("control_period")) sim.control_period = x->positive("s");
   if (auto x = r.optional("integrator"))
@@ -287,25 +274,27 @@ void readSimulation(const ConfigReader& r, SimulationSpec& sim) {
   if (auto x = r.optional("rtol")) sim.integrator.rtol = x->positive("");
   if (auto x = r.optional("atol")) sim.integrator.atol = x->positive("");
   if (auto x = r.optional("hmax")) sim.integrator.hmax = x->positive("s");
+  if (auto x = r.optional("max_energy")) sim.max_energy = x->positive("J");
   if (sim.duration < sim.control_period)
     throw r.error("duration is shorter than one control period", "duration ≥ control_period");
 }
 
 void readLog(const ConfigReader& r, Scenario& s) {
   r.expectKeys({"file", "period", "signals"});
-  if (auto f = r.optional("file")) s.log.file = besideItsFile(*f).string();
+  // A log is a result: it goes where the user runs, not beside the scenario.
+  if (auto f = r.optional("file")) s.run.log.file = f->string();
   if (auto p = r.optional("period")) {
-    s.log.period = p->positive("s");
-    const double ratio = s.log.period / s.simulation.control_period;
+    s.run.log.period = p->positive("s");
+    const double ratio = s.run.log.period / s.run.simulation.control_period;
     if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || ratio < 1.0 - 1e-9)
       throw p->error("is not a whole multiple of simulation.control_period (" +
-                         std::to_string(s.simulation.control_period) + " s)",
+                         std::to_string(s.run.simulation.control_period) + " s)",
                      "a log period of k control periods");
   } else {
-    s.log.period = s.simulation.control_period;
+    s.run.log.period = s.run.simulation.control_period;
   }
   if (auto sig = r.optional("signals"))
-    for (const ConfigReader& g : sig->items()) s.log.signals.push_back(g.string());
+    for (const ConfigReader& g : sig->items()) s.run.log.signals.push_back(g.string());
 }
 
 void readVisuals(const ConfigReader& r, Scenario& s) {
@@ -354,8 +343,8 @@ Scenario interpretScenario(const ConfigNode& root, const std::filesystem::path& 
   no_inputs.kind = ConfigNode::Kind::Map;
   no_inputs.source = root.source;
   readInputs(r.has("inputs") ? r.at("inputs") : ConfigReader(no_inputs, "inputs"), plant.inputNames(), s);
-  s.q0 = s.plant.model.neutralConfiguration();
-  s.v0 = VectorX::Zero(s.plant.model.nv());
+  s.run.q0 = s.plant.model.neutralConfiguration();
+  s.run.v0 = VectorX::Zero(s.plant.model.nv());
   if (auto st = r.optional("initial_state")) readInitialState(*st, s);
   if (auto c = r.optional("coordinates")) {
     c->expectKeys({"wrap"});
@@ -363,10 +352,10 @@ Scenario interpretScenario(const ConfigNode& root, const std::filesystem::path& 
       const int id = oneDofJoint(s.plant.model, j, j.string(), s.urdf.filename().string());
       if (s.plant.model.joint(id).type != JointType::Revolute)
         throw j.error("is not revolute", "a revolute joint to wrap");
-      s.wrapped.push_back(j.string());
+      s.run.wrapped.push_back(j.string());
     }
   }
-  if (auto sim = r.optional("simulation")) readSimulation(*sim, s.simulation);
+  if (auto sim = r.optional("simulation")) readSimulation(*sim, s.run.simulation);
   if (auto log = r.optional("log")) readLog(*log, s);
   if (auto vis = r.optional("visual")) readVisuals(*vis, s);
   if (auto c = r.optional("controller")) s.controller = c->choice({"none"});

@@ -48,20 +48,20 @@ TEST(Scenario, ShippedScenariosBuildTheShippedPlants) {
   expectSamePlant(sr.plant, planarSpaceRobot(loadUrdf(source("models/space_robot_planar.urdf").string(),
                                                       {RootJoint::Planar})));
   EXPECT_EQ(sr.root, RootJoint::Planar);
-  ASSERT_EQ(sr.inputs.size(), 13u);
-  EXPECT_EQ(sr.inputs[1].name, "V:sr_joint1");
-  EXPECT_EQ(sr.inputs[1].max, 12.0);
-  EXPECT_NEAR(sr.inputs[1].excitation.at(1.25), 4.0 * std::sin(2 * M_PI * 0.2 * 1.25), 1e-15);
-  EXPECT_EQ(sr.inputs[4].excitation.at(1.9), 0.0);
-  EXPECT_EQ(sr.inputs[4].excitation.at(2.0), 2.0);
-  EXPECT_EQ(sr.simulation.integrator.kind, IntegratorKind::Rosenbrock2);
-  EXPECT_EQ(sr.log.period, 0.01);
-  EXPECT_EQ(sr.wrapped, std::vector<std::string>{"sr_wheel"});
+  ASSERT_EQ(sr.run.inputs.size(), 13u);
+  EXPECT_EQ(sr.run.inputs[1].name, "V:sr_joint1");
+  EXPECT_EQ(sr.run.inputs[1].max, 12.0);
+  EXPECT_NEAR(sr.run.inputs[1].excitation.at(1.25), 4.0 * std::sin(2 * M_PI * 0.2 * 1.25), 1e-15);
+  EXPECT_EQ(sr.run.inputs[4].excitation.at(1.9), 0.0);
+  EXPECT_EQ(sr.run.inputs[4].excitation.at(2.0), 2.0);
+  EXPECT_EQ(sr.run.simulation.integrator.kind, IntegratorKind::Rosenbrock2);
+  EXPECT_EQ(sr.run.log.period, 0.01);
+  EXPECT_EQ(sr.run.wrapped, std::vector<std::string>{"sr_wheel"});
   ASSERT_EQ(sr.visuals.size(), 2u);
 
   const Scenario tb = loadScenario(source("scenarios/planar_testbed.yaml"));
   expectSamePlant(tb.plant, planarTestbed(loadUrdf(source("models/planar_testbed.urdf").string())));
-  EXPECT_EQ(tb.inputs[0].name, "V:rp_x");  // the URDF's order, whatever the include order
+  EXPECT_EQ(tb.run.inputs[0].name, "V:rp_x");  // the URDF's order, whatever the include order
 }
 
 TEST(Scenario, TheSpatialPlantFileBuildsTheSpatialTestbed) {
@@ -74,11 +74,11 @@ TEST(Scenario, OverridesReplaceMergeAndCreateValues) {
   const std::vector<std::string> sets{"simulation.duration=2.5", "inputs.V:sr_joint1.max=6",
                                       "plant.bodies.sr_link2.mass=0.21", "simulation={integrator: rk4}"};
   const Scenario s = loadScenario(source("scenarios/planar_space_robot.yaml"), sets);
-  EXPECT_EQ(s.simulation.duration, 2.5);
-  EXPECT_EQ(s.simulation.integrator.kind, IntegratorKind::RungeKutta4);  // a map merges
-  EXPECT_EQ(s.simulation.control_period, 0.001);                         // and keeps the rest
-  EXPECT_EQ(s.inputs[1].max, 6.0);
-  EXPECT_EQ(s.inputs[1].min, -12.0);
+  EXPECT_EQ(s.run.simulation.duration, 2.5);
+  EXPECT_EQ(s.run.simulation.integrator.kind, IntegratorKind::RungeKutta4);  // a map merges
+  EXPECT_EQ(s.run.simulation.control_period, 0.001);                         // and keeps the rest
+  EXPECT_EQ(s.run.inputs[1].max, 6.0);
+  EXPECT_EQ(s.run.inputs[1].min, -12.0);
   const Model& m = s.plant.model;
   EXPECT_NEAR(m.inertia(*m.bodyId("sr_link2")).mass, 0.21, 1e-15);
 }

@@ -12,36 +12,9 @@
 #include "freefloat/io/config_tree.hpp"
 #include "freefloat/io/urdf_loader.hpp"
 #include "freefloat/plant/plant.hpp"
+#include "freefloat/sim/run_spec.hpp"
 
 namespace freefloat {
-
-/// An input's excitation: u(t) = offset + amplitude sin(2π f t + phase) (sine), value for
-/// t ≥ time else initial (step), or value (constant).
-struct Excitation {
-  enum class Kind { Constant, Sine, Step };
-  Kind kind = Kind::Constant;
-  double value = 0.0, amplitude = 0.0, frequency = 0.0, phase = 0.0, offset = 0.0, time = 0.0, initial = 0.0;
-  [[nodiscard]] double at(double t) const;
-};
-
-/// One plant input (u order): its saturation and excitation.
-struct InputSpec {
-  std::string name;  ///< "V:<joint>" or "T<k>"
-  double min = -std::numeric_limits<double>::infinity(), max = std::numeric_limits<double>::infinity();
-  Excitation excitation;
-};
-
-struct SimulationSpec {
-  double duration = 1.0;         ///< s
-  double control_period = 1e-3;  ///< s: inputs held, instruments sampled
-  IntegratorOptions integrator{.kind = IntegratorKind::Rosenbrock2, .step = 1e-3};
-};
-
-struct LogSpec {
-  std::string file;                  ///< empty: no log unless the command line asks
-  double period = 1e-3;              ///< s, a multiple of the control period
-  std::vector<std::string> signals;  ///< property globs (docs/properties.md)
-};
 
 /// How a body is drawn by the viewer: a mesh file, or a primitive with its size.
 struct VisualSpec {
@@ -59,11 +32,7 @@ struct Scenario {
   std::filesystem::path urdf;  ///< the plant's URDF, resolved
   RootJoint root = RootJoint::Fixed;
   PlantDescription plant;
-  std::vector<InputSpec> inputs;     ///< one per plant input, in u order
-  VectorX q0, v0;                    ///< initial state
-  std::vector<std::string> wrapped;  ///< 1-DOF revolute coordinates reported in [−π, π)
-  SimulationSpec simulation;
-  LogSpec log;
+  RunSpec run;  ///< inputs, initial state, timing, log
   std::vector<VisualSpec> visuals;
   std::string controller = "none";
 };

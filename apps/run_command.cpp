@@ -1,0 +1,198 @@
+// `freefloat run` and `freefloat validate`: a scenario file, checked; and run, with progress
+// on a terminal, a summary, and the log it asks for.
+#include <unistd.h>
+
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "arguments.hpp"
+#include "commands.hpp"
+#include "freefloat/io/scenario.hpp"
+#include "freefloat/sim/simulation.hpp"
+
+namespace freefloat::apps {
+
+namespace {
+
+constexpr const char* kRunHelp = R"(Usage: freefloat run SCENARIO.yaml [OPTIONS]
+
+Runs a scenario (docs/scenario.md): its plant integrated over its duration with its inputs,
+every signal published to the property tree (docs/properties.md), the chosen ones logged to
+CSV. On a terminal it shows the simulated time, the rate and the time left; at the end it
+prints a summary. A run that diverges stops naming the time and the signal (exit 1), and its
+log up to there is kept as LOG.partial.
+
+Options:
+  --set KEY.PATH=VALUE   Override a value of the file (repeatable), e.g. --set simulation.duration=2
+  --duration T           The same as --set simulation.duration=T
+  --log FILE             Log to FILE (instead of the file's log.file)
+  --json                 Print the summary as one JSON object
+  -h, --help             Show this help
+)";
+
+constexpr const char* kValidateHelp = R"(Usage: freefloat validate SCENARIO.yaml [--set KEY.PATH=VALUE]...
+
+Checks a scenario file and everything it names (includes, URDF, joints, inputs, log signals)
+without running it. Prints what the run would be; exit 0 when valid, 1 with the first error
+(FILE:LINE:COLUMN: key: problem; expected WHAT) when not.
+)";
+
+struct ScenarioOptions {
+  std::string file;
+  std::vector<std::string> sets;
+  std::optional<std::string> log;
+  bool json = false;
+};
+
+ScenarioOptions parseArguments(std::span<const std::string> args, bool run) {
+  ScenarioOptions o;
+  ArgumentCursor cursor(args);
+  while (cursor.next()) {
+    const std::string& arg = cursor.name();
+    if (arg == "--set") {
+      o.sets.push_back(cursor.value());
+    } else if (run && arg == "--duration") {
+      o.sets.push_back("simulation.duration=" + cursor.value());
+    } else if (run && arg == "--log") {
+      o.log = cursor.value();
+    } else if (run && arg == "--json") {
+      o.json = true;
+    } else if (cursor.isOption()) {
+      throw UsageError("unknown option '" + arg + "'; expected one of " +
+                       (run ? "--set, --duration, --log, --json, --help" : "--set, --help"));
+    } else if (o.file.empty()) {
+      o.file = arg;
+    } else {
+      throw UsageError("unexpected argument '" + arg + "'; expected a single SCENARIO.yaml");
+    }
+  }
+  if (o.file.empty()) throw UsageError("expected a SCENARIO.yaml");
+  return o;
+}
+
+bool wantsHelp(std::span<const std::string> args) {
+  return std::any_of(args.begin(), args.end(),
+                     [](const std::string& a) { return a == "-h" || a == "--help"; });
+}
+
+// Progress on a terminal only: a line rewritten in place at most five times a second.
+class Progress {
+ public:
+  explicit Progress(double duration) : duration_(duration), on_(isatty(STDERR_FILENO) != 0) {}
+  void operator()(double t) {
+    if (!on_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_ < std::chrono::milliseconds(200) && t < duration_) return;
+    last_ = now;
+    const double wall = std::chrono::duration<double>(now - start_).count();
+    const double rate = wall > 0.0 ? t / wall : 0.0;
+    std::fprintf(stderr, "\r  t = %8.3f / %.3f s   %7.1f x real time   ETA %6.1f s ", t, duration_, rate,
+                 rate > 0.0 ? (duration_ - t) / rate : 0.0);
+  }
+  ~Progress() {
+    if (on_) std::fprintf(stderr, "\n");
+  }
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
+
+ private:
+  double duration_;
+  bool on_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_{};
+};
+
+}  // namespace
+
+int validateCommand(std::span<const std::string> args) {
+  if (wantsHelp(args)) {
+    std::cout << kValidateHelp;
+    return kOk;
+  }
+  return runCommand("validate", [&] {
+    const ScenarioOptions o = parseArguments(args, false);
+    const Scenario s = loadScenario(o.file, o.sets);
+    Simulation sim(s.plant, s.run);  // the property tree, so that log globs are checked too
+    std::vector<std::string> columns;
+    for (const std::string& glob : s.run.log.signals)
+      if (sim.properties().match(glob).empty())
+        throw std::runtime_error(o.file + ": log.signals: '" + glob +
+                                 "' matches no signal; see docs/properties.md");
+    const Model& m = s.plant.model;
+    std::cout << o.file << ": valid\n"
+              << "  " << (s.name.empty() ? "(unnamed)" : s.name) << "\n"
+              << "  plant " << s.urdf.filename().string() << ": nq " << m.nq() << ", nv " << m.nv() << ", "
+              << s.plant.drives.size() << " drives, " << s.plant.thrusters.size() << " thrusters, "
+              << (s.plant.sensor_joints.empty() ? std::string("no")
+                                                : std::to_string(s.plant.sensor_joints.size()) + "-axis")
+              << " sensor\n"
+              << "  run " << s.run.simulation.duration << " s, control period "
+              << s.run.simulation.control_period << " s, " << toString(s.run.simulation.integrator.kind)
+              << " step " << s.run.simulation.integrator.step << " s\n"
+              << "  " << sim.properties().size() << " signals";
+    if (!s.run.log.file.empty())
+      std::cout << "; log " << s.run.log.file << " every " << s.run.log.period << " s";
+    std::cout << "\n";
+    return kOk;
+  });
+}
+
+int runScenarioCommand(std::span<const std::string> args) {
+  if (wantsHelp(args)) {
+    std::cout << kRunHelp;
+    return kOk;
+  }
+  return runCommand("run", [&] {
+    const ScenarioOptions o = parseArguments(args, true);
+    const Scenario s = loadScenario(o.file, o.sets);
+    Simulation sim(s.plant, s.run);
+    const std::string log_file = o.log ? *o.log : s.run.log.file;
+    if (!log_file.empty()) sim.openLog(log_file, s.run.log.period, s.run.log.signals);
+    RunSummary summary;
+    try {
+      Progress progress(s.run.simulation.duration);
+      summary = sim.run([&progress](double t) { progress(t); });
+    } catch (const SimulationError& e) {
+      std::cerr << "freefloat run: the run diverged " << e.what() << "\n";
+      if (!log_file.empty()) std::cerr << "the log up to then is kept in " << log_file << ".partial\n";
+      return kFailure;
+    }
+    PropertyTree& tree = sim.properties();
+    const auto value = [&tree](const char* path) { return tree.value(tree.resolve(path)); };
+    if (o.json) {
+      nlohmann::json out{{"scenario", o.file},
+                         {"name", s.name},
+                         {"simulated", summary.simulated},
+                         {"wall_seconds", summary.wall},
+                         {"realtime_factor", summary.simulated / summary.wall},
+                         {"steps", summary.integrator.steps},
+                         {"function_evaluations", summary.integrator.function_evaluations},
+                         {"log", log_file},
+                         {"log_rows", summary.log_rows}};
+      nlohmann::json final_values = nlohmann::json::object();
+      for (int k = 0; k < tree.size(); ++k) final_values[tree.path({k})] = tree.value({k});
+      out["final"] = final_values;
+      std::cout << out.dump(2) << "\n";
+      return kOk;
+    }
+    std::cout << std::setprecision(6) << (s.name.empty() ? o.file : s.name) << "\n"
+              << "  simulated " << summary.simulated << " s in " << summary.wall << " s wall ("
+              << summary.simulated / summary.wall << " x real time), " << summary.integrator.steps
+              << " steps of " << toString(s.run.simulation.integrator.kind) << "\n"
+              << "  SR momentum: linear (" << value("/sr/momentum/linear/x") << ", "
+              << value("/sr/momentum/linear/y") << ", " << value("/sr/momentum/linear/z")
+              << ") kg m/s, angular (" << value("/sr/momentum/angular/x") << ", "
+              << value("/sr/momentum/angular/y") << ", " << value("/sr/momentum/angular/z") << ") kg m^2/s\n"
+              << "  energy " << value("/energy/total") << " J\n";
+    if (s.plant.sensor_joints.size() > 0)
+      std::cout << "  sensor wrench: (" << value("/ft/wrench/fx") << ", " << value("/ft/wrench/fy") << ", "
+                << value("/ft/wrench/fz") << ") N, (" << value("/ft/wrench/tx") << ", "
+                << value("/ft/wrench/ty") << ", " << value("/ft/wrench/tz") << ") N m\n";
+    if (!log_file.empty()) std::cout << "  log " << log_file << ": " << summary.log_rows << " rows\n";
+    return kOk;
+  });
+}
+
+}  // namespace freefloat::apps

@@ -1,0 +1,77 @@
+#pragma once
+// The run loop: the plant integrated between control ticks (zero-order hold), its inputs
+// from their excitation through their saturation, every signal published to the property
+// tree at every tick, the chosen ones logged. A run that diverges stops with the time and
+// the first bad signal, keeping its log up to there.
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+
+#include "freefloat/plant/plant.hpp"
+#include "freefloat/sim/csv_logger.hpp"
+#include "freefloat/sim/property_tree.hpp"
+#include "freefloat/sim/run_spec.hpp"
+
+namespace freefloat {
+
+/// A run that diverged: a non-finite signal, or energy past simulation.max_energy.
+class SimulationError : public std::runtime_error {
+ public:
+  SimulationError(const std::string& what, double time) : std::runtime_error(what), time_(time) {}
+  [[nodiscard]] double time() const { return time_; }
+
+ private:
+  double time_;
+};
+
+/// What a finished run reports.
+struct RunSummary {
+  double simulated = 0.0;  ///< s
+  double wall = 0.0;       ///< s
+  long ticks = 0;
+  IntegratorStats integrator;
+  long log_rows = 0;
+};
+
+class Simulation {
+ public:
+  /// Builds the plant, its integrator and its property tree (docs/properties.md lists the
+  /// paths). Throws PlantError or std::invalid_argument for a spec that does not fit.
+  Simulation(PlantDescription plant, RunSpec spec);
+
+  [[nodiscard]] PropertyTree& properties() { return tree_; }
+  [[nodiscard]] const Plant& plant() const { return plant_; }
+  [[nodiscard]] const RunSpec& spec() const { return spec_; }
+
+  /// Starts the log: FILE.partial, renamed to FILE when the run completes. Globs that match
+  /// nothing throw LogError before anything is written.
+  void openLog(const std::string& file, double period, const std::vector<std::string>& signals);
+
+  /// Runs from t = 0 to the spec's duration. `progress(t)` is called about every control tick
+  /// (the caller throttles). Throws SimulationError when the run diverges, after logging the
+  /// last good tick; the log then stays at FILE.partial.
+  RunSummary run(const std::function<void(double)>& progress = {});
+
+  /// The current state (after run(): the final one).
+  [[nodiscard]] const VectorX& q() const { return q_; }
+  [[nodiscard]] const VectorX& v() const { return v_; }
+
+ private:
+  void publish(double t);
+  [[nodiscard]] std::string coordinateSignal(int index) const;
+
+  Plant plant_;
+  RunSpec spec_;
+  std::unique_ptr<Integrator> integrator_;
+  PropertyTree tree_;
+  std::optional<CsvLogger> log_;
+  VectorX q_, v_, u_, tau_;
+  std::vector<int> wrap_q_;  // q indices published wrapped
+  int sr_body_ = 0;
+  Property time_, kinetic_, potential_, total_;
+  PropertyBlock q_block_, v_block_, u_block_, current_block_, wrench_block_, p_block_, h_block_;
+};
+
+}  // namespace freefloat

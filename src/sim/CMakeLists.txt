@@ -1,0 +1,9 @@
+# Layer sim: the property tree and the CSV logger (DESIGN.md); the run loop joins them later.
+add_library(freefloat_sim
+  property_tree.cpp
+  csv_logger.cpp
+  run_spec.cpp
+  simulation.cpp)
+target_include_directories(freefloat_sim PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(freefloat_sim PUBLIC freefloat_plant freefloat_integrate PRIVATE freefloat_warnings)
+add_library(freefloat::sim ALIAS freefloat_sim)

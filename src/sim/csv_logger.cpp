@@ -1,0 +1,196 @@
+#include "freefloat/sim/csv_logger.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <system_error>
+#include <utility>
+
+namespace freefloat {
+namespace {
+
+std::string errnoText(int error) { return std::generic_category().message(error); }
+
+std::vector<Property> selectColumns(const PropertyTree& tree, std::span<const std::string_view> patterns) {
+  if (patterns.empty()) throw LogError("CSV log: no patterns, so nothing to log");
+  std::vector<Property> columns;
+  std::vector<bool> taken(tree.size(), false);
+  for (std::string_view pattern : patterns) {
+    const std::vector<Property> matched = tree.match(pattern);
+    if (matched.empty()) {
+      std::string groups;
+      for (const std::string& g : tree.topLevelNames()) groups += (groups.empty() ? "" : ", ") + g;
+      throw LogError("CSV log: pattern '" + std::string(pattern) + "' matches no property (the tree holds: " +
+                     (groups.empty() ? "none, the tree is empty" : groups) + ")");
+    }
+    for (Property p : matched)
+      if (!taken[p.index]) {
+        taken[p.index] = true;
+        columns.push_back(p);
+      }
+  }
+  return columns;
+}
+
+}  // namespace
+
+std::string csvHeader(const PropertyTree& tree, std::span<const Property> columns) {
+  std::string header = "time[s]";
+  for (Property p : columns) {
+    header += ',';
+    header += tree.path(p);
+    if (const std::string& unit = tree.unit(p); !unit.empty()) {
+      std::string u = unit;
+      std::replace(u.begin(), u.end(), ' ', '.');
+      header += '[' + u + ']';
+    }
+  }
+  return header;
+}
+
+CsvLogger::CsvLogger(const PropertyTree& tree, std::filesystem::path file,
+                     std::span<const std::string> patterns, const CsvLoggerOptions& options)
+    : CsvLogger(tree, std::move(file),
+                Patterns{std::vector<std::string_view>(patterns.begin(), patterns.end())}, options) {}
+
+CsvLogger::CsvLogger(const PropertyTree& tree, std::filesystem::path file,
+                     std::initializer_list<std::string_view> patterns, const CsvLoggerOptions& options)
+    : CsvLogger(tree, std::move(file), Patterns{std::span(patterns.begin(), patterns.size())}, options) {}
+
+CsvLogger::CsvLogger(const PropertyTree& tree, std::filesystem::path file, Patterns patterns,
+                     const CsvLoggerOptions& options)
+    : tree_(&tree), file_(std::move(file)), options_(options) {
+  if (!(options_.period >= 0.0) || !std::isfinite(options_.period))
+    throw LogError("CSV log " + file_.string() + ": period " + std::to_string(options_.period) +
+                   " s; expected a finite period >= 0 (0: a row per call)");
+  if (options_.flush_rows < 1)
+    throw LogError("CSV log " + file_.string() + ": flush_rows " + std::to_string(options_.flush_rows) +
+                   "; expected at least 1");
+  columns_ = selectColumns(tree, patterns.list);
+  header_ = csvHeader(tree, columns_);
+  writing_ = file_;
+  if (options_.partial_until_close) writing_ += ".partial";
+  // One row is at most every number at its longest plus a separator or the newline each.
+  const std::size_t row_max = (columns_.size() + 1) * (kMaxNumberChars + 1);
+  buffer_.resize(row_max * static_cast<std::size_t>(options_.flush_rows));
+  fd_ = ::open(writing_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd_ < 0)
+    throw LogError("CSV log: cannot open " + writing_.string() + " for writing: " + errnoText(errno));
+  try {
+    const std::string line = header_ + "\n";
+    writeAll(line.data(), line.size());
+  } catch (...) {
+    ::close(fd_);
+    throw;
+  }
+}
+
+CsvLogger::CsvLogger(CsvLogger&& other) noexcept
+    : tree_(other.tree_),
+      file_(std::move(other.file_)),
+      writing_(std::move(other.writing_)),
+      options_(other.options_),
+      columns_(std::move(other.columns_)),
+      header_(std::move(other.header_)),
+      buffer_(std::move(other.buffer_)),
+      used_(other.used_),
+      buffered_rows_(other.buffered_rows_),
+      rows_(other.rows_),
+      next_sample_(other.next_sample_),
+      fd_(std::exchange(other.fd_, -1)) {}
+
+CsvLogger::~CsvLogger() {
+  if (fd_ < 0) return;
+  try {
+    writeBuffer();
+  } catch (const LogError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+  }
+  ::close(fd_);
+}
+
+void CsvLogger::writeAll(const char* data, std::size_t size) {
+  while (size > 0) {
+    const ssize_t n = ::write(fd_, data, size);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw LogError("CSV log: cannot write " + writing_.string() + ": " + errnoText(errno));
+    }
+    data += n;
+    size -= static_cast<std::size_t>(n);
+  }
+}
+
+void CsvLogger::writeBuffer() {
+  if (used_ == 0) return;
+  // Cleared first: a failed write is reported once, not again by the destructor.
+  const std::size_t n = std::exchange(used_, 0);
+  buffered_rows_ = 0;
+  writeAll(buffer_.data(), n);
+}
+
+void CsvLogger::log(double t) {
+  if (fd_ < 0) throw LogError("CSV log " + file_.string() + ": log() after close()");
+  char* out = buffer_.data() + used_;
+  char* const end = buffer_.data() + buffer_.size();
+  const auto put = [&](double x, char separator) {
+    out = std::to_chars(out, end, x).ptr;  // shortest text that strtod reads back to x
+    *out++ = separator;
+  };
+  put(t, columns_.empty() ? '\n' : ',');
+  for (std::size_t k = 0; k < columns_.size(); ++k)
+    put(tree_->value(columns_[k]), k + 1 == columns_.size() ? '\n' : ',');
+  used_ = static_cast<std::size_t>(out - buffer_.data());
+  ++rows_;
+  if (++buffered_rows_ >= options_.flush_rows) writeBuffer();
+}
+
+bool CsvLogger::sample(double t) {
+  const double period = options_.period;
+  if (period == 0.0) {
+    log(t);
+    return true;
+  }
+  // A time within a millionth of a period of the log time counts as reached: the caller's
+  // clock (k * dt or a sum of dt) may land an ulp short of start + n * period.
+  const double tolerance = 1e-6 * period;
+  if (t < options_.start + static_cast<double>(next_sample_) * period - tolerance) return false;
+  log(t);
+  // The next log time after t, by counting periods: never a burst of rows for a slow caller.
+  const double periods_done = std::floor((t - options_.start + tolerance) / period);
+  next_sample_ = std::max(next_sample_ + 1, static_cast<long>(periods_done) + 1);
+  return true;
+}
+
+void CsvLogger::flush() {
+  if (fd_ >= 0) writeBuffer();
+}
+
+void CsvLogger::close() {
+  if (fd_ < 0) return;
+  try {
+    writeBuffer();
+  } catch (...) {
+    ::close(fd_);
+    fd_ = -1;
+    throw;
+  }
+  const int fd = std::exchange(fd_, -1);
+  if (::close(fd) != 0)
+    throw LogError("CSV log: cannot close " + writing_.string() + ": " + errnoText(errno));
+  if (options_.partial_until_close) {
+    std::error_code error;
+    std::filesystem::rename(writing_, file_, error);
+    if (error)
+      throw LogError("CSV log: cannot rename " + writing_.string() + " to " + file_.string() + ": " +
+                     error.message());
+    writing_ = file_;
+  }
+}
+
+}  // namespace freefloat

@@ -1,0 +1,178 @@
+#include "freefloat/sim/simulation.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "freefloat/multibody/energy.hpp"
+#include "freefloat/multibody/momentum.hpp"
+
+namespace freefloat {
+
+namespace {
+
+// Property names of a joint's coordinates: the joint's name, or name/x, name/y, ... for the
+// multi-DOF root.
+std::vector<std::string> coordinateNames(const Model& m, bool velocity) {
+  std::vector<std::string> names;
+  for (int i = 1; i < m.nbodies(); ++i) {
+    const Joint& j = m.joint(i);
+    const int n = velocity ? j.nv : j.nq;
+    if (n == 1) {
+      names.push_back(j.name);
+    } else if (j.type == JointType::Planar) {
+      for (const char* c : {"x", "y", "psi"}) names.push_back(j.name + "/" + c);
+    } else if (velocity) {
+      for (const char* c : {"vx", "vy", "vz", "wx", "wy", "wz"}) names.push_back(j.name + "/" + c);
+    } else {
+      for (const char* c : {"x", "y", "z", "qx", "qy", "qz", "qw"}) names.push_back(j.name + "/" + c);
+    }
+  }
+  return names;
+}
+
+std::vector<std::string> coordinateUnits(const Model& m, bool velocity) {
+  std::vector<std::string> units;
+  for (int i = 1; i < m.nbodies(); ++i) {
+    const Joint& j = m.joint(i);
+    const std::string per = velocity ? "/s" : "";
+    if (j.type == JointType::Revolute) units.push_back("rad" + per);
+    if (j.type == JointType::Prismatic) units.push_back("m" + per);
+    if (j.type == JointType::Planar)
+      for (const char* u : {"m", "m", "rad"}) units.push_back(u + per);
+    if (j.type == JointType::FreeFlyer) {
+      for (int k = 0; k < 3; ++k) units.push_back("m" + per);
+      for (int k = 0; k < (velocity ? 3 : 4); ++k) units.push_back(velocity ? "rad/s" : "");
+    }
+  }
+  return units;
+}
+
+}  // namespace
+
+Simulation::Simulation(PlantDescription plant, RunSpec spec)
+    : plant_(std::move(plant)), spec_(std::move(spec)) {
+  const Model& m = plant_.model();
+  if (spec_.inputs.empty())
+    for (const std::string& name : plant_.inputNames()) spec_.inputs.push_back({.name = name});
+  if (static_cast<int>(spec_.inputs.size()) != plant_.nu())
+    throw std::invalid_argument("run: " + std::to_string(spec_.inputs.size()) + " inputs for a plant with " +
+                                std::to_string(plant_.nu()));
+  q_ = spec_.q0.size() ? spec_.q0 : m.neutralConfiguration();
+  v_ = spec_.v0.size() ? spec_.v0 : VectorX::Zero(m.nv());
+  u_ = VectorX::Zero(plant_.nu());
+  tau_ = VectorX::Zero(m.nv());
+  integrator_ = makeIntegrator(spec_.simulation.integrator);
+  for (const std::string& name : spec_.wrapped) wrap_q_.push_back(m.joint(*m.jointId(name)).idx_q);
+  sr_body_ = m.bodyId("sr_base").value_or(0);
+
+  time_ = tree_.add("/time", "s", "simulated time");
+  const auto qn = coordinateNames(m, false), vn = coordinateNames(m, true);
+  const auto qu = coordinateUnits(m, false), vu = coordinateUnits(m, true);
+  // One add() per signal, in order: the handles of a group are consecutive, a block.
+  const auto block = [this](const std::string& prefix, const std::vector<std::string>& names,
+                            const std::vector<std::string>& units) {
+    const PropertyBlock b{tree_.size(), static_cast<int>(names.size())};
+    for (std::size_t k = 0; k < names.size(); ++k) tree_.add(prefix + "/" + names[k], units[k]);
+    return b;
+  };
+  q_block_ = block("/q", qn, qu);
+  v_block_ = block("/v", vn, vu);
+  std::vector<std::string> inputs, input_units, drives;
+  for (const DriveSpec& d : plant_.description().drives) {
+    inputs.push_back("voltage/" + d.joint);
+    input_units.emplace_back("V");
+    drives.push_back(d.joint);
+  }
+  for (int k = 0; k < plant_.description().thrusters.size(); ++k) {
+    inputs.push_back("thrust/T" + std::to_string(k + 1));
+    input_units.emplace_back("N");
+  }
+  u_block_ = block("/u", inputs, input_units);
+  current_block_ = tree_.addVector("/drive/current", drives, "A");
+  if (plant_.hasSensor())
+    wrench_block_ = tree_.addVector("/ft/wrench", {"fx", "fy", "fz", "tx", "ty", "tz"},
+                                    {"N", "N", "N", "N m", "N m", "N m"});
+  p_block_ = tree_.addVector("/sr/momentum/linear", {"x", "y", "z"}, "kg m/s");
+  h_block_ = tree_.addVector("/sr/momentum/angular", {"x", "y", "z"}, "kg m^2/s");
+  kinetic_ = tree_.add("/energy/kinetic", "J");
+  potential_ = tree_.add("/energy/potential", "J");
+  total_ = tree_.add("/energy/total", "J");
+}
+
+void Simulation::openLog(const std::string& file, double period, const std::vector<std::string>& signals) {
+  const std::vector<std::string> all{"/**"};
+  log_.emplace(tree_, file,
+               signals.empty() ? std::span<const std::string>(all) : std::span<const std::string>(signals),
+               CsvLoggerOptions{.period = period, .partial_until_close = true});
+}
+
+std::string Simulation::coordinateSignal(int index) const {
+  if (index < 0) return "(unknown)";
+  const int nq = plant_.model().nq();
+  return index < nq ? tree_.path(q_block_[index]) : tree_.path(v_block_[index - nq]);
+}
+
+void Simulation::publish(double t) {
+  const Model& m = plant_.model();
+  tree_.set(time_, t);
+  tree_.set(q_block_, q_);
+  for (int k : wrap_q_) tree_.set(q_block_[k], std::remainder(q_[k], 2.0 * std::numbers::pi));
+  tree_.set(v_block_, v_);
+  tree_.set(u_block_, u_);
+  plant_.driveForces(v_, tau_);  // the drives' currents at this state and input
+  for (int k = 0; k < plant_.ndrives(); ++k) tree_.set(current_block_[k], plant_.driveOutputs()[k].current);
+  if (plant_.hasSensor()) tree_.set(wrench_block_, plant_.sensorWrench(q_, v_));
+  Data& data = plant_.data();
+  const Force h = momentum(m, data, q_, v_, sr_body_);
+  tree_.set(p_block_, h.linear);
+  tree_.set(h_block_, h.angular);
+  const double T = kineticEnergy(m, data, q_, v_), V = potentialEnergy(m, data, q_);
+  tree_.set(kinetic_, T);
+  tree_.set(potential_, V);
+  tree_.set(total_, T + V);
+}
+
+RunSummary Simulation::run(const std::function<void(double)>& progress) {
+  const double h = spec_.simulation.control_period;
+  const long ticks = std::lround(spec_.simulation.duration / h);
+  const auto start = std::chrono::steady_clock::now();
+  RunSummary summary;
+  double t = 0.0;
+  for (long n = 0;; ++n) {
+    t = static_cast<double>(n) * h;  // counted, not summed
+    for (std::size_t k = 0; k < spec_.inputs.size(); ++k) {
+      const InputSpec& in = spec_.inputs[k];
+      u_[static_cast<Eigen::Index>(k)] = std::clamp(in.excitation.at(t), in.min, in.max);
+    }
+    plant_.setInput(u_);
+    publish(t);
+    for (int k = 0; k < tree_.size(); ++k)
+      if (!std::isfinite(tree_.value({k})))
+        throw SimulationError("at t = " + std::to_string(t) + " s: " + tree_.path({k}) + " is not finite", t);
+    if (std::abs(tree_.value(total_)) > spec_.simulation.max_energy)
+      throw SimulationError("at t = " + std::to_string(t) + " s: /energy/total = " +
+                                std::to_string(tree_.value(total_)) + " J is past simulation.max_energy",
+                            t);
+    if (log_) log_->sample(t);
+    if (progress) progress(t);
+    if (n == ticks) break;
+    try {
+      integrator_->advance(plant_, t, t + h, q_, v_);
+    } catch (const IntegrationError& e) {
+      throw SimulationError("at t = " + std::to_string(e.time()) + " s: " + coordinateSignal(e.coordinate()) +
+                                " is not finite (" + e.what() + ")",
+                            e.time());
+    }
+  }
+  if (log_) {
+    summary.log_rows = log_->rows();
+    log_->close();
+  }
+  summary.simulated = t;
+  summary.ticks = ticks;
+  summary.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  summary.integrator = integrator_->stats();
+  return summary;
+}
+
+}  // namespace freefloat

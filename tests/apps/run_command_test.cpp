@@ -1,0 +1,114 @@
+// `freefloat run` and `freefloat validate` as a user runs them on the shipped scenarios:
+// the log's columns and rows, the summary, a diverging run, and a bad file.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "command_runner.hpp"
+
+namespace {
+
+using freefloat::test::CommandResult;
+using freefloat::test::runFreefloat;
+using ::testing::HasSubstr;
+
+std::string scenario(const char* file) { return std::string(FREEFLOAT_SOURCE_DIR) + "/scenarios/" + file; }
+
+std::vector<std::string> lines(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::vector<std::string> out;
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+TEST(RunCommand, PlanarSpaceRobotLogsItsColumnsAndKeepsItsMomentum) {
+  const auto log = std::filesystem::temp_directory_path() / "freefloat_run_sr.csv";
+  std::filesystem::remove(log);
+  const CommandResult r = runFreefloat("run " + scenario("planar_space_robot.yaml") +
+                                       " --duration 2 --json --log " + log.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  // 2 s logged every 10 ms from t = 0: 201 rows, and a header.
+  EXPECT_EQ(j["log_rows"], 201);
+  const auto rows = lines(log);
+  ASSERT_EQ(rows.size(), 202u);
+  EXPECT_THAT(rows[0], HasSubstr("time[s],/q/root/x[m],/q/root/y[m],/q/root/psi[rad],/q/sr_wheel[rad]"));
+  EXPECT_THAT(rows[0], HasSubstr("/sr/momentum/angular/z"));
+  EXPECT_THAT(rows[0], HasSubstr("/u/voltage/sr_joint1[V]"));
+  EXPECT_EQ(rows.back().substr(0, 2), "2,");
+  // Internal torques only: the SR's momentum stays at zero, to ROS2's accuracy at 1 ms.
+  const auto& f = j["final"];
+  EXPECT_LT(std::abs(f["/sr/momentum/linear/x"].get<double>()), 1e-4);
+  EXPECT_LT(std::abs(f["/sr/momentum/linear/y"].get<double>()), 1e-4);
+  EXPECT_LT(std::abs(f["/sr/momentum/angular/z"].get<double>()), 1e-4);
+  EXPECT_NE(f["/q/sr_joint1"].get<double>(), 0.0) << "the arm moved";
+  EXPECT_LE(std::abs(f["/q/sr_wheel"].get<double>()), M_PI) << "the wheel's angle is wrapped";
+  std::filesystem::remove(log);
+}
+
+TEST(RunCommand, PlanarTestbedLogsTheSensorEveryTick) {
+  const auto log = std::filesystem::temp_directory_path() / "freefloat_run_tb.csv";
+  const CommandResult r = runFreefloat("run " + scenario("planar_testbed.yaml") +
+                                       " --set simulation.duration=0.5 --log " + log.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("sensor wrench: ("));
+  EXPECT_THAT(r.out, HasSubstr("log " + log.string() + ": 501 rows"));
+  const auto rows = lines(log);
+  ASSERT_EQ(rows.size(), 502u);
+  EXPECT_EQ(rows[0],
+            "time[s],/q/rp_x[m],/q/rp_y[m],/q/rp_psi[rad],/ft/wrench/fx[N],/ft/wrench/fy[N],/ft/wrench/fz[N],"
+            "/ft/wrench/tx[N.m],/ft/wrench/ty[N.m],/ft/wrench/tz[N.m],/sr/momentum/linear/x[kg.m/s],"
+            "/sr/momentum/linear/y[kg.m/s],/sr/momentum/linear/z[kg.m/s],/drive/current/rp_x[A],"
+            "/drive/current/rp_y[A],/drive/current/rp_psi[A],/drive/current/sr_wheel[A],"
+            "/drive/current/sr_joint1[A],/drive/current/sr_joint2[A],/drive/current/sr_joint3[A],"
+            "/drive/current/sr_joint4[A]");
+  std::filesystem::remove(log);
+}
+
+TEST(RunCommand, ADivergingRunNamesTimeAndSignalAndKeepsItsLog) {
+  // RK4 at 5 ms is past its stability limit for the sensor's 261 Hz mode (1.7 ms).
+  const auto log = std::filesystem::temp_directory_path() / "freefloat_run_diverge.csv";
+  std::filesystem::remove(log.string() + ".partial");
+  const CommandResult r =
+      runFreefloat("run " + scenario("planar_testbed.yaml") +
+                   " --set 'simulation={integrator: rk4, step: 0.005, control_period: 0.005}'"
+                   " --set log.period=0.005 --log " +
+                   log.string());
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("the run diverged at t = "));
+  EXPECT_THAT(r.out, HasSubstr(" is not finite"));
+  EXPECT_THAT(r.out, HasSubstr("/q/"));
+  EXPECT_THAT(r.out, HasSubstr("kept in " + log.string() + ".partial"));
+  EXPECT_FALSE(std::filesystem::exists(log));
+  const auto rows = lines(log.string() + ".partial");
+  ASSERT_GT(rows.size(), 2u);
+  // Every row logged is complete: as many fields as the header.
+  const auto fields = [](const std::string& s) { return std::count(s.begin(), s.end(), ','); };
+  for (const auto& row : rows) EXPECT_EQ(fields(row), fields(rows[0]));
+  std::filesystem::remove(log.string() + ".partial");
+}
+
+TEST(ValidateCommand, ShippedScenariosAreValidAndABadOneSaysWhere) {
+  for (const char* s : {"planar_space_robot.yaml", "planar_testbed.yaml"}) {
+    const CommandResult r = runFreefloat("validate " + scenario(s));
+    EXPECT_EQ(r.status, 0) << r.out;
+    EXPECT_THAT(r.out, HasSubstr(": valid"));
+  }
+  const CommandResult bad =
+      runFreefloat("validate " + scenario("planar_testbed.yaml") + " --set simulation.integrater=rk4");
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_THAT(bad.out,
+              HasSubstr("--set simulation.integrater=rk4: simulation.integrater: unknown key (did you mean "
+                        "'integrator'?)"));
+  const CommandResult glob =
+      runFreefloat("validate " + scenario("planar_testbed.yaml") + " --set 'log.signals=[/rp/q/*]'");
+  EXPECT_EQ(glob.status, 1);
+  EXPECT_THAT(glob.out, HasSubstr("'/rp/q/*' matches no signal"));
+}
+
+}  // namespace
