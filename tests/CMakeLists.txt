@@ -15,7 +15,8 @@ freefloat_test(multibody_tests
   multibody/algorithms_agree_test.cpp
   multibody/kinematics_test.cpp
   multibody/conservation_test.cpp
-  multibody/analytic_test.cpp)
+  multibody/analytic_test.cpp
+  multibody/sin_cos_test.cpp)
 freefloat_test(io_tests
   io/urdf_loader_test.cpp)
 # Its own executable: it replaces the global operator new to count allocations.

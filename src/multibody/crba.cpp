@@ -1,16 +1,42 @@
 #include "freefloat/multibody/crba.hpp"
 
+#include <algorithm>
+
 #include "freefloat/multibody/rnea.hpp"
+
 #include "joint_motion.hpp"
+#include "sin_cos.hpp"
 
 namespace freefloat {
 
+namespace {
+
+/// M's column k from the diagonal to row end − 1, M_rk = F_rᵀ S_k: six axpys over F's
+/// contiguous rows (vectorised, no horizontal sums); then row k, M's upper triangle, by symmetry.
+void massMatrixColumn(const Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor>& F,
+                      const Eigen::Ref<const Vector6>& S_k, int k, int end, MatrixX& M) {
+  const Eigen::Index nv = M.rows();
+  const double* f = F.data();
+  const double s0 = S_k[0], s1 = S_k[1], s2 = S_k[2], s3 = S_k[3], s4 = S_k[4], s5 = S_k[5];
+  double* __restrict Mk = M.col(k).data();
+#pragma clang loop vectorize_width(4) interleave_count(1)
+  for (Eigen::Index r = k; r < end; ++r)
+    Mk[r] = s0 * f[r] + s1 * f[nv + r] + s2 * f[2 * nv + r] + s3 * f[3 * nv + r] + s4 * f[4 * nv + r] +
+            s5 * f[5 * nv + r];
+#pragma clang loop vectorize(disable)
+  for (Eigen::Index r = k + 1; r < end; ++r) M(k, r) = Mk[r];
+}
+
+}  // namespace
+
 const MatrixX& crba(const Model& model, Data& data, ConstVectorRef q) {
   const int n = model.nbodies();
+  detail::sinCosArray(q.data(), model.nq(), data.sin_q.data(), data.cos_q.data());
   // Outbound: world placements, each body's inertia and joint axes in world coordinates.
   for (int i = 1; i < n; ++i) {
     const Joint& j = model.joint(i);
-    jointPlacement(j, q.data() + j.idx_q, data.X_parent[i]);
+    const int angle = j.idx_q + std::max(jointAngleOffset(j), 0);
+    jointPlacement(j, q.data() + j.idx_q, data.sin_q[angle], data.cos_q[angle], data.X_parent[i]);
     const Transform& X_W = data.X_world[i] = data.X_world[j.parent] * data.X_parent[i];
     data.Ic[i] = model.inertia(i).expressedIn(X_W);
     detail::worldJointAxes(j, q, X_W, data.S[i], data.J);
@@ -18,44 +44,37 @@ const MatrixX& crba(const Model& model, Data& data, ConstVectorRef q) {
 
   // Inbound: composite inertias. For k in the subtree of i, M_ki = S_iᵀ I_c,k S_k (all in
   // world coordinates), and the subtree's indices are contiguous (depth-first order): column
-  // i of the lower triangle is a run of 6-dots with the columns F_k = I_c,k S_k.
+  // i of the lower triangle is a combination of six contiguous rows of F (F_k = I_c,k S_k).
+  const int nv = model.nv();
   for (int i = n - 1; i >= 1; --i) {
     const Joint& j = model.joint(i);
     const Inertia& Ic = data.Ic[i];
     for (int k = j.idx_v; k < j.idx_v + j.nv; ++k)
       data.F.col(k) = (Ic * Motion(Vector6(data.J.col(k)))).vector();
-    const Vector3 a_W = data.X_world[i].rotation * j.axis;  // the rotor's axis, if any
+    const Vector3 a_W = detail::rotatedAxis(j, data.X_world[i].rotation);  // the rotor's axis, if any
     if (j.hasRotor()) {
       // Rotor on the parent, about the world axis a_W: its momentum per unit q̇ is N J_m a_W
       // (III.59), coupling q̇ to every ancestor's motion; its own spin adds N² J_m (III.61).
       data.F.col(j.idx_v).head<3>() += (j.gear_ratio * j.rotor_inertia) * a_W;
     }
-    // Column k of the lower triangle: contiguous in memory, a 6-dot per entry.
     const int end = j.idx_v + model.nvSubtree(i);
-    for (int k = j.idx_v; k < j.idx_v + j.nv; ++k) {
-      const Vector6 S_k = data.J.col(k);
-      for (int r = k; r < end; ++r) data.M(r, k) = data.F.col(r).dot(S_k);
-    }
+    for (int k = j.idx_v; k < j.idx_v + j.nv; ++k) massMatrixColumn(data.F, data.J.col(k), k, end, data.M);
     if (j.nv == 1) {
       double& Mii = data.M(j.idx_v, j.idx_v);
       Mii += j.armature;
       if (j.hasRotor())  // replace the coupling term the product put on the diagonal
         Mii += j.gear_ratio * j.rotor_inertia * (j.gear_ratio - a_W.dot(data.J.col(j.idx_v).head<3>()));
     }
+    // Entries between this joint and later, unrelated branches are never written.
+    if (end < nv) {
+      data.M.block(end, j.idx_v, nv - end, j.nv).setZero();
+      data.M.block(j.idx_v, end, j.nv, nv - end).setZero();
+    }
     if (j.parent > 0) {
       data.Ic[j.parent] += Ic;
       if (j.hasRotor()) data.Ic[j.parent].rotational += Inertia::rotor(j.rotor_inertia, a_W).rotational;
     }
   }
-  // Entries between unrelated branches were never written: zero them, then mirror.
-  const int nv = model.nv();
-  for (int i = 1; i < n; ++i) {
-    const Joint& j = model.joint(i);
-    const int end = j.idx_v + model.nvSubtree(i);
-    if (end < nv) data.M.block(end, j.idx_v, nv - end, j.nv).setZero();
-  }
-  for (int c = 1; c < nv; ++c)
-    for (int r = 0; r < c; ++r) data.M(r, c) = data.M(c, r);
   return data.M;
 }
 

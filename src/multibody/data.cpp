@@ -20,7 +20,7 @@ Data::Data(const Model& model) {
   u.assign(n, Vector6::Zero());
   Ic.assign(n, Inertia::Zero());
   J = Matrix6X::Zero(6, nv);
-  F = Matrix6X::Zero(6, nv);
+  F.setZero(6, nv);
   M = MatrixX::Zero(nv, nv);
   tau = VectorX::Zero(nv);
   qdd = VectorX::Zero(nv);
@@ -28,6 +28,8 @@ Data::Data(const Model& model) {
   g = VectorX::Zero(nv);
   tmp_v = VectorX::Zero(nv);
   tmp_zero = VectorX::Zero(nv);
+  sin_q = VectorX::Zero(model.nq());
+  cos_q = VectorX::Zero(model.nq());
   llt = Eigen::LLT<MatrixX>(nv);
   fext_zero.assign(n, Force::Zero());
   Jframe = Matrix6X::Zero(6, nv);

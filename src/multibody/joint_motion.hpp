@@ -33,12 +33,20 @@ inline Motion subspaceTimes(const Joint& j, const Matrix6& S, const Eigen::Ref<c
   return Motion(Vector6(S * x.segment<6>(j.idx_v)));
 }
 
+/// R a for a 1-DOF joint's unit axis a: for an aligned axis, a column of R and no product.
+inline Vector3 rotatedAxis(const Joint& j, const Matrix3& R) {
+  return j.aligned_axis >= 0 ? Vector3(R.col(j.aligned_axis)) : Vector3(R * j.axis);
+}
+
 /// Joint i's motion axes in world coordinates into data.J (its nv columns), given
 /// data.X_world[i]; shared by CRBA and the Jacobians.
 inline void worldJointAxes(const Joint& j, const Eigen::Ref<const VectorX>& q, const Transform& X_W,
                            Matrix6& S, Matrix6X& J) {
   if (j.nv == 1) {
-    J.col(j.idx_v) = X_W.act(jointAxisMotion(j)).vector();
+    const Vector3 a = rotatedAxis(j, X_W.rotation);
+    const bool revolute = j.type == JointType::Revolute;
+    J.col(j.idx_v).head<3>() = revolute ? a : Vector3::Zero();
+    J.col(j.idx_v).tail<3>() = revolute ? Vector3(X_W.translation.cross(a)) : a;
     return;
   }
   multiDofSubspace(j, q.data() + j.idx_q, S);

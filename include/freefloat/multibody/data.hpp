@@ -30,9 +30,11 @@ struct Data {
   std::vector<Vector6> u;     ///< τ − Sᵀ pA, nv_i used
 
   // Composite and whole-tree quantities.
-  std::vector<Inertia> Ic;       ///< composite inertia of subtree i, world coordinates
-  Matrix6X J;                    ///< (6 × nv) joint motion axes in world coordinates
-  Matrix6X F;                    ///< (6 × nv) CRBA's I_c,k S_k per column, world coordinates
+  std::vector<Inertia> Ic;  ///< composite inertia of subtree i, world coordinates
+  Matrix6X J;               ///< (6 × nv) joint motion axes in world coordinates
+  /// (6 × nv) CRBA's I_c,k S_k per column, world coordinates; row-major, so that a column of M
+  /// is six axpys over contiguous rows.
+  Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor> F;
   MatrixX M;                     ///< (nv × nv) joint-space mass matrix, full and symmetric
   VectorX tau;                   ///< (nv) RNEA output
   VectorX qdd;                   ///< (nv) forward-dynamics output
@@ -40,6 +42,7 @@ struct Data {
   VectorX g;                     ///< (nv) generalised gravity (III.75)
   VectorX tmp_v;                 ///< (nv) scratch
   VectorX tmp_zero;              ///< (nv) zeros, for algorithms that call RNEA with q̇ = 0
+  VectorX sin_q, cos_q;          ///< (nq) sin and cos of every entry of q (CRBA, in one vector loop)
   Eigen::LLT<MatrixX> llt;       ///< Cholesky factor of M (CRBA + Cholesky dynamics)
   std::vector<Force> fext_zero;  ///< (nbodies) zeros
 

@@ -75,12 +75,16 @@ inline void quaternionToRotation(const double* q, Matrix3& R) {
 }
 }  // namespace detail
 
-/// X_PC = X_PJ · X_J(q): the child body's pose in its parent for joint configuration q.
-inline void jointPlacement(const Joint& j, const double* q, Transform& X_PC) {
+/// Offset in the joint's q of the angle whose sine and cosine its placement needs, or −1.
+inline int jointAngleOffset(const Joint& j) {
+  return j.type == JointType::Revolute ? 0 : j.type == JointType::Planar ? 2 : -1;
+}
+
+/// X_PC = X_PJ · X_J(q) given s = sin and c = cos of the joint's angle q[jointAngleOffset(j)]
+/// (unused for the other joints), so that a caller can compute them for all joints at once.
+inline void jointPlacement(const Joint& j, const double* q, double s, double c, Transform& X_PC) {
   switch (j.type) {
     case JointType::Revolute: {
-      double s, c;
-      detail::sinCos(q[0], s, c);
       const Matrix3& R = j.placement.rotation;
       if (j.aligned_axis >= 0) {  // R · R_axis(q) touches only the two other columns
         const int a = j.aligned_axis, b = (a + 1) % 3, d = (a + 2) % 3;
@@ -98,8 +102,6 @@ inline void jointPlacement(const Joint& j, const double* q, Transform& X_PC) {
       X_PC.translation.noalias() = j.placement.translation + j.placement.rotation * (q[0] * j.axis);
       break;
     case JointType::Planar: {
-      double s, c;
-      detail::sinCos(q[2], s, c);
       Matrix3 Rz;
       Rz << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
       X_PC.rotation.noalias() = j.placement.rotation * Rz;
@@ -114,6 +116,13 @@ inline void jointPlacement(const Joint& j, const double* q, Transform& X_PC) {
       break;
     }
   }
+}
+
+/// X_PC = X_PJ · X_J(q): the child body's pose in its parent for joint configuration q.
+inline void jointPlacement(const Joint& j, const double* q, Transform& X_PC) {
+  double s = 0.0, c = 1.0;
+  if (const int a = jointAngleOffset(j); a >= 0) detail::sinCos(q[a], s, c);
+  jointPlacement(j, q, s, c, X_PC);
 }
 
 /// Motion subspace S (6 × nv) of a multi-DOF joint in child coordinates (Featherstone
