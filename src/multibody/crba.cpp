@@ -11,19 +11,31 @@ namespace freefloat {
 
 namespace {
 
-/// M's column k from the diagonal to row end − 1, M_rk = F_rᵀ S_k: six axpys over F's
-/// contiguous rows (vectorised, no horizontal sums); then row k, M's upper triangle, by symmetry.
-void massMatrixColumn(const Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor>& F,
-                      const Eigen::Ref<const Vector6>& S_k, int k, int end, MatrixX& M) {
-  const Eigen::Index nv = M.rows();
-  const double* f = F.data();
-  const double s0 = S_k[0], s1 = S_k[1], s2 = S_k[2], s3 = S_k[3], s4 = S_k[4], s5 = S_k[5];
-  double* __restrict Mk = M.col(k).data();
-#pragma clang loop vectorize_width(4) interleave_count(1)
-  for (Eigen::Index r = k; r < end; ++r)
-    Mk[r] = s0 * f[r] + s1 * f[nv + r] + s2 * f[2 * nv + r] + s3 * f[3 * nv + r] + s4 * f[4 * nv + r] +
-            s5 * f[5 * nv + r];
-#pragma clang loop vectorize(disable)
+using RowMajor6X = Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor>;
+
+/// Rows [r, r + W) of M's column k: M_rk = F_rᵀ S_k as six axpys over F's contiguous rows.
+template <int W>
+inline void massMatrixRows(const RowMajor6X& F, const double* S_k, Eigen::Index r, double* Mk) {
+  using Block = Eigen::Array<double, W, 1>;
+  const Eigen::Index nv = F.cols();
+  const double* f = F.data() + r;
+  Block m = S_k[0] * Eigen::Map<const Block>(f);
+  for (int c = 1; c < 6; ++c) m += S_k[c] * Eigen::Map<const Block>(f + c * nv);
+  Eigen::Map<Block>(Mk + r) = m;
+}
+
+/// M's column k from the diagonal to row end − 1, four rows at a time (the last four again,
+/// overlapping, rather than a scalar tail); then row k, M's upper triangle, by symmetry.
+inline void massMatrixColumn(const RowMajor6X& F, const double* S_k, int k, int end, MatrixX& M) {
+  double* Mk = M.col(k).data();
+  if (end - k >= 4) {
+    Eigen::Index r = k;
+    for (; r + 4 <= end; r += 4) massMatrixRows<4>(F, S_k, r, Mk);
+    if (r < end) massMatrixRows<4>(F, S_k, end - 4, Mk);
+  } else {
+    for (Eigen::Index r = k; r < end; ++r) massMatrixRows<1>(F, S_k, r, Mk);
+  }
+#pragma clang loop vectorize(disable)  // strided stores: the vectoriser's scatter costs more
   for (Eigen::Index r = k + 1; r < end; ++r) M(k, r) = Mk[r];
 }
 
@@ -39,7 +51,10 @@ const MatrixX& crba(const Model& model, Data& data, ConstVectorRef q) {
     jointPlacement(j, q.data() + j.idx_q, data.sin_q[angle], data.cos_q[angle], data.X_parent[i]);
     const Transform& X_W = data.X_world[i] = data.X_world[j.parent] * data.X_parent[i];
     data.Ic[i] = model.inertia(i).expressedIn(X_W);
-    detail::worldJointAxes(j, q, X_W, data.S[i], data.J);
+    if (j.nv == 1)
+      detail::worldJointAxis(j, X_W, data.J.col(j.idx_v).data());
+    else
+      detail::worldJointAxes(j, q, X_W, data.S[i], data.J);
   }
 
   // Inbound: composite inertias. For k in the subtree of i, M_ki = S_iᵀ I_c,k S_k (all in
@@ -58,7 +73,8 @@ const MatrixX& crba(const Model& model, Data& data, ConstVectorRef q) {
       data.F.col(j.idx_v).head<3>() += (j.gear_ratio * j.rotor_inertia) * a_W;
     }
     const int end = j.idx_v + model.nvSubtree(i);
-    for (int k = j.idx_v; k < j.idx_v + j.nv; ++k) massMatrixColumn(data.F, data.J.col(k), k, end, data.M);
+    for (int k = j.idx_v; k < j.idx_v + j.nv; ++k)
+      massMatrixColumn(data.F, data.J.col(k).data(), k, end, data.M);
     if (j.nv == 1) {
       double& Mii = data.M(j.idx_v, j.idx_v);
       Mii += j.armature;

@@ -38,17 +38,25 @@ inline Vector3 rotatedAxis(const Joint& j, const Matrix3& R) {
   return j.aligned_axis >= 0 ? Vector3(R.col(j.aligned_axis)) : Vector3(R * j.axis);
 }
 
+/// A 1-DOF joint's motion axis in world coordinates, [a; p × a] or [0; a], into out[0..6).
+inline void worldJointAxis(const Joint& j, const Transform& X_W, double* out) {
+  const Vector3 a = rotatedAxis(j, X_W.rotation);
+  const Vector3& p = X_W.translation;
+  if (j.type == JointType::Revolute) {
+    out[0] = a.x(), out[1] = a.y(), out[2] = a.z();
+    out[3] = p.y() * a.z() - p.z() * a.y(), out[4] = p.z() * a.x() - p.x() * a.z();
+    out[5] = p.x() * a.y() - p.y() * a.x();
+  } else {
+    out[0] = out[1] = out[2] = 0.0;
+    out[3] = a.x(), out[4] = a.y(), out[5] = a.z();
+  }
+}
+
 /// Joint i's motion axes in world coordinates into data.J (its nv columns), given
 /// data.X_world[i]; shared by CRBA and the Jacobians.
 inline void worldJointAxes(const Joint& j, const Eigen::Ref<const VectorX>& q, const Transform& X_W,
                            Matrix6& S, Matrix6X& J) {
-  if (j.nv == 1) {
-    const Vector3 a = rotatedAxis(j, X_W.rotation);
-    const bool revolute = j.type == JointType::Revolute;
-    J.col(j.idx_v).head<3>() = revolute ? a : Vector3::Zero();
-    J.col(j.idx_v).tail<3>() = revolute ? Vector3(X_W.translation.cross(a)) : a;
-    return;
-  }
+  if (j.nv == 1) return worldJointAxis(j, X_W, J.col(j.idx_v).data());
   multiDofSubspace(j, q.data() + j.idx_q, S);
   for (int k = 0; k < j.nv; ++k) J.col(j.idx_v + k) = X_W.act(Motion(Vector6(S.col(k)))).vector();
 }
