@@ -13,30 +13,46 @@ namespace {
 
 using RowMajor6X = Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor>;
 
-/// Rows [r, r + W) of M's column k: M_rk = F_rᵀ S_k as six axpys over F's contiguous rows.
+/// Rows [r, r + W) of M's column k, M_rk = F_rᵀ S_k as six axpys over F's contiguous rows, and
+/// by symmetry the same entries of row k (M's upper triangle), stored from the registers.
 template <int W>
-inline void massMatrixRows(const RowMajor6X& F, const double* S_k, Eigen::Index r, double* Mk) {
+inline void massMatrixRows(const RowMajor6X& F, const double* S_k, Eigen::Index k, Eigen::Index r,
+                           MatrixX& M) {
   using Block = Eigen::Array<double, W, 1>;
   const Eigen::Index nv = F.cols();
   const double* f = F.data() + r;
   Block m = S_k[0] * Eigen::Map<const Block>(f);
   for (int c = 1; c < 6; ++c) m += S_k[c] * Eigen::Map<const Block>(f + c * nv);
-  Eigen::Map<Block>(Mk + r) = m;
+  Eigen::Map<Block>(M.col(k).data() + r) = m;
+  for (int l = 0; l < W; ++l) M(k, r + l) = m[l];
 }
 
-/// M's column k from the diagonal to row end − 1, four rows at a time (the last four again,
-/// overlapping, rather than a scalar tail); then row k, M's upper triangle, by symmetry.
+/// M's column k and row k from the diagonal to index end − 1, four entries at a time (the last
+/// four again, overlapping, rather than a scalar tail).
 inline void massMatrixColumn(const RowMajor6X& F, const double* S_k, int k, int end, MatrixX& M) {
-  double* Mk = M.col(k).data();
   if (end - k >= 4) {
     Eigen::Index r = k;
-    for (; r + 4 <= end; r += 4) massMatrixRows<4>(F, S_k, r, Mk);
-    if (r < end) massMatrixRows<4>(F, S_k, end - 4, Mk);
+    for (; r + 4 <= end; r += 4) massMatrixRows<4>(F, S_k, k, r, M);
+    if (r < end) massMatrixRows<4>(F, S_k, k, end - 4, M);
   } else {
-    for (Eigen::Index r = k; r < end; ++r) massMatrixRows<1>(F, S_k, r, Mk);
+    for (Eigen::Index r = k; r < end; ++r) massMatrixRows<1>(F, S_k, k, r, M);
   }
-#pragma clang loop vectorize(disable)  // strided stores: the vectoriser's scatter costs more
-  for (Eigen::Index r = k + 1; r < end; ++r) M(k, r) = Mk[r];
+}
+
+/// F_k = I S_k (momentum per unit q̇_k) into column k of F, from the 6 entries of S_k.
+inline void compositeTimesAxis(const Inertia& I, const double* S, RowMajor6X& F, int k) {
+  const Eigen::Index nv = F.cols();
+  double* f = F.data() + k;
+  const Matrix3& Ir = I.rotational;
+  const Vector3& h = I.first_moment;
+  const double w0 = S[0], w1 = S[1], w2 = S[2], v0 = S[3], v1 = S[4], v2 = S[5];
+  // [Ī ω + h × v; m v − h × ω]; Ī is symmetric, so its columns serve as rows.
+  f[0] = Ir(0, 0) * w0 + Ir(1, 0) * w1 + Ir(2, 0) * w2 + (h[1] * v2 - h[2] * v1);
+  f[nv] = Ir(0, 1) * w0 + Ir(1, 1) * w1 + Ir(2, 1) * w2 + (h[2] * v0 - h[0] * v2);
+  f[2 * nv] = Ir(0, 2) * w0 + Ir(1, 2) * w1 + Ir(2, 2) * w2 + (h[0] * v1 - h[1] * v0);
+  f[3 * nv] = I.mass * v0 - (h[1] * w2 - h[2] * w1);
+  f[4 * nv] = I.mass * v1 - (h[2] * w0 - h[0] * w2);
+  f[5 * nv] = I.mass * v2 - (h[0] * w1 - h[1] * w0);
 }
 
 }  // namespace
@@ -64,8 +80,7 @@ const MatrixX& crba(const Model& model, Data& data, ConstVectorRef q) {
   for (int i = n - 1; i >= 1; --i) {
     const Joint& j = model.joint(i);
     const Inertia& Ic = data.Ic[i];
-    for (int k = j.idx_v; k < j.idx_v + j.nv; ++k)
-      data.F.col(k) = (Ic * Motion(Vector6(data.J.col(k)))).vector();
+    for (int k = j.idx_v; k < j.idx_v + j.nv; ++k) compositeTimesAxis(Ic, data.J.col(k).data(), data.F, k);
     const Vector3 a_W = detail::rotatedAxis(j, data.X_world[i].rotation);  // the rotor's axis, if any
     if (j.hasRotor()) {
       // Rotor on the parent, about the world axis a_W: its momentum per unit q̇ is N J_m a_W
