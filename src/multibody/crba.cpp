@@ -55,6 +55,19 @@ inline void compositeTimesAxis(const Inertia& I, const double* S, RowMajor6X& F,
   f[5 * nv] = I.mass * v2 - (h[0] * w1 - h[1] * w0);
 }
 
+/// I += J a aᵀ, the spin inertia of a rotor about the unit axis a: six products, nine sums.
+inline void addRotorInertia(double J, const Vector3& a, Matrix3& I) {
+  const Vector3 Ja = J * a;
+  for (int c = 0; c < 3; ++c) {
+    I(c, c) += Ja[c] * a[c];
+    for (int r = c + 1; r < 3; ++r) {
+      const double e = Ja[r] * a[c];
+      I(r, c) += e;
+      I(c, r) += e;
+    }
+  }
+}
+
 }  // namespace
 
 const MatrixX& crba(const Model& model, Data& data, ConstVectorRef q) {
@@ -81,7 +94,8 @@ const MatrixX& crba(const Model& model, Data& data, ConstVectorRef q) {
     const Joint& j = model.joint(i);
     const Inertia& Ic = data.Ic[i];
     for (int k = j.idx_v; k < j.idx_v + j.nv; ++k) compositeTimesAxis(Ic, data.J.col(k).data(), data.F, k);
-    const Vector3 a_W = detail::rotatedAxis(j, data.X_world[i].rotation);  // the rotor's axis, if any
+    // The rotor's world axis, if any: S's angular part for a revolute joint, its linear part else.
+    const Vector3 a_W = data.J.col(j.idx_v).segment<3>(j.type == JointType::Revolute ? 0 : 3);
     if (j.hasRotor()) {
       // Rotor on the parent, about the world axis a_W: its momentum per unit q̇ is N J_m a_W
       // (III.59), coupling q̇ to every ancestor's motion; its own spin adds N² J_m (III.61).
@@ -103,7 +117,7 @@ const MatrixX& crba(const Model& model, Data& data, ConstVectorRef q) {
     }
     if (j.parent > 0) {
       data.Ic[j.parent] += Ic;
-      if (j.hasRotor()) data.Ic[j.parent].rotational += Inertia::rotor(j.rotor_inertia, a_W).rotational;
+      if (j.hasRotor()) addRotorInertia(j.rotor_inertia, a_W, data.Ic[j.parent].rotational);
     }
   }
   return data.M;
