@@ -124,8 +124,16 @@ void PropertyTree::checkNew(std::string_view path, std::string_view unit,
   validatePropertyPath(path);
   validateUnit(path, unit);
   if (index_.contains(path)) throw PropertyError("property " + quoted(path) + " is already in the tree");
-  if (std::find(pending.begin(), pending.end(), path) != pending.end())
-    throw PropertyError("property " + quoted(path) + " is given twice");
+  // The paths of the same addVector call must not clash with one another either.
+  for (const std::string& other : pending) {
+    if (other == path) throw PropertyError("property " + quoted(path) + " is given twice");
+    if (path.starts_with(other + "/"))
+      throw PropertyError("property " + quoted(path) + ": " + quoted(other) +
+                          " is a property, so it cannot be a group");
+    if (other.starts_with(std::string(path) + "/"))
+      throw PropertyError("property " + quoted(path) + ": that path is a group of properties (e.g. " + other +
+                          "); a property is a leaf of the tree");
+  }
   if (auto g = groups_.find(path); g != groups_.end()) {
     const auto child = index_.lower_bound(std::string(path) + "/");
     throw PropertyError("property " + quoted(path) + ": that path is a group of " +
@@ -162,9 +170,11 @@ PropertyBlock PropertyTree::addVectorImpl(std::string_view prefix, std::span<con
   std::vector<std::string> paths;
   paths.reserve(names.size());
   for (std::size_t k = 0; k < names.size(); ++k) {
-    if (names[k].empty() || !std::all_of(names[k].begin(), names[k].end(), isSegmentChar))
-      throw PropertyError("properties under " + quoted(prefix) + ": name " + quoted(names[k]) +
-                          " is not a path segment (letters, digits and '_')");
+    const std::string_view name = names[k];
+    if (name.empty() || name.front() == '/' ||
+        !std::all_of(name.begin(), name.end(), [](char c) { return isSegmentChar(c) || c == '/'; }))
+      throw PropertyError("properties under " + quoted(prefix) + ": name " + quoted(name) +
+                          " is not a relative path (segments of letters, digits and '_', separated by '/')");
     std::string path = std::string(prefix) + "/" + std::string(names[k]);
     checkNew(path, units[units.size() == 1 ? 0 : k], paths);
     paths.push_back(std::move(path));

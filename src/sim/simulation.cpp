@@ -49,6 +49,14 @@ std::vector<std::string> coordinateUnits(const Model& m, bool velocity) {
 
 }  // namespace
 
+PropertyBlock Simulation::addBlock(const std::string& prefix, const std::vector<std::string>& names,
+                                   const std::vector<std::string>& units) {
+  // One add() per signal with its own unit: a group's handles are consecutive, a block.
+  const PropertyBlock b{tree_.size(), static_cast<int>(names.size())};
+  for (std::size_t k = 0; k < names.size(); ++k) tree_.add(prefix + "/" + names[k], units[k]);
+  return b;
+}
+
 Simulation::Simulation(PlantDescription plant, RunSpec spec)
     : plant_(std::move(plant)), spec_(std::move(spec)) {
   const Model& m = plant_.model();
@@ -68,15 +76,8 @@ Simulation::Simulation(PlantDescription plant, RunSpec spec)
   time_ = tree_.add("/time", "s", "simulated time");
   const auto qn = coordinateNames(m, false), vn = coordinateNames(m, true);
   const auto qu = coordinateUnits(m, false), vu = coordinateUnits(m, true);
-  // One add() per signal, in order: the handles of a group are consecutive, a block.
-  const auto block = [this](const std::string& prefix, const std::vector<std::string>& names,
-                            const std::vector<std::string>& units) {
-    const PropertyBlock b{tree_.size(), static_cast<int>(names.size())};
-    for (std::size_t k = 0; k < names.size(); ++k) tree_.add(prefix + "/" + names[k], units[k]);
-    return b;
-  };
-  q_block_ = block("/q", qn, qu);
-  v_block_ = block("/v", vn, vu);
+  q_block_ = addBlock("/q", qn, qu);
+  v_block_ = addBlock("/v", vn, vu);
   std::vector<std::string> inputs, input_units, drives;
   for (const DriveSpec& d : plant_.description().drives) {
     inputs.push_back("voltage/" + d.joint);
@@ -87,7 +88,7 @@ Simulation::Simulation(PlantDescription plant, RunSpec spec)
     inputs.push_back("thrust/T" + std::to_string(k + 1));
     input_units.emplace_back("N");
   }
-  u_block_ = block("/u", inputs, input_units);
+  u_block_ = addBlock("/u", inputs, input_units);
   current_block_ = tree_.addVector("/drive/current", drives, "A");
   if (plant_.hasSensor())
     wrench_block_ = tree_.addVector("/ft/wrench", {"fx", "fy", "fz", "tx", "ty", "tz"},

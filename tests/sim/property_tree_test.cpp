@@ -207,8 +207,21 @@ TEST(PropertyTree, AddVectorIsAllOrNothing) {
             }),
             "property '/u/rp_y' is already in the tree");
   EXPECT_EQ(errorOf([&] { tree.addVector("/v", {"a", "a"}, "V"); }), "property '/v/a' is given twice");
-  EXPECT_EQ(errorOf([&] { tree.addVector("/v", {"V:rp_x"}, "V"); }),
-            "properties under '/v': name 'V:rp_x' is not a path segment (letters, digits and '_')");
+  EXPECT_EQ(
+      errorOf([&] { tree.addVector("/v", {"V:rp_x"}, "V"); }),
+      "properties under '/v': name 'V:rp_x' is not a relative path (segments of letters, digits and '_', "
+      "separated by '/')");
+  EXPECT_EQ(errorOf([&] {
+              tree.addVector("/v", {"a", "a/b"}, "V");
+            }),
+            "property '/v/a/b': '/v/a' is a property, so it cannot be a group");
+  EXPECT_EQ(
+      errorOf([&] {
+        tree.addVector("/v", {"a/b", "a"}, "V");
+      }),
+      "property '/v/a': that path is a group of properties (e.g. /v/a/b); a property is a leaf of the tree");
+  EXPECT_EQ(errorOf([&] { tree.addVector("/v", {"a//b"}, "V"); }),
+            "property path '/v/a//b': segment 3 is empty ('//')");
   EXPECT_EQ(errorOf([&] {
               tree.addVector("/v", {"a", "b"}, {"V", "V", "V"});
             }),
@@ -218,6 +231,13 @@ TEST(PropertyTree, AddVectorIsAllOrNothing) {
   EXPECT_EQ(u.first, 1);
   EXPECT_EQ(u.size, 2);
   EXPECT_EQ(tree.resolve("/u/rp_psi"), u[1]);
+  // Names may be relative paths: a planar root's coordinates, grouped inputs.
+  const PropertyBlock q =
+      tree.addVector("/q", {"root/x", "root/y", "root/psi", "sr_wheel"}, {"m", "m", "rad", "rad"});
+  EXPECT_EQ(q.first, 3);
+  EXPECT_EQ(tree.path(q[2]), "/q/root/psi");
+  EXPECT_EQ(tree.unit(q[2]), "rad");
+  EXPECT_EQ(tree.match("/q/root/*").size(), 3U);
 }
 
 TEST(PropertyTree, TopLevelNames) {

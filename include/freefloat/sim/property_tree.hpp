@@ -47,8 +47,9 @@ class PropertyTree {
   /// group of other properties (or under a property): a property is a leaf of the tree.
   Property add(std::string_view path, std::string_view unit, std::string_view description = {});
 
-  /// Registers prefix/name for each name, with one unit or one unit per name; all or none
-  /// (a bad name registers nothing). The handles are consecutive: a PropertyBlock.
+  /// Registers prefix/name for each name (a segment, or a relative path: "root/x"), with one
+  /// unit or one unit per name; all or none (a bad name registers nothing). The handles are
+  /// consecutive: a PropertyBlock.
   PropertyBlock addVector(std::string_view prefix, std::span<const std::string> names, std::string_view unit,
                           std::string_view description = {});
   PropertyBlock addVector(std::string_view prefix, std::initializer_list<std::string_view> names,

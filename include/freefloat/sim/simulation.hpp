@@ -59,6 +59,8 @@ class Simulation {
   [[nodiscard]] const VectorX& v() const { return v_; }
 
  private:
+  PropertyBlock addBlock(const std::string& prefix, const std::vector<std::string>& names,
+                         const std::vector<std::string>& units);
   void publish(double t);
   [[nodiscard]] std::string coordinateSignal(int index) const;
 
