@@ -14,10 +14,10 @@
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "freefloat/integrate/integrator.hpp"
+#include "freefloat/io/scenario.hpp"
 #include "freefloat/io/urdf_loader.hpp"
 #include "freefloat/multibody/energy.hpp"
 #include "freefloat/multibody/momentum.hpp"
-#include "freefloat/plant/testbed_models.hpp"
 
 namespace freefloat::apps {
 
@@ -25,8 +25,8 @@ namespace {
 
 constexpr const char* kHelp = R"(Usage: freefloat simulate SYSTEM [OPTIONS]
 
-Integrates a shipped plant (URDF in models/ plus its drives, thrusters and sensor; see
-docs/plant.md) from rest at the neutral configuration, under constant inputs held at every
+Integrates a shipped plant (models/planar_space_robot.yaml, planar_testbed.yaml,
+spatial_testbed.yaml: a URDF plus its drives, thrusters and sensor; docs/plant.md) from rest at the neutral configuration, under constant inputs held at every
 period (zero-order hold), and prints a summary: the run's cost, the final state, the SR's
 momentum about the world origin, the energy, the sensor's wrench and the drive currents.
 
@@ -129,11 +129,11 @@ PlantDescription shippedPlant(const SimulateOptions& o) {
   const std::string dir = o.models_dir + "/";
   PlantDescription d;
   if (o.system == "planar-sr") {
-    d = planarSpaceRobot(loadUrdf(dir + "space_robot_planar.urdf", {RootJoint::Planar}));
+    d = loadPlantFile(dir + "planar_space_robot.yaml");
   } else if (o.system == "planar-testbed") {
-    d = planarTestbed(loadUrdf(dir + "planar_testbed.urdf"));
+    d = loadPlantFile(dir + "planar_testbed.yaml");
   } else if (o.system == "spatial-testbed") {
-    d = spatialTestbed(loadUrdf(dir + "spatial_testbed.urdf"));
+    d = loadPlantFile(dir + "spatial_testbed.yaml");
   } else {
     throw UsageError("unknown system '" + o.system +
                      "'; expected planar-sr, planar-testbed or spatial-testbed");

@@ -36,9 +36,9 @@ target_link_libraries(freefloat_bench PRIVATE freefloat_io benchmark::benchmark 
 # freefloat_plant_bench: the plant layer's dynamics(x, u) beside ABA alone.
 add_executable(freefloat_plant_bench plant_bench.cpp)
 target_compile_definitions(freefloat_plant_bench PRIVATE FREEFLOAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(freefloat_plant_bench PRIVATE freefloat_plant freefloat_io benchmark::benchmark freefloat_warnings)
+target_link_libraries(freefloat_plant_bench PRIVATE freefloat_scenario benchmark::benchmark freefloat_warnings)
 
 # freefloat_integrator_study: stable steps, errors and speeds of the integrators (docs/plant.md).
 add_executable(freefloat_integrator_study integrator_study.cpp)
 target_compile_definitions(freefloat_integrator_study PRIVATE FREEFLOAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(freefloat_integrator_study PRIVATE freefloat_plant freefloat_integrate freefloat_io freefloat_warnings)
+target_link_libraries(freefloat_integrator_study PRIVATE freefloat_scenario freefloat_warnings)

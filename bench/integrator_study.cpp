@@ -12,8 +12,8 @@
 
 #include "freefloat/integrate/dormand_prince.hpp"
 #include "freefloat/integrate/integrator.hpp"
+#include "freefloat/io/scenario.hpp"
 #include "freefloat/io/urdf_loader.hpp"
-#include "freefloat/plant/testbed_models.hpp"
 
 namespace ff = freefloat;
 
@@ -115,7 +115,7 @@ std::optional<double> largestStableStep(ff::Plant& plant, ff::IntegratorKind kin
 }
 
 void integratorTable(double duration) {
-  ff::Plant plant(ff::planarTestbed(ff::loadUrdf(modelPath("planar_testbed.urdf"))));
+  ff::Plant plant(ff::loadPlantFile(modelPath("planar_testbed.yaml")));
   const int wheel = plant.model().joint(*plant.model().jointId("sr_wheel")).idx_q;
   std::printf("## Integrators on the planar testbed (Mini40 sensor, %.0f s, inputs held %.0f ms)\n\n",
               duration, kHold * 1e3);
@@ -158,8 +158,7 @@ void integratorTable(double duration) {
 void coulombTable(double duration) {
   std::printf("## Coulomb smoothing width on the planar SR (free-floating, %.0f s)\n\n", duration);
   auto make = [](double w_rot) {
-    ff::PlantDescription d =
-        ff::planarSpaceRobot(ff::loadUrdf(modelPath("space_robot_planar.urdf"), {ff::RootJoint::Planar}));
+    ff::PlantDescription d = ff::loadPlantFile(modelPath("planar_space_robot.yaml"));
     d.coulomb_width_rotary = w_rot;
     return d;
   };

@@ -6,10 +6,10 @@
 
 #include <benchmark/benchmark.h>
 
+#include "freefloat/io/scenario.hpp"
 #include "freefloat/io/urdf_loader.hpp"
 #include "freefloat/multibody/aba.hpp"
 #include "freefloat/multibody/configuration.hpp"
-#include "freefloat/plant/testbed_models.hpp"
 
 namespace ff = freefloat;
 
@@ -60,10 +60,9 @@ void registerCase(const std::string& key, ff::PlantDescription d) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  registerCase("planar11", ff::planarTestbed(ff::loadUrdf(modelPath("planar_testbed.urdf"))));
-  registerCase("spatial19", ff::spatialTestbed(ff::loadUrdf(modelPath("spatial_testbed.urdf"))));
-  registerCase("planar_sr8", ff::planarSpaceRobot(ff::loadUrdf(modelPath("space_robot_planar.urdf"),
-                                                               {ff::RootJoint::Planar})));
+  registerCase("planar11", ff::loadPlantFile(modelPath("planar_testbed.yaml")));
+  registerCase("spatial19", ff::loadPlantFile(modelPath("spatial_testbed.yaml")));
+  registerCase("planar_sr8", ff::loadPlantFile(modelPath("planar_space_robot.yaml")));
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

@@ -22,7 +22,8 @@ add_library(freefloat::multibody ALIAS freefloat_multibody)
 
 # Layer io: URDF in (liburdfdom, with tinyxml2 for line numbers and extensions).
 add_library(freefloat_io
-  io/urdf_loader.cpp)
+  io/urdf_loader.cpp
+  io/urdf_writer.cpp)
 target_include_directories(freefloat_io PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_include_directories(freefloat_io SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(freefloat_io PUBLIC freefloat_multibody PRIVATE ${urdfdom_LIBRARIES} tinyxml2::tinyxml2 freefloat_warnings)

@@ -18,7 +18,8 @@ freefloat_test(multibody_tests
   multibody/analytic_test.cpp
   multibody/sin_cos_test.cpp)
 freefloat_test(io_tests
-  io/urdf_loader_test.cpp)
+  io/urdf_loader_test.cpp
+  io/urdf_writer_test.cpp)
 freefloat_test(scenario_tests
   io/scenario_test.cpp)
 target_link_libraries(scenario_tests PRIVATE freefloat_scenario GTest::gmock)

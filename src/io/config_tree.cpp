@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "diagnostics.hpp"
+
 #include <algorithm>
 #include <fstream>
 #include <sstream>
@@ -214,24 +216,8 @@ void applyOverride(ConfigNode& root, const std::string& assignment) {
 }
 
 std::optional<std::string> didYouMean(std::string_view word, std::span<const std::string> candidates) {
-  std::optional<std::string> best;
-  std::size_t best_distance = std::max<std::size_t>(2, word.size() / 3) + 1;  // suggest only near misses
-  for (const std::string& c : candidates) {
-    // Levenshtein distance, two rows.
-    std::vector<std::size_t> prev(c.size() + 1), cur(c.size() + 1);
-    for (std::size_t j = 0; j <= c.size(); ++j) prev[j] = j;
-    for (std::size_t i = 1; i <= word.size(); ++i) {
-      cur[0] = i;
-      for (std::size_t j = 1; j <= c.size(); ++j)
-        cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (word[i - 1] == c[j - 1] ? 0 : 1)});
-      std::swap(prev, cur);
-    }
-    if (prev[c.size()] < best_distance) {
-      best_distance = prev[c.size()];
-      best = c;
-    }
-  }
-  return best;
+  return io_detail::closestName(word,
+                                candidates);  // the URDF loader's rule: at most 2 edits, under half the word
 }
 
 }  // namespace freefloat

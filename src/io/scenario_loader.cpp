@@ -368,6 +368,10 @@ Scenario loadScenario(const std::filesystem::path& path, std::span<const std::st
   return interpretScenario(root, path);
 }
 
+PlantDescription loadPlantFile(const std::filesystem::path& path, std::span<const std::string> overrides) {
+  return loadScenario(path, overrides).plant;
+}
+
 Scenario loadScenarioString(const std::string& text, const std::string& source,
                             const std::filesystem::path& base_dir, std::span<const std::string> overrides) {
   ConfigNode root = loadConfigString(text, source, base_dir);

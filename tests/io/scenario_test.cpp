@@ -10,7 +10,6 @@
 
 #include "freefloat/io/scenario.hpp"
 #include "freefloat/multibody/configuration.hpp"
-#include "freefloat/plant/testbed_models.hpp"
 
 namespace freefloat {
 namespace {
@@ -22,31 +21,24 @@ std::filesystem::path source(const std::string& rel) {
   return std::filesystem::path(dir ? dir : ".") / rel;
 }
 
-// The plants the YAML files describe are the plants testbed_models.cpp builds: same inputs,
-// same q̈ at random states and inputs.
-void expectSamePlant(const PlantDescription& from_file, const PlantDescription& from_code) {
-  Plant a(from_file), b(from_code);
-  ASSERT_EQ(a.inputNames(), b.inputNames());
-  std::mt19937 rng(3);
-  for (int trial = 0; trial < 3; ++trial) {
-    VectorX q = randomConfiguration(a.model(), rng);
-    for (int i = 1; i < a.model().nbodies(); ++i)
-      if (a.model().joint(i).compliance) q[a.model().joint(i).idx_q] *= 1e-4;
-    const VectorX v = VectorX::Random(a.model().nv());
-    const VectorX u = 5.0 * VectorX::Random(a.nu());
-    VectorX qa(a.model().nv()), qb(b.model().nv());
-    a.setInput(u);
-    b.setInput(u);
-    a.acceleration(0.0, q, v, qa);
-    b.acceleration(0.0, q, v, qb);
-    EXPECT_LT((qa - qb).norm(), 1e-12 * std::max(1.0, qb.norm())) << (qa - qb).transpose();
-  }
+const DcDrive& driveOf(const PlantDescription& d, const std::string& joint) {
+  for (const DriveSpec& s : d.drives)
+    if (s.joint == joint) return s.drive;
+  throw std::runtime_error("no drive on " + joint);
 }
 
 TEST(Scenario, ShippedScenariosBuildTheShippedPlants) {
   const Scenario sr = loadScenario(source("scenarios/planar_space_robot.yaml"));
-  expectSamePlant(sr.plant, planarSpaceRobot(loadUrdf(source("models/space_robot_planar.urdf").string(),
-                                                      {RootJoint::Planar})));
+  // The MX-28's numbers reproduce its datasheet [H3.6]: 55 rpm no-load at 12 V against the
+  // URDF's joint friction, and 1.786 N·m/A × 1.4 A = 2.5 N·m at stall.
+  const DcDrive& mx28 = driveOf(sr.plant, "sr_joint1");
+  const double w_nl = 55.0 * 2.0 * M_PI / 60.0;
+  const Joint& j1 = sr.plant.model.joint(*sr.plant.model.jointId("sr_joint1"));
+  EXPECT_NEAR(evaluateDrive(mx28, 12.0, w_nl, 0.0).joint_force,
+              j1.coulomb_friction + j1.viscous_friction * w_nl, 1e-12);
+  EXPECT_NEAR(evaluateDrive(mx28, 12.0, 0.0, 0.0).current, 1.4, 1e-12);
+  EXPECT_NEAR(193.0 * mx28.motor.torque_constant * 1.4, 2.5, 1e-3);
+  EXPECT_EQ(sr.plant.thrusters.size(), 8);
   EXPECT_EQ(sr.root, RootJoint::Planar);
   ASSERT_EQ(sr.run.inputs.size(), 13u);
   EXPECT_EQ(sr.run.inputs[1].name, "V:sr_joint1");
@@ -60,14 +52,25 @@ TEST(Scenario, ShippedScenariosBuildTheShippedPlants) {
   ASSERT_EQ(sr.visuals.size(), 2u);
 
   const Scenario tb = loadScenario(source("scenarios/planar_testbed.yaml"));
-  expectSamePlant(tb.plant, planarTestbed(loadUrdf(source("models/planar_testbed.urdf").string())));
+  // The RE 65 on the Cartesian axes [H4.1] through 4.3:1 and the 10 mm screw.
+  const DcDrive& re65 = driveOf(tb.plant, "rp_x");
+  EXPECT_NEAR(re65.transmission.ratio, 4.3 * 2 * M_PI / 0.010, 1e-9);
+  EXPECT_NEAR(re65.transmission.efficiency, 0.81, 1e-15);
+  EXPECT_NEAR(re65.motor.coulomb_friction, 0.123 * 0.289, 1e-15);  // the 0.289 A no-load current
+  EXPECT_EQ(tb.plant.sensor_joints, (std::vector<std::string>{"ft_x", "ft_y", "ft_rz"}));
   EXPECT_EQ(tb.run.inputs[0].name, "V:rp_x");  // the URDF's order, whatever the include order
 }
 
 TEST(Scenario, TheSpatialPlantFileBuildsTheSpatialTestbed) {
   const std::string text = "include: ../models/spatial_testbed.yaml\n";
   const Scenario s = loadScenarioString(text, "inline.yaml", source("scenarios"));
-  expectSamePlant(s.plant, spatialTestbed(loadUrdf(source("models/spatial_testbed.urdf").string())));
+  EXPECT_EQ(s.plant.drives.size(), 13u);
+  EXPECT_EQ(s.plant.sensor_joints.size(), 6u);
+  // The sized drives (EST): no-load speed 1.2 × the velocity limit, stall 2 × the effort.
+  const Joint& j = s.plant.model.joint(*s.plant.model.jointId("rp_joint1"));
+  const DcDrive& d = driveOf(s.plant, "rp_joint1");
+  EXPECT_NEAR(48.0 / (d.motor.torque_constant * d.transmission.ratio), 1.2 * j.limits.velocity, 1e-12);
+  EXPECT_NEAR(evaluateDrive(d, 48.0, 0.0, 0.0).joint_force, 2.0 * j.limits.effort, 1e-9);
 }
 
 TEST(Scenario, OverridesReplaceMergeAndCreateValues) {

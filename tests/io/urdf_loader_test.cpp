@@ -752,3 +752,27 @@ TEST_F(UrdfLoader, ShippedPlanarModelsPutTheWheelBeforeTheArmAsTheFileDoes) {
 
 }  // namespace
 }  // namespace freefloat
+
+namespace freefloat {
+namespace {
+
+TEST(UrdfLoaderNames, SuggestionsForVeryLongNamesStayCheap) {
+  // A fuzzer's case: 15 000-character names. The did-you-mean search is banded (at most two
+  // edits are suggested), so this is an ordinary error, not gigabytes of table.
+  const std::string a(15000, 'a'), b = "b" + std::string(14999, 'a');
+  const std::string xml =
+      "<robot name=\"r\"><link name=\"" + a +
+      "\"/><link name=\"c\"><inertial><mass value=\"1\"/><inertia ixx=\"1\" iyy=\"1\" izz=\"1\" "
+      "ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link><joint name=\"j\" type=\"continuous\">"
+      "<parent link=\"" +
+      b + "\"/><child link=\"c\"/></joint></robot>";
+  try {
+    (void)loadUrdfString(xml, {}, "long.urdf");
+    ADD_FAILURE() << "no error";
+  } catch (const UrdfError& e) {
+    EXPECT_NE(std::string(e.what()).find("(did you mean '" + a + "'?)"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace freefloat

@@ -137,11 +137,8 @@ std::string readFile(const std::string& path) {
 TEST(PlantDynamics, WithoutFrictionOrInputsThePlanarSpaceRobotKeepsItsEnergy) {
   Model model = loadUrdfString(withoutFriction(readFile(test::modelPath("space_robot_planar.urdf"))),
                                {RootJoint::Planar}, "space_robot_planar.urdf");
-  PlantDescription d = planarSpaceRobot(std::move(model));
-  d.drives.clear();  // an open circuit: no current, no back-EMF braking
-  d.thrusters = ThrusterSet();
-  d.thruster_body.clear();
-  Plant plant(std::move(d));
+  // No drives (an open circuit: no current, no back-EMF braking), no thrusters.
+  Plant plant(PlantDescription{.model = std::move(model)});
   VectorX q = plant.model().neutralConfiguration(), v(plant.model().nv());
   v << 0.02, -0.01, 0.05, 30.0, 0.4, -0.6, 0.8, -1.0;  // the wheel spinning, the arm swinging
   auto none = [](double, VectorX& u) { u.setZero(); };

@@ -1,10 +1,9 @@
 #pragma once
-// Shared by the plant tests: the shipped models as plants.
+// Shared by the plant tests: the shipped plants, as models/*.yaml describe them.
 #include <cstdlib>
 #include <string>
 
-#include "freefloat/io/urdf_loader.hpp"
-#include "freefloat/plant/testbed_models.hpp"
+#include "freefloat/io/scenario.hpp"
 
 namespace freefloat::test {
 
@@ -14,13 +13,11 @@ inline std::string modelPath(const std::string& file) {
 }
 
 inline PlantDescription planarSpaceRobotDescription() {
-  return planarSpaceRobot(loadUrdf(modelPath("space_robot_planar.urdf"), {RootJoint::Planar}));
+  return loadPlantFile(modelPath("planar_space_robot.yaml"));
 }
-inline PlantDescription planarTestbedDescription() {
-  return planarTestbed(loadUrdf(modelPath("planar_testbed.urdf")));
-}
+inline PlantDescription planarTestbedDescription() { return loadPlantFile(modelPath("planar_testbed.yaml")); }
 inline PlantDescription spatialTestbedDescription() {
-  return spatialTestbed(loadUrdf(modelPath("spatial_testbed.urdf")));
+  return loadPlantFile(modelPath("spatial_testbed.yaml"));
 }
 
 }  // namespace freefloat::test

@@ -216,7 +216,9 @@ TEST(Plant, APlatformTiltLetsTheWeightIntoThePlanarSensorAxes) {
 
 TEST(Plant, ModelErrorScalesTheChosenBodiesOnly) {
   const Model asr = planarSpaceRobotDescription().model;
-  const auto bodies = planarSpaceRobotBodies();
+  // The thesis's MSR: base, wheel and links (Chapter IV).
+  const std::vector<std::string> bodies{"sr_base",  "sr_wheel_link", "sr_link1",
+                                        "sr_link2", "sr_link3",      "sr_link4"};
   const Model msr = withScaledBodies(asr, bodies, 1.1);
   EXPECT_NEAR(msr.totalMass(), 1.1 * asr.totalMass(), 1e-12);
   for (int i = 1; i < asr.nbodies(); ++i) {

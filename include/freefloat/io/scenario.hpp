@@ -47,6 +47,10 @@ Scenario loadScenarioString(const std::string& text, const std::string& source,
                             const std::filesystem::path& base_dir,
                             std::span<const std::string> overrides = {});
 
+/// A plant file (models/*.yaml: a `plant:` section, with includes) as a PlantDescription.
+PlantDescription loadPlantFile(const std::filesystem::path& path,
+                               std::span<const std::string> overrides = {});
+
 /// Interprets an already merged tree (what the two above do after loading).
 Scenario interpretScenario(const ConfigNode& root, const std::filesystem::path& file);
 
