@@ -12,5 +12,6 @@ int evalCommand(std::span<const std::string> args);
 int simulateCommand(std::span<const std::string> args);
 int runScenarioCommand(std::span<const std::string> args);
 int validateCommand(std::span<const std::string> args);
+int exportUrdfCommand(std::span<const std::string> args);
 
 }  // namespace freefloat::apps

@@ -17,6 +17,7 @@ Commands:
                     (mass matrix, forward dynamics, momentum, energy; --json, --bench)
   run SCENARIO.yaml       Run a scenario file: progress, summary, CSV log (--set, --log)
   validate SCENARIO.yaml  Check a scenario file without running it
+  export-urdf SCENARIO.yaml  Write the scenario's assembled plant as one URDF
   simulate SYSTEM   Integrate a shipped plant (planar-sr, planar-testbed,
                     spatial-testbed) under constant inputs (--json, --csv)
 
@@ -44,7 +45,8 @@ int main(int argc, char** argv) {
   if (args[0] == "simulate") return freefloat::apps::simulateCommand(rest);
   if (args[0] == "run") return freefloat::apps::runScenarioCommand(rest);
   if (args[0] == "validate") return freefloat::apps::validateCommand(rest);
+  if (args[0] == "export-urdf") return freefloat::apps::exportUrdfCommand(rest);
   std::cerr << "freefloat: unknown command '" << args[0]
-            << "'; expected one of: eval, run, validate, simulate (see freefloat --help)\n";
+            << "'; expected one of: eval, run, validate, export-urdf, simulate (see freefloat --help)\n";
   return freefloat::apps::kUsage;
 }

@@ -11,6 +11,7 @@
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "freefloat/io/scenario.hpp"
+#include "freefloat/io/urdf_writer.hpp"
 #include "freefloat/sim/simulation.hpp"
 
 namespace freefloat::apps {
@@ -40,14 +41,26 @@ without running it. Prints what the run would be; exit 0 when valid, 1 with the 
 (FILE:LINE:COLUMN: key: problem; expected WHAT) when not.
 )";
 
+constexpr const char* kExportHelp =
+    R"(Usage: freefloat export-urdf SCENARIO.yaml [--set KEY.PATH=VALUE]... [--output FILE]
+
+Writes the scenario's assembled plant (its URDF with the file's and the command line's body
+overrides applied) as one URDF, with freefloat's extensions (rotors, compliance, armature).
+To FILE, or to standard output. A planar or floating root is not a URDF joint: the file's
+first comment says which root to load it with (--base in freefloat eval).
+)";
+
 struct ScenarioOptions {
   std::string file;
   std::vector<std::string> sets;
-  std::optional<std::string> log;
+  std::optional<std::string> log, output;
   bool json = false;
 };
 
-ScenarioOptions parseArguments(std::span<const std::string> args, bool run) {
+enum class Command { Run, Validate, ExportUrdf };
+
+ScenarioOptions parseArguments(std::span<const std::string> args, Command command) {
+  const bool run = command == Command::Run;
   ScenarioOptions o;
   ArgumentCursor cursor(args);
   while (cursor.next()) {
@@ -60,9 +73,13 @@ ScenarioOptions parseArguments(std::span<const std::string> args, bool run) {
       o.log = cursor.value();
     } else if (run && arg == "--json") {
       o.json = true;
+    } else if (command == Command::ExportUrdf && (arg == "--output" || arg == "-o")) {
+      o.output = cursor.value();
     } else if (cursor.isOption()) {
-      throw UsageError("unknown option '" + arg + "'; expected one of " +
-                       (run ? "--set, --duration, --log, --json, --help" : "--set, --help"));
+      throw UsageError(
+          "unknown option '" + arg + "'; expected one of " +
+          (run ? "--set, --duration, --log, --json, --help"
+               : (command == Command::ExportUrdf ? "--set, --output, --help" : "--set, --help")));
     } else if (o.file.empty()) {
       o.file = arg;
     } else {
@@ -112,7 +129,7 @@ int validateCommand(std::span<const std::string> args) {
     return kOk;
   }
   return runCommand("validate", [&] {
-    const ScenarioOptions o = parseArguments(args, false);
+    const ScenarioOptions o = parseArguments(args, Command::Validate);
     const Scenario s = loadScenario(o.file, o.sets);
     Simulation sim(s.plant, s.run);  // the property tree, so that log globs are checked too
     std::vector<std::string> columns;
@@ -139,13 +156,35 @@ int validateCommand(std::span<const std::string> args) {
   });
 }
 
+int exportUrdfCommand(std::span<const std::string> args) {
+  if (wantsHelp(args)) {
+    std::cout << kExportHelp;
+    return kOk;
+  }
+  return runCommand("export-urdf", [&] {
+    const ScenarioOptions o = parseArguments(args, Command::ExportUrdf);
+    const Scenario s = loadScenario(o.file, o.sets);
+    const std::string urdf = toUrdf(s.plant.model);  // all checks before anything is written
+    if (!o.output) {
+      std::cout << urdf;
+      return kOk;
+    }
+    writeUrdf(s.plant.model, *o.output);
+    std::cerr << "wrote " << *o.output << " (load it with --base "
+              << (s.root == RootJoint::Fixed ? "fixed"
+                                             : (s.root == RootJoint::Planar ? "planar" : "floating"))
+              << ")\n";
+    return kOk;
+  });
+}
+
 int runScenarioCommand(std::span<const std::string> args) {
   if (wantsHelp(args)) {
     std::cout << kRunHelp;
     return kOk;
   }
   return runCommand("run", [&] {
-    const ScenarioOptions o = parseArguments(args, true);
+    const ScenarioOptions o = parseArguments(args, Command::Run);
     const Scenario s = loadScenario(o.file, o.sets);
     Simulation sim(s.plant, s.run);
     const std::string log_file = o.log ? *o.log : s.run.log.file;

@@ -112,3 +112,36 @@ TEST(ValidateCommand, ShippedScenariosAreValidAndABadOneSaysWhere) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ExportUrdfCommand, TheAssembledPlantReloadsWithTheSameMassMatrix) {
+  // With a body override: the export carries the scenario's model, not the URDF it named.
+  const auto out = std::filesystem::temp_directory_path() / "freefloat_export.urdf";
+  std::filesystem::remove(out);
+  CommandResult r = runFreefloat("export-urdf " + scenario("planar_testbed.yaml") +
+                                 " --set plant.bodies.sr_link2.mass=0.3 --output " + out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("load it with --base fixed"));
+  // Both through `freefloat eval --json` at one state: the same M, to the digits printed.
+  const std::string q = "0.01,0.02,0.3,1e-5,-2e-5,1e-4,1,0.4,-0.3,0.2,-0.1";
+  const CommandResult a = runFreefloat("eval " + out.string() + " --q " + q + " --json");
+  ASSERT_EQ(a.status, 0) << a.out;
+  const CommandResult original = runFreefloat("eval " + std::string(FREEFLOAT_SOURCE_DIR) +
+                                              "/models/planar_testbed.urdf --q " + q + " --json");
+  ASSERT_EQ(original.status, 0);
+  const auto ja = nlohmann::json::parse(a.out), jo = nlohmann::json::parse(original.out);
+  EXPECT_NEAR(ja["mass"].get<double>() - jo["mass"].get<double>(), 0.3 - 0.127, 1e-12);  // the override
+  std::filesystem::remove(out);
+  // Without overrides the dynamics are the URDF's own, entry by entry.
+  r = runFreefloat("export-urdf " + scenario("planar_testbed.yaml") + " -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto jb = nlohmann::json::parse(runFreefloat("eval " + out.string() + " --q " + q + " --json").out);
+  for (std::size_t i = 0; i < jo["M"].size(); ++i)
+    for (std::size_t k = 0; k < jo["M"][i].size(); ++k)
+      EXPECT_NEAR(jb["M"][i][k].get<double>(), jo["M"][i][k].get<double>(),
+                  1e-12 * std::max(1.0, std::abs(jo["M"][i][k].get<double>())));
+  std::filesystem::remove(out);
+}
+
+}  // namespace
