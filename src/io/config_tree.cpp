@@ -175,7 +175,13 @@ void applyOverride(ConfigNode& root, const std::string& assignment) {
   if (eq == std::string::npos || eq == 0)
     throw ConfigError(from, "", "not an assignment", "KEY.PATH=VALUE, e.g. simulation.duration=5");
   const std::string path = assignment.substr(0, eq);
-  ConfigNode value = parse(assignment.substr(eq + 1), from.file);
+  // An empty value is an empty string (--set log.file=), not YAML's empty document.
+  ConfigNode value;
+  if (eq + 1 == assignment.size()) {
+    value.kind = ConfigNode::Kind::Scalar;
+  } else {
+    value = parse(assignment.substr(eq + 1), from.file);
+  }
   std::string walked;
   std::stringstream ss(path);
   std::string key;

@@ -93,6 +93,16 @@ TEST(RunCommand, ADivergingRunNamesTimeAndSignalAndKeepsItsLog) {
   std::filesystem::remove(log.string() + ".partial");
 }
 
+TEST(RunCommand, EnergyPastItsBoundStopsTheRun) {
+  // The wheel spun up by 12 V stores far more than 1 J within the first second.
+  const CommandResult r = runFreefloat("run " + scenario("planar_space_robot.yaml") +
+                                       " --set simulation.max_energy=1.5 --set log.file=");
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("the run diverged at t = "));
+  EXPECT_THAT(r.out, HasSubstr("/energy/total = "));
+  EXPECT_THAT(r.out, HasSubstr("J is past simulation.max_energy"));
+}
+
 TEST(ValidateCommand, ShippedScenariosAreValidAndABadOneSaysWhere) {
   for (const char* s : {"planar_space_robot.yaml", "planar_testbed.yaml"}) {
     const CommandResult r = runFreefloat("validate " + scenario(s));
