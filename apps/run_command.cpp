@@ -131,7 +131,7 @@ int validateCommand(std::span<const std::string> args) {
   return runCommand("validate", [&] {
     const ScenarioOptions o = parseArguments(args, Command::Validate);
     const Scenario s = loadScenario(o.file, o.sets);
-    Simulation sim(s.plant, s.run);  // the property tree, so that log globs are checked too
+    Simulation sim(s.plant, s.run, s.instruments);  // the property tree, so that log globs are checked too
     std::vector<std::string> columns;
     for (const std::string& glob : s.run.log.signals)
       if (sim.properties().match(glob).empty())
@@ -186,7 +186,7 @@ int runScenarioCommand(std::span<const std::string> args) {
   return runCommand("run", [&] {
     const ScenarioOptions o = parseArguments(args, Command::Run);
     const Scenario s = loadScenario(o.file, o.sets);
-    Simulation sim(s.plant, s.run);
+    Simulation sim(s.plant, s.run, s.instruments);
     const std::string log_file = o.log ? *o.log : s.run.log.file;
     if (!log_file.empty()) sim.openLog(log_file, s.run.log.period, s.run.log.signals);
     RunSummary summary;

@@ -328,12 +328,79 @@ void readVisuals(const ConfigReader& r, Scenario& s) {
   }
 }
 
+Vector6 vector6(const ConfigReader& r, const char* unit) {
+  const auto x = r.numbers(6);
+  Vector6 v;
+  for (int k = 0; k < 6; ++k) {
+    if (x[static_cast<std::size_t>(k)] < 0.0)
+      throw r.error("has a negative entry", std::string("6 numbers >= 0 ") + unit);
+    v[k] = x[static_cast<std::size_t>(k)];
+  }
+  return v;
+}
+
+// Imperfections of one path: six channels each (ATI order Fx Fy Fz Tx Ty Tz, or the six gauges).
+void readChannels(const ConfigReader& r, ChannelImperfections& c, Vector3& misalignment, const char* unit) {
+  r.expectKeys({"noise", "bias", "drift", "saturation", "resolution", "latency", "misalignment"});
+  if (auto x = r.optional("noise")) c.noise_sigma = vector6(*x, unit);
+  if (auto x = r.optional("bias")) {
+    const auto b = x->numbers(6);
+    for (int k = 0; k < 6; ++k) c.bias[k] = b[static_cast<std::size_t>(k)];
+  }
+  if (auto x = r.optional("drift")) {
+    const auto d = x->numbers(6);
+    for (int k = 0; k < 6; ++k) c.drift_rate[k] = d[static_cast<std::size_t>(k)];
+  }
+  if (auto x = r.optional("saturation")) c.saturation = vector6(*x, unit);
+  if (auto x = r.optional("resolution")) c.resolution = vector6(*x, unit);
+  if (auto x = r.optional("latency")) {
+    const double n = x->number(0.0, kMaxLatencySamples, "samples");
+    if (n != std::floor(n)) throw x->error("is not a whole number of samples", "an integer >= 0");
+    c.latency_samples = static_cast<int>(n);
+  }
+  if (auto x = r.optional("misalignment")) misalignment = vector3(*x);
+}
+
+void readInstruments(const ConfigReader& r, Scenario& s) {
+  r.expectKeys({"seed", "wrench", "gauge", "encoders"});
+  const Model& m = s.plant.model;
+  InstrumentsDescription d;
+  if (auto x = r.optional("seed")) d.seed = static_cast<std::uint64_t>(x->number(0.0, 9.0e15, ""));
+  if ((r.has("wrench") || r.has("gauge")) && s.plant.sensor_joints.empty())
+    throw r.error("has a sensor path but plant.sensor lists no joints",
+                  "plant.sensor.joints for a wrench or gauge path");
+  if (auto w = r.optional("wrench")) readChannels(*w, d.wrench.channels, d.wrench.misalignment_rpy, "N, N m");
+  if (auto g = r.optional("gauge")) {
+    GaugeImperfections imp;
+    readChannels(*g, imp.channels, imp.misalignment_rpy, "V");
+    d.gauge = GaugePathSpec{GaugeCalibration::mini40(), imp};
+  }
+  if (auto e = r.optional("encoders")) {
+    for (const std::string& joint : e->keys()) {
+      const ConfigReader entry = e->at(joint);
+      oneDofJoint(m, entry, joint, s.urdf.filename().string());
+      entry.expectKeys({"counts_per_unit", "counts_per_revolution", "gear_ratio", "lead", "offset"});
+      const double offset = entry.has("offset") ? entry.at("offset").number() : 0.0;
+      if (auto k = entry.optional("counts_per_unit")) {
+        d.encoders.push_back({joint, Encoder(k->positive("counts per m or rad"), offset)});
+        continue;
+      }
+      const double cpr = entry.at("counts_per_revolution").positive("counts");
+      const double gear = entry.has("gear_ratio") ? entry.at("gear_ratio").positive("") : 1.0;
+      d.encoders.push_back({joint, entry.has("lead")
+                                       ? leadScrewEncoder(cpr, gear, entry.at("lead").positive("m"), offset)
+                                       : rotaryEncoder(cpr, gear, offset)});
+    }
+  }
+  s.instruments = std::move(d);
+}
+
 }  // namespace
 
 Scenario interpretScenario(const ConfigNode& root, const std::filesystem::path& file) {
   const ConfigReader r(root, "");
-  r.expectKeys({"name", "plant", "inputs", "initial_state", "coordinates", "simulation", "log", "visual",
-                "controller"});
+  r.expectKeys({"name", "plant", "instruments", "inputs", "initial_state", "coordinates", "simulation", "log",
+                "visual", "controller"});
   Scenario s;
   s.file = file;
   if (auto n = r.optional("name")) s.name = n->string();
@@ -359,6 +426,7 @@ Scenario interpretScenario(const ConfigNode& root, const std::filesystem::path& 
   if (auto log = r.optional("log")) readLog(*log, s);
   if (auto vis = r.optional("visual")) readVisuals(*vis, s);
   if (auto c = r.optional("controller")) s.controller = c->choice({"none"});
+  if (auto i = r.optional("instruments")) readInstruments(*i, s);
   return s;
 }
 

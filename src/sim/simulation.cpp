@@ -57,7 +57,8 @@ PropertyBlock Simulation::addBlock(const std::string& prefix, const std::vector<
   return b;
 }
 
-Simulation::Simulation(PlantDescription plant, RunSpec spec)
+Simulation::Simulation(PlantDescription plant, RunSpec spec,
+                       std::optional<InstrumentsDescription> instruments)
     : plant_(std::move(plant)), spec_(std::move(spec)) {
   const Model& m = plant_.model();
   if (spec_.inputs.empty())
@@ -95,6 +96,21 @@ Simulation::Simulation(PlantDescription plant, RunSpec spec)
                                     {"N", "N", "N", "N m", "N m", "N m"});
   p_block_ = tree_.addVector("/sr/momentum/linear", {"x", "y", "z"}, "kg m/s");
   h_block_ = tree_.addVector("/sr/momentum/angular", {"x", "y", "z"}, "kg m^2/s");
+  if (instruments) {
+    instruments_.emplace(plant_, *instruments);
+    // What the control station reads: the sensor through its imperfections, the encoders.
+    if (plant_.hasSensor())
+      measured_block_ = tree_.addVector("/ft/measured", {"fx", "fy", "fz", "tx", "ty", "tz"},
+                                        {"N", "N", "N", "N m", "N m", "N m"});
+    if (instruments_->hasGaugePath())
+      gauge_block_ = tree_.addVector("/ft/gauge", {"v0", "v1", "v2", "v3", "v4", "v5"}, "V");
+    std::vector<std::string> encoders, units;
+    for (const EncoderSpec& e : instruments->encoders) {
+      encoders.push_back(e.joint);
+      units.emplace_back(m.joint(*m.jointId(e.joint)).type == JointType::Prismatic ? "m" : "rad");
+    }
+    encoder_block_ = addBlock("/encoder", encoders, units);
+  }
   kinetic_ = tree_.add("/energy/kinetic", "J");
   potential_ = tree_.add("/energy/potential", "J");
   total_ = tree_.add("/energy/total", "J");
@@ -123,6 +139,12 @@ void Simulation::publish(double t) {
   plant_.driveForces(v_, tau_);  // the drives' currents at this state and input
   for (int k = 0; k < plant_.ndrives(); ++k) tree_.set(current_block_[k], plant_.driveOutputs()[k].current);
   if (plant_.hasSensor()) tree_.set(wrench_block_, plant_.sensorWrench(q_, v_));
+  if (instruments_) {
+    instruments_->sample(plant_, t, q_, v_, measurement_);
+    if (plant_.hasSensor()) tree_.set(measured_block_, measurement_.wrench);
+    if (instruments_->hasGaugePath()) tree_.set(gauge_block_, measurement_.gauge_voltages);
+    tree_.set(encoder_block_, measurement_.joint_positions);
+  }
   Data& data = plant_.data();
   const Force h = momentum(m, data, q_, v_, sr_body_);
   tree_.set(p_block_, h.linear);

@@ -198,6 +198,34 @@ TEST(ScenarioErrors, UnknownInputAndBody) {
       HasSubstr("visual.sr_bas: no link 'sr_bas' in space_robot_planar.urdf (did you mean 'sr_base'?)"));
 }
 
+TEST(Scenario, InstrumentsAreReadWithTheirImperfections) {
+  const std::string text = R"(include: ../models/planar_testbed.yaml
+instruments:
+  seed: 7
+  wrench: {noise: [0.01, 0.01, 0.02, 2.5e-4, 2.5e-4, 2.5e-4], resolution: [0.01, 0.01, 0.02, 2.5e-4, 2.5e-4, 2.5e-4], latency: 2}
+  gauge: {noise: [6e-4, 6e-4, 6e-4, 6e-4, 6e-4, 6e-4], misalignment: [0.01, 0, 0]}
+  encoders:
+    rp_x: {counts_per_revolution: 2000, gear_ratio: 4.3, lead: 0.010}
+    sr_joint1: {counts_per_revolution: 4096}
+)";
+  const Scenario s = loadScenarioString(text, "inst.yaml", source("scenarios"));
+  ASSERT_TRUE(s.instruments);
+  EXPECT_EQ(s.instruments->seed, 7u);
+  EXPECT_EQ(s.instruments->wrench.channels.latency_samples, 2);
+  EXPECT_EQ(s.instruments->wrench.channels.resolution[2], 0.02);
+  ASSERT_TRUE(s.instruments->gauge);
+  EXPECT_EQ(s.instruments->gauge->imperfections.misalignment_rpy.x(), 0.01);
+  ASSERT_EQ(s.instruments->encoders.size(), 2u);
+  EXPECT_NEAR(s.instruments->encoders[0].encoder.resolution(), 0.010 / (4.3 * 2000), 1e-18);
+  EXPECT_NEAR(s.instruments->encoders[1].encoder.resolution(), 2 * M_PI / 4096, 1e-18);
+  EXPECT_THAT(errorOf(std::string(kBase) + "instruments: {wrench: {noise: [1, 1, 1, 1, 1, 1]}}\n"),
+              HasSubstr("instruments: has a sensor path but plant.sensor lists no joints"));
+  EXPECT_THAT(
+      errorOf(std::string(kBase) + "instruments: {encoders: {sr_joint1: {counts_per_revolutions: 4096}}}\n"),
+      HasSubstr("instruments.encoders.sr_joint1.counts_per_revolutions: unknown key (did you mean "
+                "'counts_per_revolution'?); expected one of counts_per_unit, counts_per_revolution"));
+}
+
 TEST(ScenarioErrors, NotYaml) {
   EXPECT_THAT(errorOf("plant: {urdf: [\n"), HasSubstr("bad.yaml:2:1: not valid YAML"));
 }

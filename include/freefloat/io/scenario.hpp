@@ -4,6 +4,7 @@
 // integrator, what to log, and how bodies are drawn. docs/scenario.md lists every key.
 #include <array>
 #include <filesystem>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "freefloat/integrate/integrator.hpp"
 #include "freefloat/io/config_tree.hpp"
 #include "freefloat/io/urdf_loader.hpp"
+#include "freefloat/plant/instruments.hpp"
 #include "freefloat/plant/plant.hpp"
 #include "freefloat/sim/run_spec.hpp"
 
@@ -33,6 +35,8 @@ struct Scenario {
   RootJoint root = RootJoint::Fixed;
   PlantDescription plant;
   RunSpec run;  ///< inputs, initial state, timing, log
+  /// What the control station reads (docs/scenario.md, `instruments`); none when absent.
+  std::optional<InstrumentsDescription> instruments;
   std::vector<VisualSpec> visuals;
   std::string controller = "none";
 };

@@ -9,6 +9,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "freefloat/plant/instruments.hpp"
 #include "freefloat/plant/plant.hpp"
 #include "freefloat/sim/csv_logger.hpp"
 #include "freefloat/sim/property_tree.hpp"
@@ -39,7 +40,7 @@ class Simulation {
  public:
   /// Builds the plant, its integrator and its property tree (docs/properties.md lists the
   /// paths). Throws PlantError or std::invalid_argument for a spec that does not fit.
-  Simulation(PlantDescription plant, RunSpec spec);
+  Simulation(PlantDescription plant, RunSpec spec, std::optional<InstrumentsDescription> instruments = {});
 
   [[nodiscard]] PropertyTree& properties() { return tree_; }
   [[nodiscard]] const Plant& plant() const { return plant_; }
@@ -69,6 +70,9 @@ class Simulation {
   std::unique_ptr<Integrator> integrator_;
   PropertyTree tree_;
   std::optional<CsvLogger> log_;
+  std::optional<Instruments> instruments_;
+  Measurement measurement_;
+  PropertyBlock measured_block_, gauge_block_, encoder_block_;
   VectorX q_, v_, u_, tau_;
   std::vector<int> wrap_q_;  // q indices published wrapped
   int sr_body_ = 0;
