@@ -33,8 +33,12 @@ void Instruments::sample(Plant& plant, double t, ConstVectorRef q, ConstVectorRe
     if (gauge_) out.gauge_voltages = gauge_->sample(t, truth);
   }
   out.joint_positions.resize(static_cast<Eigen::Index>(encoder_q_.size()));
-  for (std::size_t k = 0; k < encoder_q_.size(); ++k)
-    out.joint_positions[static_cast<Eigen::Index>(k)] = desc_.encoders[k].encoder.reading(q[encoder_q_[k]]);
+  for (std::size_t k = 0; k < encoder_q_.size(); ++k) try {
+      out.joint_positions[static_cast<Eigen::Index>(k)] = desc_.encoders[k].encoder.reading(q[encoder_q_[k]]);
+    } catch (const std::domain_error& e) {
+      throw InstrumentRangeError("encoder on '" + desc_.encoders[k].joint + "': " + e.what(),
+                                 desc_.encoders[k].joint);
+    }
 }
 
 void Instruments::reset() {

@@ -168,7 +168,12 @@ RunSummary Simulation::run(const std::function<void(double)>& progress) {
       u_[static_cast<Eigen::Index>(k)] = std::clamp(in.excitation.at(t), in.min, in.max);
     }
     plant_.setInput(u_);
-    publish(t);
+    try {
+      publish(t);
+    } catch (const InstrumentRangeError& e) {  // finite, but past what an instrument can read
+      throw SimulationError(
+          "at t = " + std::to_string(t) + " s: /q/" + e.joint() + " ran away (" + e.what() + ")", t);
+    }
     for (int k = 0; k < tree_.size(); ++k)
       if (!std::isfinite(tree_.value({k})))
         throw SimulationError("at t = " + std::to_string(t) + " s: " + tree_.path({k}) + " is not finite", t);

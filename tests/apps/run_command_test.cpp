@@ -60,13 +60,16 @@ TEST(RunCommand, PlanarTestbedLogsTheSensorEveryTick) {
   EXPECT_THAT(r.out, HasSubstr("log " + log.string() + ": 501 rows"));
   const auto rows = lines(log);
   ASSERT_EQ(rows.size(), 502u);
-  EXPECT_EQ(rows[0],
-            "time[s],/q/rp_x[m],/q/rp_y[m],/q/rp_psi[rad],/ft/wrench/fx[N],/ft/wrench/fy[N],/ft/wrench/fz[N],"
-            "/ft/wrench/tx[N.m],/ft/wrench/ty[N.m],/ft/wrench/tz[N.m],/sr/momentum/linear/x[kg.m/s],"
-            "/sr/momentum/linear/y[kg.m/s],/sr/momentum/linear/z[kg.m/s],/drive/current/rp_x[A],"
-            "/drive/current/rp_y[A],/drive/current/rp_psi[A],/drive/current/sr_wheel[A],"
-            "/drive/current/sr_joint1[A],/drive/current/sr_joint2[A],/drive/current/sr_joint3[A],"
-            "/drive/current/sr_joint4[A]");
+  EXPECT_EQ(
+      rows[0],
+      "time[s],/q/rp_x[m],/q/rp_y[m],/q/rp_psi[rad],/ft/wrench/fx[N],/ft/wrench/fy[N],/ft/wrench/fz[N],"
+      "/ft/wrench/tx[N.m],/ft/wrench/ty[N.m],/ft/wrench/tz[N.m],/sr/momentum/linear/x[kg.m/s],"
+      "/sr/momentum/linear/y[kg.m/s],/sr/momentum/linear/z[kg.m/s],/drive/current/rp_x[A],"
+      "/drive/current/rp_y[A],/drive/current/rp_psi[A],/drive/current/sr_wheel[A],"
+      "/drive/current/sr_joint1[A],/drive/current/sr_joint2[A],/drive/current/sr_joint3[A],"
+      "/drive/current/sr_joint4[A],/ft/measured/fx[N],/ft/measured/fy[N],/ft/measured/fz[N],"
+      "/ft/measured/tx[N.m],/ft/measured/ty[N.m],/ft/measured/tz[N.m],/encoder/rp_x[m],/encoder/rp_y[m],"
+      "/encoder/rp_psi[rad],/encoder/sr_joint1[rad],/encoder/sr_joint2[rad]");
   std::filesystem::remove(log);
 }
 
@@ -81,7 +84,8 @@ TEST(RunCommand, ADivergingRunNamesTimeAndSignalAndKeepsItsLog) {
                    log.string());
   EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_THAT(r.out, HasSubstr("the run diverged at t = "));
-  EXPECT_THAT(r.out, HasSubstr(" is not finite"));
+  // The first bad signal: non-finite, or too large for its instrument (the state ran away).
+  EXPECT_THAT(r.out, ::testing::AnyOf(HasSubstr(" is not finite"), HasSubstr(" ran away")));
   EXPECT_THAT(r.out, HasSubstr("/q/"));
   EXPECT_THAT(r.out, HasSubstr("kept in " + log.string() + ".partial"));
   EXPECT_FALSE(std::filesystem::exists(log));

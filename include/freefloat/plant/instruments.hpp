@@ -4,6 +4,7 @@
 // through its own imperfections (sensing layer). A controller sees these, never the state.
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,17 @@
 #include "freefloat/sensing/wrench_sampler.hpp"
 
 namespace freefloat {
+
+/// An instrument asked to read a value it cannot represent (a run that ran away).
+class InstrumentRangeError : public std::domain_error {
+ public:
+  InstrumentRangeError(const std::string& what, std::string joint)
+      : std::domain_error(what), joint_(std::move(joint)) {}
+  [[nodiscard]] const std::string& joint() const { return joint_; }
+
+ private:
+  std::string joint_;
+};
 
 /// An encoder on a 1-DOF joint.
 struct EncoderSpec {
