@@ -12,9 +12,9 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    const freefloat::Scenario s = freefloat::loadScenarioString(text, "fuzz.yaml", FREEFLOAT_MODELS_DIR);
-    return s.plant.model.nq() >= 0 ? 0 : 0;
+    (void)freefloat::loadScenarioString(text, "fuzz.yaml", FREEFLOAT_MODELS_DIR);
   } catch (const std::exception&) {
-    return 0;  // ConfigError, UrdfError, PlantError, ...: expected rejections with their messages
+    // ConfigError, UrdfError, PlantError, ...: expected rejections with their messages.
   }
+  return 0;
 }
