@@ -140,7 +140,7 @@ std::vector<double> ConfigReader::numbers(int size) const {
 }
 
 std::string ConfigReader::choice(std::initializer_list<const char*> choices) const {
-  const std::string s = string();
+  std::string s = string();
   for (const char* c : choices)
     if (s == c) return s;
   std::vector<std::string> names(choices.begin(), choices.end());

@@ -10,7 +10,7 @@ namespace freefloat {
 namespace {
 
 std::filesystem::path besideItsFile(const ConfigReader& r) {
-  const std::filesystem::path named(r.string());
+  std::filesystem::path named(r.string());
   if (named.is_absolute()) return named;
   return std::filesystem::path(r.node().source.file).parent_path() / named;
 }
@@ -71,6 +71,7 @@ DcDrive readDrive(const ConfigReader& r,
         std::find_if(motors.begin(), motors.end(), [&](const auto& m) { return m.first == name; });
     if (it == motors.end()) {
       std::vector<std::string> names;
+      names.reserve(motors.size());
       for (const auto& m : motors) names.push_back(m.first);
       const auto suggestion = didYouMean(name, names);
       throw motor.error("no motor '" + name + "' in plant.motors" +
