@@ -132,7 +132,6 @@ int validateCommand(std::span<const std::string> args) {
     const ScenarioOptions o = parseArguments(args, Command::Validate);
     const Scenario s = loadScenario(o.file, o.sets);
     Simulation sim(s.plant, s.run, s.instruments);  // the property tree, so that log globs are checked too
-    std::vector<std::string> columns;
     for (const std::string& glob : s.run.log.signals)
       if (sim.properties().match(glob).empty())
         throw std::runtime_error(o.file + ": log.signals: '" + glob +

@@ -103,13 +103,6 @@ double ConfigReader::number() const {
   return x;
 }
 
-bool ConfigReader::boolean() const {
-  const std::string s = string();
-  if (s == "true") return true;
-  if (s == "false") return false;
-  throw error("'" + s + "' is not a boolean", "true or false");
-}
-
 double ConfigReader::number(double lo, double hi, const char* unit, bool open_lo) const {
   const double x = number();
   const bool low_ok = open_lo ? x > lo : x >= lo;

@@ -137,12 +137,6 @@ ConfigNode* ConfigNode::find(std::string_view key) {
   return nullptr;
 }
 
-ConfigNode parseYamlFile(const std::filesystem::path& path) {
-  return parse(readFile(path, {path.string()}), path.string());
-}
-
-ConfigNode parseYamlString(const std::string& text, const std::string& source) { return parse(text, source); }
-
 ConfigNode loadConfigFile(const std::filesystem::path& path) {
   std::error_code ec;
   std::vector<std::filesystem::path> chain{std::filesystem::weakly_canonical(path, ec)};

@@ -117,7 +117,8 @@ ThrusterSet readThrusters(const ConfigReader& r) {
   return ThrusterSet(std::move(thrusters));
 }
 
-void readPlant(const ConfigReader& r, Scenario& s) {
+// Returns the plant's input names, from the Plant built to check the description.
+std::vector<std::string> readPlant(const ConfigReader& r, Scenario& s) {
   r.expectKeys({"urdf", "root", "coulomb_width", "platform_tilt", "motors", "drives", "thrusters", "sensor",
                 "bodies"});
   const ConfigReader urdf = r.at("urdf");
@@ -192,7 +193,7 @@ void readPlant(const ConfigReader& r, Scenario& s) {
   }
   d.model = std::move(model);
   try {
-    const Plant check(d);  // the plant's own checks: the sensor joints' chain, counts
+    return Plant(d).inputNames();  // the plant's own checks: the sensor joints' chain, counts
   } catch (const PlantError& e) {
     throw r.error(e.what());
   }
@@ -245,9 +246,7 @@ void readInputs(const ConfigReader& r, const std::vector<std::string>& names, Sc
 
 void readInitialState(const ConfigReader& r, Scenario& s) {
   r.expectKeys({"q", "v"});
-  const Model& m = s.plant.model;
-  s.run.q0 = m.neutralConfiguration();
-  s.run.v0 = VectorX::Zero(m.nv());
+  const Model& m = s.plant.model;  // q0, v0 start neutral and at rest (interpretScenario)
   for (const char* part : {"q", "v"}) {
     const auto section = r.optional(part);
     if (!section) continue;
@@ -405,12 +404,11 @@ Scenario interpretScenario(const ConfigNode& root, const std::filesystem::path& 
   Scenario s;
   s.file = file;
   if (auto n = r.optional("name")) s.name = n->string();
-  readPlant(r.at("plant"), s);
-  const Plant plant(s.plant);
+  const std::vector<std::string> input_names = readPlant(r.at("plant"), s);
   ConfigNode no_inputs;
   no_inputs.kind = ConfigNode::Kind::Map;
   no_inputs.source = root.source;
-  readInputs(r.has("inputs") ? r.at("inputs") : ConfigReader(no_inputs, "inputs"), plant.inputNames(), s);
+  readInputs(r.has("inputs") ? r.at("inputs") : ConfigReader(no_inputs, "inputs"), input_names, s);
   s.run.q0 = s.plant.model.neutralConfiguration();
   s.run.v0 = VectorX::Zero(s.plant.model.nv());
   if (auto st = r.optional("initial_state")) readInitialState(*st, s);

@@ -30,7 +30,6 @@ class ConfigReader {
 
   [[nodiscard]] std::string string() const;
   [[nodiscard]] double number() const;
-  [[nodiscard]] bool boolean() const;
   /// A number in [lo, hi] (inclusive unless told), naming the unit in the error.
   [[nodiscard]] double number(double lo, double hi, const char* unit, bool open_lo = false) const;
   [[nodiscard]] double positive(const char* unit) const;           ///< > 0

@@ -50,11 +50,6 @@ struct ConfigEntry {
   ConfigNode value;
 };
 
-/// Parses one YAML file (no includes). Throws ConfigError with the parser's line and column.
-ConfigNode parseYamlFile(const std::filesystem::path& path);
-/// Parses YAML text; `source` names it in errors.
-ConfigNode parseYamlString(const std::string& text, const std::string& source);
-
 /// Loads a file and its includes: a top-level `include:` (a path or a list of paths, relative
 /// to the including file) is loaded first, in order, and the including file's own keys are
 /// merged over it. Throws ConfigError for a missing or cyclic include (naming the chain).
