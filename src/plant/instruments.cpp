@@ -26,9 +26,12 @@ Instruments::Instruments(const Plant& plant, InstrumentsDescription description)
 }
 
 void Instruments::sample(Plant& plant, double t, ConstVectorRef q, ConstVectorRef v, Measurement& out) {
+  sample(t, has_sensor_ ? plant.sensorWrench(q, v) : Wrench6::Zero(), q, out);
+}
+
+void Instruments::sample(double t, const Wrench6& truth, ConstVectorRef q, Measurement& out) {
   out.t = t;
   if (has_sensor_) {
-    const Wrench6 truth = plant.sensorWrench(q, v);
     out.wrench = wrench_.sample(t, truth);
     if (gauge_) out.gauge_voltages = gauge_->sample(t, truth);
   }

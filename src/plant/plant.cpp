@@ -175,13 +175,13 @@ Transform Plant::sensorFrame(ConstVectorRef q) {
 Wrench6 Plant::sensorWrench(ConstVectorRef q, ConstVectorRef v) {
   if (!hasSensor()) throw PlantError("sensorWrench: the plant has no force-torque sensor");
   const Model& model = desc_.model;
-  const Transform X_we = sensorFrame(q);  // runs the kinematics for the axes below
+  const Transform X_ew = sensorFrame(q).inverse();  // runs the kinematics for the axes below
   const int m = static_cast<int>(sensor_bodies_.size());
   Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> S(6, m);  // joint axes in e, [F; τ] pairing
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> sigma(m);
   for (int k = 0; k < m; ++k) {
     const Joint& j = model.joint(sensor_bodies_[k]);
-    const Transform X_e_joint = X_we.inverse() * (data_.X_world[j.parent] * j.placement);
+    const Transform X_e_joint = X_ew * (data_.X_world[j.parent] * j.placement);
     const Motion s = X_e_joint.act(jointAxisMotion(j));
     S.col(k) << s.linear, s.angular;  // pairs with [F; τ]: sᵀw = v·F + ω·τ
     // III.25-27: the spring-damper's load; minus the passive force it puts on the SR.

@@ -138,9 +138,10 @@ void Simulation::publish(double t) {
   tree_.set(u_block_, u_);
   plant_.driveForces(v_, tau_);  // the drives' currents at this state and input
   for (int k = 0; k < plant_.ndrives(); ++k) tree_.set(current_block_[k], plant_.driveOutputs()[k].current);
-  if (plant_.hasSensor()) tree_.set(wrench_block_, plant_.sensorWrench(q_, v_));
+  const Wrench6 truth = plant_.hasSensor() ? plant_.sensorWrench(q_, v_) : Wrench6::Zero();
+  if (plant_.hasSensor()) tree_.set(wrench_block_, truth);
   if (instruments_) {
-    instruments_->sample(plant_, t, q_, v_, measurement_);
+    instruments_->sample(t, truth, q_, measurement_);
     if (plant_.hasSensor()) tree_.set(measured_block_, measurement_.wrench);
     if (instruments_->hasGaugePath()) tree_.set(gauge_block_, measurement_.gauge_voltages);
     tree_.set(encoder_block_, measurement_.joint_positions);

@@ -62,6 +62,9 @@ class Instruments {
   /// Samples every instrument at time t and state (q, v). Call once per sample period:
   /// latencies count calls.
   void sample(Plant& plant, double t, ConstVectorRef q, ConstVectorRef v, Measurement& out);
+  /// The same when the caller has the sensor's true wrench at (q, v) already (the run loop
+  /// publishes it): the kinematics are not run twice.
+  void sample(double t, const Wrench6& true_wrench, ConstVectorRef q, Measurement& out);
   void reset();
 
   [[nodiscard]] const InstrumentsDescription& description() const { return desc_; }
