@@ -1,4 +1,5 @@
 #include "mjcf_writer.hpp"
+#include "freefloat/io/xml_text.hpp"
 
 #include <cstdio>
 #include <stdexcept>
@@ -18,32 +19,6 @@ std::string num(double x) {
 }
 std::string vec(const Vector3& v) { return num(v.x()) + " " + num(v.y()) + " " + num(v.z()); }
 
-std::string escaped(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 class Writer {
  public:
   explicit Writer(const Model& model) : model_(model), children_(static_cast<std::size_t>(model.nbodies())) {
@@ -51,7 +26,7 @@ class Writer {
   }
 
   std::string write() {
-    out_ += "<mujoco model=\"" + escaped(model_.name()) + "\">\n";
+    out_ += "<mujoco model=\"" + xmlEscaped(model_.name()) + "\">\n";
     // Inertias come from <inertial> only; angles would be radians if any were written.
     out_ += "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n";
     out_ += "  <option gravity=\"" + vec(model_.gravity()) + "\">\n";
@@ -73,8 +48,9 @@ class Writer {
   void body(int i, int depth) {
     const Joint& j = model_.joint(i);
     const Eigen::Quaterniond quat(j.placement.rotation);
-    line(depth, "<body name=\"" + escaped(model_.bodyName(i)) + "\" pos=\"" + vec(j.placement.translation) +
-                    "\" quat=\"" + num(quat.w()) + " " + vec(quat.vec()) + "\">");
+    line(depth, "<body name=\"" + xmlEscaped(model_.bodyName(i)) + "\" pos=\"" +
+                    vec(j.placement.translation) + "\" quat=\"" + num(quat.w()) + " " + vec(quat.vec()) +
+                    "\">");
 
     const Inertia& I = model_.inertia(i);
     const Matrix3 Ic = I.rotationalAboutCenterOfMass();
@@ -82,7 +58,7 @@ class Writer {
                         "\" fullinertia=\"" + num(Ic(0, 0)) + " " + num(Ic(1, 1)) + " " + num(Ic(2, 2)) +
                         " " + num(Ic(0, 1)) + " " + num(Ic(0, 2)) + " " + num(Ic(1, 2)) + "\"/>");
 
-    const std::string name = escaped(j.name);
+    const std::string name = xmlEscaped(j.name);
     switch (j.type) {
       case JointType::Revolute:
       case JointType::Prismatic:

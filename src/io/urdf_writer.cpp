@@ -5,6 +5,7 @@
 // urdfdom's quaternion) is written, where one is near, as a fixed point of that load-then-export
 // map, so that exporting a re-loaded export gives the same text.
 #include "freefloat/io/urdf_writer.hpp"
+#include "freefloat/io/xml_text.hpp"
 
 #include <algorithm>
 #include <array>
@@ -35,29 +36,6 @@ std::string number(double x) {
 }
 
 std::string numbers(const Vector3& v) { return number(v[0]) + " " + number(v[1]) + " " + number(v[2]); }
-
-std::string escaped(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 /// A value written to the file must be finite (the loader rejects inf and nan).
 double finite(double x, const std::string& what) {
@@ -206,7 +184,7 @@ class Writer {
     out_ += root_ == RootJoint::Fixed ? "fixed" : (root_ == RootJoint::Planar ? "planar" : "floating");
     out_ += " (UrdfOptions::root, --base). -->\n";
     const std::string robot = model_.name().empty() ? "robot" : model_.name();
-    out_ += "<robot name=\"" + escaped(robot) + "\" xmlns:freefloat=\"urn:freefloat\">\n";
+    out_ += "<robot name=\"" + xmlEscaped(robot) + "\" xmlns:freefloat=\"urn:freefloat\">\n";
     const int first = root_ == RootJoint::Fixed ? 0 : 1;  // the URDF root link's body
     for (int b = first; b < model_.nbodies(); ++b) {
       if (b > first) jointElement(b);
@@ -304,7 +282,7 @@ class Writer {
   void linkElement(int b) {
     const std::string& name = link_names_[b];
     if (b == 0) {  // the world's inertia is not the model's
-      out_ += "  <link name=\"" + escaped(name) + "\"/>\n";
+      out_ += "  <link name=\"" + xmlEscaped(name) + "\"/>\n";
       return;
     }
     const Inertia& I = model_.inertia(b);
@@ -314,7 +292,7 @@ class Writer {
     for (int i = 0; i < 3; ++i) finite(I.first_moment[i], what + " first moment of mass");
     for (int i = 0; i < 9; ++i) finite(I.rotational.data()[i], what + " rotational inertia");
     const Values<9> x = stableInertia(I);
-    out_ += "  <link name=\"" + escaped(name) + "\">\n";
+    out_ += "  <link name=\"" + xmlEscaped(name) + "\">\n";
     out_ += "    <inertial>\n";
     out_ += "      <origin xyz=\"" + numbers(Vector3(x[0], x[1], x[2])) + "\" rpy=\"0 0 0\"/>\n";
     out_ += "      <mass value=\"" + number(I.mass) + "\"/>\n";
@@ -326,12 +304,12 @@ class Writer {
 
   void frameElements(int f) {
     const Frame& frame = model_.frames()[f];
-    out_ += "  <joint name=\"" + escaped(frame_joint_names_[f]) + "\" type=\"fixed\">\n";
-    out_ += "    <parent link=\"" + escaped(link_names_[frame.body]) + "\"/>\n";
-    out_ += "    <child link=\"" + escaped(frame.name) + "\"/>\n";
+    out_ += "  <joint name=\"" + xmlEscaped(frame_joint_names_[f]) + "\" type=\"fixed\">\n";
+    out_ += "    <parent link=\"" + xmlEscaped(link_names_[frame.body]) + "\"/>\n";
+    out_ += "    <child link=\"" + xmlEscaped(frame.name) + "\"/>\n";
     out_ += "    " + originElement(frame.placement, "frame " + quoted(frame.name)) + "\n";
     out_ += "  </joint>\n";
-    out_ += "  <link name=\"" + escaped(frame.name) + "\"/>\n";
+    out_ += "  <link name=\"" + xmlEscaped(frame.name) + "\"/>\n";
   }
 
   /// A limit the model leaves infinite is written as the largest double (URDF has no infinity).
@@ -348,9 +326,9 @@ class Writer {
     const bool bounded = !(l.lower == -std::numeric_limits<double>::infinity() &&
                            l.upper == std::numeric_limits<double>::infinity());
     const char* type = revolute ? (bounded ? "revolute" : "continuous") : "prismatic";
-    out_ += "  <joint name=\"" + escaped(j.name) + "\" type=\"" + type + "\">\n";
-    out_ += "    <parent link=\"" + escaped(link_names_[model_.parent(b)]) + "\"/>\n";
-    out_ += "    <child link=\"" + escaped(link_names_[b]) + "\"/>\n";
+    out_ += "  <joint name=\"" + xmlEscaped(j.name) + "\" type=\"" + type + "\">\n";
+    out_ += "    <parent link=\"" + xmlEscaped(link_names_[model_.parent(b)]) + "\"/>\n";
+    out_ += "    <child link=\"" + xmlEscaped(link_names_[b]) + "\"/>\n";
     out_ += "    " + originElement(j.placement, what + " placement") + "\n";
     for (int i = 0; i < 3; ++i) finite(j.axis[i], what + " axis");
     const Values<3> axis = stableAxis(j.axis);

@@ -2,6 +2,7 @@
 // forward kinematics), the root options, every rejected input with its message checked word
 // for word (file, line, element, problem, expectation), and the shipped models.
 #include "freefloat/io/urdf_loader.hpp"
+#include "io/shipped_models.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -706,13 +707,7 @@ struct ShippedModel {
 };
 void PrintTo(const ShippedModel& m, std::ostream* os) { *os << m.file; }
 
-std::optional<std::filesystem::path> shippedModel(const char* file) {
-  const char* source_dir = std::getenv("FREEFLOAT_SOURCE_DIR");
-  if (source_dir == nullptr) return std::nullopt;
-  auto path = std::filesystem::path(source_dir) / "models" / file;
-  if (!std::filesystem::exists(path)) return std::nullopt;
-  return path;
-}
+using test::shippedModel;
 
 class ShippedModels : public UrdfLoader, public ::testing::WithParamInterface<ShippedModel> {};
 

@@ -2,6 +2,7 @@
 // energy, momentum) for the shipped models and random trees; export is idempotent; rotations
 // survive rpy even at gimbal lock; frames survive; what URDF cannot express is rejected.
 #include "freefloat/io/urdf_writer.hpp"
+#include "io/shipped_models.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -186,13 +187,7 @@ void expectRoundTrip(const Model& model, unsigned seed, bool exact_text = false)
     expectSameExport(toUrdf(back), text);
 }
 
-std::optional<std::filesystem::path> shippedModel(const char* file) {
-  const char* source_dir = std::getenv("FREEFLOAT_SOURCE_DIR");
-  if (source_dir == nullptr) return std::nullopt;
-  auto path = std::filesystem::path(source_dir) / "models" / file;
-  if (!std::filesystem::exists(path)) return std::nullopt;
-  return path;
-}
+using test::shippedModel;
 
 struct ShippedModel {
   const char* file;
