@@ -18,6 +18,8 @@ Commands:
   run SCENARIO.yaml       Run a scenario file: progress, summary, CSV log (--set, --log)
   validate SCENARIO.yaml  Check a scenario file without running it
   export-urdf SCENARIO.yaml  Write the scenario's assembled plant as one URDF
+  campaign planar   Run the 55-set planar campaign: HIL against force feedback, tables,
+                    summary.json and figures (--jobs, --out, --sets)
   simulate SYSTEM   Integrate a shipped plant (planar-sr, planar-testbed,
                     spatial-testbed) under constant inputs (--json, --csv)
 
@@ -46,7 +48,8 @@ int main(int argc, char** argv) {
   if (args[0] == "run") return freefloat::apps::runScenarioCommand(rest);
   if (args[0] == "validate") return freefloat::apps::validateCommand(rest);
   if (args[0] == "export-urdf") return freefloat::apps::exportUrdfCommand(rest);
+  if (args[0] == "campaign") return freefloat::apps::campaignCommand(rest);
   std::cerr << "freefloat: unknown command '" << args[0]
-            << "'; expected one of: eval, run, validate, export-urdf, simulate (see freefloat --help)\n";
+            << "'; expected one of: eval, run, validate, export-urdf, campaign, simulate (see freefloat --help)\n";
   return freefloat::apps::kUsage;
 }

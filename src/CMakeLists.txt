@@ -34,14 +34,17 @@ add_subdirectory(actuation)
 add_subdirectory(sensing)
 add_subdirectory(plant)
 add_subdirectory(integrate)
+add_subdirectory(control)
 add_subdirectory(sim)
 
 # Layer io, scenario files (YAML, yaml-cpp): they assemble plants, so they come after them.
 add_library(freefloat_scenario
   io/config_reader.cpp
   io/config_tree.cpp
+  io/excitation_reader.cpp
   io/scenario_loader.cpp)
 target_include_directories(freefloat_scenario PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(freefloat_scenario PUBLIC freefloat_io freefloat_sim
                                          PRIVATE yaml-cpp freefloat_warnings)
 add_library(freefloat::scenario ALIAS freefloat_scenario)
+add_subdirectory(experiment)

@@ -20,4 +20,15 @@ DriveOutput evaluateDrive(const DcDrive& drive, double commanded_voltage, double
   return out;
 }
 
+double driveVoltage(const DcDrive& drive, double joint_force, double joint_velocity, double coulomb_width) {
+  const DcMotorParameters& m = drive.motor;
+  const double motor_rate = drive.transmission.ratio * joint_velocity;
+  const double motor_torque = drive.transmission.motorTorque(joint_force, joint_velocity, coulomb_width);
+  // III.12 solved for V: C i = τ_m + friction, V = R i + C N q̇.
+  const double current = (motor_torque + m.viscous_friction * motor_rate +
+                          m.coulomb_friction * coulombSign(joint_velocity, coulomb_width)) /
+                         m.torque_constant;
+  return m.resistance * current + m.torque_constant * motor_rate;
+}
+
 }  // namespace freefloat

@@ -37,7 +37,9 @@ void Instruments::sample(double t, const Wrench6& truth, ConstVectorRef q, Measu
   }
   out.joint_positions.resize(static_cast<Eigen::Index>(encoder_q_.size()));
   for (std::size_t k = 0; k < encoder_q_.size(); ++k) try {
-      out.joint_positions[static_cast<Eigen::Index>(k)] = desc_.encoders[k].encoder.reading(q[encoder_q_[k]]);
+      const EncoderSpec& e = desc_.encoders[k];
+      const double position = q[encoder_q_[k]];
+      out.joint_positions[static_cast<Eigen::Index>(k)] = e.exact ? position : e.encoder.reading(position);
     } catch (const std::domain_error& e) {
       throw InstrumentRangeError("encoder on '" + desc_.encoders[k].joint + "': " + e.what(),
                                  desc_.encoders[k].joint);

@@ -6,6 +6,7 @@
 #include "freefloat/multibody/configuration.hpp"
 #include "freefloat/multibody/crba.hpp"
 #include "freefloat/multibody/passive_forces.hpp"
+#include "freefloat/multibody/rnea.hpp"
 
 namespace freefloat {
 
@@ -192,6 +193,33 @@ Wrench6 Plant::sensorWrench(ConstVectorRef q, ConstVectorRef v) {
   const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> StS = S.transpose() * S;
   const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> alpha = StS.ldlt().solve(sigma);
   return S * alpha;
+}
+
+Wrench6 Plant::sensorWrench(ConstVectorRef q, ConstVectorRef v, ConstVectorRef qdd) {
+  if (!hasSensor()) throw PlantError("sensorWrench: the plant has no force-torque sensor");
+  if (sensor_bodies_.size() == 6) return sensorWrench(q, v);
+  const Model& model = desc_.model;
+  // The wrench the sensor's tip body passes to the SR's subtree (RNEA's body force after the
+  // inbound pass), with the thrusters on; the SR's load on the sensor is its opposite.
+  if (thruster_body_ >= 0) external_[thruster_body_] = thrusterWrench();
+  rnea(model, data_, q, v, qdd, {.external = external_});
+  const int tip = sensor_bodies_.back();
+  const Force f_tip = data_.f[tip];
+  const Wrench6 springs = sensorWrench(q, v);  // runs the kinematics: X_world is current
+  const Transform X_ew = sensorFrame(q).inverse();
+  const Force load = (X_ew * data_.X_world[tip]).act(f_tip);
+  Wrench6 transmitted;
+  transmitted << -load.linear, -load.angular;
+  // Keep the springs' reading on the axes they carry; take the rest from the constraint.
+  Eigen::Matrix<double, 6, 3> S;
+  for (int k = 0; k < 3; ++k) {
+    const Joint& j = model.joint(sensor_bodies_[k]);
+    const Motion s = (X_ew * (data_.X_world[j.parent] * j.placement)).act(jointAxisMotion(j));
+    S.col(k) << s.linear, s.angular;
+  }
+  const Eigen::Matrix3d StS = S.transpose() * S;
+  const Wrench6 out_of_plane = transmitted - S * StS.ldlt().solve(S.transpose() * transmitted);
+  return springs + out_of_plane;
 }
 
 }  // namespace freefloat

@@ -5,5 +5,5 @@ add_library(freefloat_sim
   run_spec.cpp
   simulation.cpp)
 target_include_directories(freefloat_sim PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(freefloat_sim PUBLIC freefloat_plant freefloat_integrate PRIVATE freefloat_warnings)
+target_link_libraries(freefloat_sim PUBLIC freefloat_plant freefloat_integrate freefloat_control PRIVATE freefloat_warnings)
 add_library(freefloat::sim ALIAS freefloat_sim)

@@ -70,6 +70,7 @@ Simulation::Simulation(PlantDescription plant, RunSpec spec,
   v_ = spec_.v0.size() ? spec_.v0 : VectorX::Zero(m.nv());
   u_ = VectorX::Zero(plant_.nu());
   tau_ = VectorX::Zero(m.nv());
+  qdd_ = VectorX::Zero(m.nv());
   integrator_ = makeIntegrator(spec_.simulation.integrator);
   for (const std::string& name : spec_.wrapped) wrap_q_.push_back(m.joint(*m.jointId(name)).idx_q);
   sr_body_ = m.bodyId("sr_base").value_or(0);
@@ -116,6 +117,36 @@ Simulation::Simulation(PlantDescription plant, RunSpec spec,
   total_ = tree_.add("/energy/total", "J");
 }
 
+ControlContext Simulation::controlContext() const {
+  ControlContext c;
+  c.period = spec_.simulation.control_period;
+  for (const InputSpec& in : spec_.inputs) {
+    c.inputs.push_back(in.name);
+    c.input_min.push_back(in.min);
+    c.input_max.push_back(in.max);
+  }
+  if (instruments_)
+    for (const EncoderSpec& e : instruments_->description().encoders) c.encoders.push_back(e.joint);
+  return c;
+}
+
+void Simulation::addController(std::unique_ptr<Controller> controller) {
+  if (!instruments_)
+    throw std::invalid_argument("run: a controller needs instruments to read (the scenario's `instruments`)");
+  for (int out : controller->outputs()) {
+    if (out < 0 || out >= plant_.nu()) throw std::invalid_argument("run: a controller output is not an input");
+    for (const auto& other : controllers_)
+      for (int taken : other->outputs())
+        if (taken == out)
+          throw std::invalid_argument("run: two controllers command input " + spec_.inputs[out].name);
+  }
+  const PropertyBlock block{tree_.size(), static_cast<int>(controller->signals().size())};
+  for (const ControllerSignal& s : controller->signals()) tree_.add("/controller/" + s.name, s.unit);
+  controller_blocks_.push_back(block);
+  command_.resize(std::max(command_.size(), controller->outputs().size()));
+  controllers_.push_back(std::move(controller));
+}
+
 void Simulation::openLog(const std::string& file, double period, const std::vector<std::string>& signals) {
   const std::vector<std::string> all{"/**"};
   log_.emplace(tree_, file,
@@ -129,6 +160,16 @@ std::string Simulation::coordinateSignal(int index) const {
   return index < nq ? tree_.path(q_block_[index]) : tree_.path(v_block_[index - nq]);
 }
 
+void Simulation::measure(double t) {
+  // The sensor's true load at the sampling instant, under the input still held: all six
+  // axes (a 3-axis sensor's out-of-plane ones from the accelerations, Plant::sensorWrench).
+  if (plant_.hasSensor()) {
+    plant_.acceleration(t, q_, v_, qdd_);
+    truth_ = plant_.sensorWrench(q_, v_, qdd_);
+  }
+  if (instruments_) instruments_->sample(t, truth_, q_, measurement_);
+}
+
 void Simulation::publish(double t) {
   const Model& m = plant_.model();
   tree_.set(time_, t);
@@ -138,10 +179,10 @@ void Simulation::publish(double t) {
   tree_.set(u_block_, u_);
   plant_.driveForces(v_, tau_);  // the drives' currents at this state and input
   for (int k = 0; k < plant_.ndrives(); ++k) tree_.set(current_block_[k], plant_.driveOutputs()[k].current);
-  const Wrench6 truth = plant_.hasSensor() ? plant_.sensorWrench(q_, v_) : Wrench6::Zero();
-  if (plant_.hasSensor()) tree_.set(wrench_block_, truth);
+  if (plant_.hasSensor()) tree_.set(wrench_block_, truth_);
+  for (std::size_t c = 0; c < controllers_.size(); ++c)
+    tree_.set(controller_blocks_[c], controllers_[c]->signalValues());
   if (instruments_) {
-    instruments_->sample(t, truth, q_, measurement_);
     if (plant_.hasSensor()) tree_.set(measured_block_, measurement_.wrench);
     if (instruments_->hasGaugePath()) tree_.set(gauge_block_, measurement_.gauge_voltages);
     tree_.set(encoder_block_, measurement_.joint_positions);
@@ -164,12 +205,22 @@ RunSummary Simulation::run(const std::function<void(double)>& progress) {
   double t = 0.0;
   for (long n = 0;; ++n) {
     t = static_cast<double>(n) * h;  // counted, not summed
-    for (std::size_t k = 0; k < spec_.inputs.size(); ++k) {
-      const InputSpec& in = spec_.inputs[k];
-      u_[static_cast<Eigen::Index>(k)] = std::clamp(in.excitation.at(t), in.min, in.max);
-    }
-    plant_.setInput(u_);
+    for (std::size_t k = 0; k < spec_.inputs.size(); ++k)
+      u_[static_cast<Eigen::Index>(k)] = spec_.inputs[k].excitation.at(t);
     try {
+      measure(t);
+      // The controllers read the sample and command their inputs; the loop saturates.
+      for (const auto& c : controllers_) {
+        const std::span<const int> out = c->outputs();
+        const std::span<double> command(command_.data(), out.size());
+        c->update(measurement_, command);
+        for (std::size_t k = 0; k < out.size(); ++k) u_[out[k]] = command[k];
+      }
+      for (std::size_t k = 0; k < spec_.inputs.size(); ++k) {
+        const InputSpec& in = spec_.inputs[k];
+        u_[static_cast<Eigen::Index>(k)] = std::clamp(u_[static_cast<Eigen::Index>(k)], in.min, in.max);
+      }
+      plant_.setInput(u_);
       publish(t);
     } catch (const InstrumentRangeError& e) {  // finite, but past what an instrument can read
       throw SimulationError(

@@ -39,4 +39,8 @@ struct DriveOutput {
 DriveOutput evaluateDrive(const DcDrive& drive, double commanded_voltage, double joint_velocity,
                           double coulomb_width);
 
+/// The voltage that makes `joint_force` at `joint_velocity`: evaluateDrive inverted (the
+/// supply and current limits aside), for a controller that computes joint forces (III.33).
+double driveVoltage(const DcDrive& drive, double joint_force, double joint_velocity, double coulomb_width);
+
 }  // namespace freefloat

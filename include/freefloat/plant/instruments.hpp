@@ -30,6 +30,7 @@ class InstrumentRangeError : public std::domain_error {
 struct EncoderSpec {
   std::string joint;
   Encoder encoder;
+  bool exact = false;  ///< reads q itself, unquantised: an ideal sensor for simulation studies
 };
 
 /// The raw-gauge path: the sensor's calibration and the electronics' imperfections (volts).

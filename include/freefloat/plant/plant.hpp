@@ -1,6 +1,7 @@
 #pragma once
 // The plant: a Model with its drives, thrusters and force-torque sensor, as the thesis's
 // dynamics(x, u) (III.36-III.42): inputs in volts and newtons, the true sensor wrench out.
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -61,6 +62,7 @@ class Plant final : public SecondOrderSystem {
   [[nodiscard]] int driveDof(int k) const { return drive_dof_[k]; }
   /// The Coulomb smoothing width of velocity index k (0 on multi-DOF joints).
   [[nodiscard]] double coulombWidth(int k) const { return coulomb_width_[k]; }
+  [[nodiscard]] std::span<const double> coulombWidths() const { return coulomb_width_; }
   /// The names of the inputs, in u order ("V:<joint>", "T<k>").
   [[nodiscard]] std::vector<std::string> inputNames() const;
 
@@ -94,6 +96,11 @@ class Plant final : public SecondOrderSystem {
   /// it solves sᵢᵀ w = kᵢ dᵢ + bᵢ ḋᵢ over the joint axes sᵢ expressed in e). Axes the sensor
   /// does not model (Fz, Tx, Ty of a 3-axis sensor) read zero.
   [[nodiscard]] Wrench6 sensorWrench(ConstVectorRef q, ConstVectorRef v);
+  /// The same with all six axes of a 3-axis sensor: given the accelerations qdd at (q, v)
+  /// under the held input (acceleration()), the axes the springs do not carry (Fz, Tx, Ty)
+  /// are the constraint wrench the SR's subtree transmits, by RNEA: its weight's moments
+  /// (III.44-46) and the moments in-plane forces make through its centre-of-mass height.
+  [[nodiscard]] Wrench6 sensorWrench(ConstVectorRef q, ConstVectorRef v, ConstVectorRef qdd);
   /// The sensor frame e in the world, at q.
   [[nodiscard]] Transform sensorFrame(ConstVectorRef q);
 

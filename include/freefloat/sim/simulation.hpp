@@ -9,6 +9,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "freefloat/control/controller.hpp"
 #include "freefloat/plant/instruments.hpp"
 #include "freefloat/plant/plant.hpp"
 #include "freefloat/sim/csv_logger.hpp"
@@ -46,6 +47,15 @@ class Simulation {
   [[nodiscard]] const Plant& plant() const { return plant_; }
   [[nodiscard]] const RunSpec& spec() const { return spec_; }
 
+  /// What a controller of this run is built against: the control period, the inputs with
+  /// their saturation, the encoders of the instruments.
+  [[nodiscard]] ControlContext controlContext() const;
+  /// Adds a controller, ticked at the control period after the instruments are sampled; its
+  /// outputs replace those inputs' excitation. Needs instruments (what it reads); throws
+  /// std::invalid_argument without them or when two controllers command one input. Its
+  /// signals are published as /controller/NAME; call before openLog.
+  void addController(std::unique_ptr<Controller> controller);
+
   /// Starts the log: FILE.partial, renamed to FILE when the run completes. Globs that match
   /// nothing throw LogError before anything is written.
   void openLog(const std::string& file, double period, const std::vector<std::string>& signals);
@@ -62,6 +72,7 @@ class Simulation {
  private:
   PropertyBlock addBlock(const std::string& prefix, const std::vector<std::string>& names,
                          const std::vector<std::string>& units);
+  void measure(double t);
   void publish(double t);
   [[nodiscard]] std::string coordinateSignal(int index) const;
 
@@ -71,6 +82,11 @@ class Simulation {
   PropertyTree tree_;
   std::optional<CsvLogger> log_;
   std::optional<Instruments> instruments_;
+  std::vector<std::unique_ptr<Controller>> controllers_;
+  std::vector<PropertyBlock> controller_blocks_;
+  std::vector<double> command_;
+  Wrench6 truth_ = Wrench6::Zero();
+  VectorX qdd_;
   Measurement measurement_;
   PropertyBlock measured_block_, gauge_block_, encoder_block_;
   VectorX q_, v_, u_, tau_;

@@ -1,0 +1,131 @@
+// `freefloat campaign planar`: the 55-set planar campaign (Chapter IV), in parallel over the
+// cores, with its tables, summary and figures (docs/campaign.md).
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <mutex>
+#include <thread>
+
+#include "arguments.hpp"
+#include "commands.hpp"
+#include "freefloat/experiment/campaign_report.hpp"
+#include "freefloat/experiment/planar_campaign.hpp"
+
+#ifndef FREEFLOAT_EXPERIMENTS_DIR
+#define FREEFLOAT_EXPERIMENTS_DIR "experiments"
+#endif
+
+namespace freefloat::apps {
+
+namespace {
+
+constexpr const char* kHelp = R"(Usage: freefloat campaign planar [OPTIONS]
+
+Runs the planar campaign (docs/campaign.md): for each excitation set, the ASR and the MSR
+free-floating (AT, MT), HIL tracking of each on the testbed carrying the ASR (HIL-ASR-AT,
+HIL-ASR-MT), force feedback (FF-ASR) and force feedback with the centre-of-mass regulator
+(FF-COM-ASR), each compared with AT. Writes to DIR: sets.csv, table_hil.md, table_ff.md
+(Tables 4.1-4.2), summary.md and summary.json (averages, standard deviations, reductions
+beside the thesis's), figures/ (Figures 4.1-4.6 as SVG, with their data and gnuplot scripts).
+The numbers do not depend on --jobs. Prints the summary; exit 0, 1 on an error (a bad
+campaign or sets file is reported before anything runs), 2 on a bad command line.
+
+Options:
+  --campaign FILE        The campaign file (default: the shipped experiments/planar_campaign.yaml)
+  --sets FILE            An excitation-sets file instead of the campaign's (docs/campaign.md)
+  --set KEY.PATH=VALUE   Override a value of the campaign file (repeatable), e.g. --set duration=5
+  --only LIST            Run only these set numbers (e.g. 1,8,40); figures from the first and last
+  --jobs N               Threads (default: the number of cores)
+  --out DIR              Where to write (default: campaign-planar)
+  --no-figures           Write the figures' data and scripts but do not run gnuplot
+  -h, --help             Show this help
+)";
+
+std::vector<int> parseSetList(const std::string& text) {
+  std::vector<int> out;
+  for (const double x : parseList("--only", text)) {
+    if (x < 1 || x != std::floor(x)) throw UsageError("--only: expected set numbers >= 1, got " + text);
+    out.push_back(static_cast<int>(x));
+  }
+  return out;
+}
+
+}  // namespace
+
+int campaignCommand(std::span<const std::string> args) {
+  return runCommand("campaign", [&] {
+    ArgumentCursor cursor(args);
+    if (!cursor.next() || cursor.name() == "-h" || cursor.name() == "--help") {
+      std::cout << kHelp;
+      return args.empty() ? static_cast<int>(kUsage) : static_cast<int>(kOk);
+    }
+    if (cursor.name() != "planar")
+      throw UsageError("unknown campaign '" + cursor.name() + "'; expected planar (see --help)");
+    std::string campaign_file = std::string(FREEFLOAT_EXPERIMENTS_DIR) + "/planar_campaign.yaml";
+    std::vector<std::string> overrides;
+    std::vector<int> only;
+    std::string out = "campaign-planar";
+    int jobs = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+    ReportOptions report;
+    while (cursor.next()) {
+      const std::string& n = cursor.name();
+      if (n == "-h" || n == "--help") {
+        std::cout << kHelp;
+        return static_cast<int>(kOk);
+      }
+      if (n == "--campaign") campaign_file = cursor.value();
+      else if (n == "--sets") overrides.push_back("sets=" + std::filesystem::absolute(cursor.value()).string());
+      else if (n == "--set") overrides.push_back(cursor.value());
+      else if (n == "--only") only = parseSetList(cursor.value());
+      else if (n == "--jobs") jobs = static_cast<int>(parseNumber("--jobs", cursor.value()));
+      else if (n == "--out") out = cursor.value();
+      else if (n == "--no-figures") report.figures = false;
+      else throw UsageError("unknown option '" + n + "' (see freefloat campaign --help)");
+    }
+    if (jobs < 1) throw UsageError("--jobs: expected a number >= 1");
+    PlanarCampaign campaign = loadPlanarCampaign(campaign_file, overrides);
+    if (!only.empty()) {
+      std::vector<ExcitationSet> chosen;
+      for (int k : only) {
+        if (k > static_cast<int>(campaign.sets.size()))
+          throw UsageError("--only: set " + std::to_string(k) + " is past the last (" +
+                           std::to_string(campaign.sets.size()) + ")");
+        chosen.push_back(campaign.sets[static_cast<std::size_t>(k - 1)]);
+        chosen.back().number = static_cast<int>(chosen.size());
+      }
+      campaign.sets = std::move(chosen);
+      campaign.figure_low = 1;
+      campaign.figure_high = static_cast<int>(campaign.sets.size());
+    }
+    if (report.figures && !programAvailable(report.gnuplot))
+      throw std::runtime_error("gnuplot not found (scripts/setup.sh installs it); or use --no-figures");
+    const bool tty = isatty(STDERR_FILENO) != 0;
+    const auto start = std::chrono::steady_clock::now();
+    const auto progress = [&](int done, int total) {
+      if (!tty) return;
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double eta = done > 0 ? elapsed * (total - done) / done : 0.0;
+      const int width = 30, filled = width * done / total;
+      std::cerr << "\r[" << std::string(static_cast<std::size_t>(filled), '#')
+                << std::string(static_cast<std::size_t>(width - filled), '.') << "] " << done << "/" << total
+                << " sets, " << std::fixed << std::setprecision(0) << elapsed << " s, ETA " << eta << " s   "
+                << std::flush;
+      if (done == total) std::cerr << "\n";
+    };
+    const std::array<int, 2> keep{campaign.figure_low, campaign.figure_high};
+    const CampaignOutcome outcome = runPlanarCampaign(campaign, jobs, keep, progress);
+    writePlanarReport(campaign, outcome, out, report);
+    std::ifstream summary(std::filesystem::path(out) / "summary.md");
+    std::cout << summary.rdbuf() << "\nwritten to " << out << "/ (" << std::setprecision(4) << outcome.simulated
+              << " simulated s in " << outcome.wall << " s wall, "
+              << outcome.simulated / outcome.wall << " simulated s per wall s, " << jobs << " jobs)\n";
+    return static_cast<int>(kOk);
+  });
+}
+
+}  // namespace freefloat::apps

@@ -1,0 +1,30 @@
+# The planar campaign (Chapter IV, Tables 4.1-4.2): `freefloat campaign planar` runs it.
+# Every key: docs/campaign.md. Paths are relative to this file.
+name: planar emulation, 55 sets
+testbed: ../models/planar_testbed.yaml          # the platform carrying the ASR
+space_robot: ../models/planar_space_robot.yaml  # the ASR alone (AT)
+sets: planar_sets.yaml
+model_error:            # the MSR (MT, and HIL-ASR-MT's model): +10 % in mass, first and second moments
+  bodies: [sr_base, sr_wheel_link, sr_link1, sr_link2, sr_link3, sr_link4]
+  scale: 1.1
+duration: 10            # s per run
+control_period: 0.001   # s: 1 kHz, every controller
+integrator: {kind: dopri5, rtol: 1.0e-7, atol: 1.0e-10}
+space_robot_frame: {base: sr_base, joints: [sr_wheel, sr_joint1, sr_joint2, sr_joint3, sr_joint4]}
+platform_joints: [rp_x, rp_y, rp_psi]
+hil:                    # III.32: K_p = ω², K_d = 2ζω with ω = 2π·10 rad/s, ζ = 1
+  kp: 3947.8
+  kd: 125.66
+  velocity_filter: 0
+ff:                     # III.35 on the interface wrench in the inertial frame (docs/campaign.md: tuning)
+  force:  {kp: 0.02, ki: 2.0, kd: 0, derivative_filter: 0}
+  torque: {kp: 2.0, ki: 50, kd: 0, derivative_filter: 0}
+com:                    # III.43-46: PID on the CoM estimate from the torques, added to x and y
+  kp: 20
+  ki: 0
+  kd: 0
+  derivative_filter: 0
+  mass: 0               # 0: the SR's mass from −F_z/g at the first tick
+  height: 0             # m: 0 is III.44-45 as printed
+servo: {kp: 12, kd: 0.5}   # the SR's joint servo (sets 49-55), V/rad and V s/rad
+figures: {low: 1, high: 8}

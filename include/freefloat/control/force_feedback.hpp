@@ -1,0 +1,62 @@
+#pragma once
+// Force-feedback control of the planar platform (III.34-III.35): the interface wrench turned
+// into the inertial frame by the platform's angle, PID to the three platform voltages. It
+// needs no model of the SR. Optionally with the centre-of-mass regulator (III.43-III.47): a
+// PID on the SR's estimated centre of mass in x and y, added to the force loop's output.
+#include <array>
+#include <optional>
+
+#include "freefloat/control/com_estimate.hpp"
+#include "freefloat/control/controller.hpp"
+#include "freefloat/control/pid.hpp"
+
+namespace freefloat {
+
+struct ComRegulatorConfig {
+  PidGains gains;               ///< V per m of CoM error, x and y alike
+  double mass = 0.0;            ///< kg, the SR's; 0: read from −Fz/g at the first tick
+  double gravity = 9.80665;     ///< m/s²
+  double height = 0.0;          ///< m, the SR CoM's height over e (0: III.44-45 as printed)
+  /// III.47's static model instead of the torques: the SR alone, and its joints read by encoders.
+  std::optional<Model> static_model;
+  std::vector<std::string> static_model_joints;
+};
+
+struct ForceFeedbackConfig {
+  std::array<std::string, 3> inputs{"V:rp_x", "V:rp_y", "V:rp_psi"};  ///< x, y, ψ drives
+  std::array<std::string, 3> encoders{"rp_x", "rp_y", "rp_psi"};      ///< the platform's axes
+  PidGains force;   ///< V per N, on F_x and F_y in the inertial frame
+  PidGains torque;  ///< V per N m, on τ_z
+  std::optional<ComRegulatorConfig> com;
+};
+
+class ForceFeedbackController final : public Controller {
+ public:
+  /// Throws std::invalid_argument for an input or encoder the context lacks, or a CoM
+  /// regulator on a plant whose sensor does not give the torques about x and y.
+  ForceFeedbackController(const ControlContext& context, ForceFeedbackConfig config);
+
+  [[nodiscard]] std::span<const int> outputs() const override { return outputs_; }
+  [[nodiscard]] std::vector<ControllerSignal> signals() const override;
+  [[nodiscard]] std::span<const double> signalValues() const override {
+    return std::span<const double>(values_).first(com_pid_ ? 7 : 3);
+  }
+  void reset() override;
+  void update(const Measurement& m, std::span<double> command) override;
+
+ private:
+  ForceFeedbackConfig config_;
+  std::array<int, 3> outputs_{}, encoders_{};
+  std::array<Pid, 3> force_pid_;
+  std::optional<std::array<Pid, 2>> com_pid_;
+  std::optional<StaticComModel> static_com_;
+  std::vector<int> static_joint_encoders_;
+  std::vector<double> joint_angles_;
+  double mass_ = 0.0;
+  Vector2 com_target_ = Vector2::Zero();
+  bool first_ = true;
+  // [F_x^I, F_y^I, τ_z, (CoM x, CoM y, CoM x error, CoM y error)]
+  std::array<double, 7> values_{};
+};
+
+}  // namespace freefloat

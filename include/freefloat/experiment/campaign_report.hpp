@@ -1,0 +1,28 @@
+#pragma once
+// What `freefloat campaign planar` writes (docs/campaign.md): per-set tables laid out like
+// Tables 4.1 and 4.2 (CSV and Markdown), a summary beside the thesis's numbers, summary.json,
+// and figures like Figures 4.1-4.6, drawn by gnuplot from data files kept beside them.
+#include <filesystem>
+#include <string>
+
+#include "freefloat/experiment/planar_campaign.hpp"
+
+namespace freefloat {
+
+struct ReportOptions {
+  bool figures = true;              ///< run gnuplot (the data and scripts are written anyway)
+  std::string gnuplot = "gnuplot";  ///< the program
+};
+
+/// Writes everything into DIR.partial, then replaces DIR with it, so that DIR holds a whole
+/// report or the previous one. Throws std::runtime_error naming the file that failed.
+void writePlanarReport(const PlanarCampaign& campaign, const CampaignOutcome& outcome,
+                       const std::filesystem::path& dir, const ReportOptions& options = {});
+
+/// The thesis's averages (thesis-results.md) of HIL-ASR-MT and FF-ASR, in kMetricKeys order.
+extern const std::array<double, 6> kThesisHilMtMean, kThesisFfMean;
+
+/// Whether `program` runs (`program --version` exits 0).
+bool programAvailable(const std::string& program);
+
+}  // namespace freefloat

@@ -1,0 +1,100 @@
+#include "freefloat/control/force_feedback.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace freefloat {
+
+namespace {
+
+std::array<Pid, 3> forcePids(const ControlContext& c, const ForceFeedbackConfig& f, const std::array<int, 3>& out) {
+  auto pid = [&](const PidGains& g, int k) {
+    return Pid(g, c.period, c.input_min[static_cast<std::size_t>(out[static_cast<std::size_t>(k)])],
+               c.input_max[static_cast<std::size_t>(out[static_cast<std::size_t>(k)])]);
+  };
+  return {pid(f.force, 0), pid(f.force, 1), pid(f.torque, 2)};
+}
+
+std::array<int, 3> resolve(const ControlContext& c, const std::array<std::string, 3>& names, bool input) {
+  std::array<int, 3> out{};
+  for (std::size_t k = 0; k < 3; ++k) out[k] = input ? c.input(names[k]) : c.encoder(names[k]);
+  return out;
+}
+
+}  // namespace
+
+ForceFeedbackController::ForceFeedbackController(const ControlContext& context, ForceFeedbackConfig config)
+    : config_(std::move(config)),
+      outputs_(resolve(context, config_.inputs, true)),
+      encoders_(resolve(context, config_.encoders, false)),
+      force_pid_(forcePids(context, config_, outputs_)) {
+  if (!config_.com) return;
+  const ComRegulatorConfig& com = *config_.com;
+  if (com.static_model) {
+    static_com_.emplace(*com.static_model, com.static_model_joints);
+    for (const std::string& j : com.static_model_joints) static_joint_encoders_.push_back(context.encoder(j));
+    joint_angles_.resize(com.static_model_joints.size());
+  }
+  // The regulator's correction shares the x and y drives' range with the force loop.
+  const auto limit = [&](int k, bool upper) {
+    const auto i = static_cast<std::size_t>(outputs_[static_cast<std::size_t>(k)]);
+    return upper ? context.input_max[i] : context.input_min[i];
+  };
+  com_pid_.emplace(std::array<Pid, 2>{Pid(com.gains, context.period, limit(0, false), limit(0, true)),
+                                      Pid(com.gains, context.period, limit(1, false), limit(1, true))});
+}
+
+std::vector<ControllerSignal> ForceFeedbackController::signals() const {
+  std::vector<ControllerSignal> s{{"ff/force_inertial/x", "N"}, {"ff/force_inertial/y", "N"}, {"ff/torque/z", "N m"}};
+  if (com_pid_) {
+    for (const char* n : {"com/estimate/x", "com/estimate/y", "com/error/x", "com/error/y"}) s.push_back({n, "m"});
+  }
+  return s;
+}
+
+void ForceFeedbackController::reset() {
+  for (Pid& p : force_pid_) p.reset();
+  if (com_pid_)
+    for (Pid& p : *com_pid_) p.reset();
+  first_ = true;
+  values_.fill(0.0);
+}
+
+void ForceFeedbackController::update(const Measurement& m, std::span<double> command) {
+  const auto enc = [&](int k) { return m.joint_positions[encoders_[static_cast<std::size_t>(k)]]; };
+  const double x = enc(0), y = enc(1), psi = enc(2);
+  // III.34: the reading's in-plane force into the inertial frame (ψ_RP from the encoder).
+  const double c = std::cos(psi), s = std::sin(psi);
+  const double fx = c * m.wrench[0] - s * m.wrench[1], fy = s * m.wrench[0] + c * m.wrench[1];
+  const double tz = m.wrench[5];
+  values_[0] = fx;
+  values_[1] = fy;
+  values_[2] = tz;
+  // III.35: drive the interface wrench to zero.
+  command[0] = force_pid_[0].update(fx);
+  command[1] = force_pid_[1].update(fy);
+  command[2] = force_pid_[2].update(tz);
+  if (!com_pid_) return;
+  const ComRegulatorConfig& com = *config_.com;
+  if (first_) mass_ = com.mass > 0.0 ? com.mass : -m.wrench[2] / com.gravity;
+  Vector2 c_e;
+  if (static_com_) {
+    for (std::size_t k = 0; k < joint_angles_.size(); ++k)
+      joint_angles_[k] = m.joint_positions[static_joint_encoders_[k]];
+    c_e = static_com_->at(joint_angles_).head<2>();  // III.47
+  } else {
+    c_e = comFromTorques(m.wrench, mass_, com.gravity, com.height);  // III.44-45
+  }
+  const Vector2 r = inInertialFrame(x, y, psi, c_e);  // III.46
+  if (first_) com_target_ = r;  // momentum zero: the centre of mass stays where it starts
+  first_ = false;
+  const Vector2 error = com_target_ - r;
+  command[0] += (*com_pid_)[0].update(error.x());
+  command[1] += (*com_pid_)[1].update(error.y());
+  values_[3] = r.x();
+  values_[4] = r.y();
+  values_[5] = error.x();
+  values_[6] = error.y();
+}
+
+}  // namespace freefloat

@@ -1,0 +1,317 @@
+#include "freefloat/experiment/campaign_report.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+extern char** environ;
+
+namespace freefloat {
+
+const std::array<double, 6> kThesisHilMtMean{1.68e-2, 1.10e-2, 9.16e-3, 4.92e-3, 6.60e-2, 1.05e+0};
+const std::array<double, 6> kThesisFfMean{7.97e-4, 2.44e-3, 2.28e-3, 4.53e-4, 2.43e-3, 2.40e-3};
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr std::array<PlanarRun, 4> kCompared{PlanarRun::HilAt, PlanarRun::HilMt, PlanarRun::Ff, PlanarRun::FfCom};
+constexpr std::array<const char*, 6> kMetricTitles{"Δp_x (kg m/s)", "Δp_y (kg m/s)", "Δh_z (kg m²/s)",
+                                                   "Δr (m)",        "Δψ (rad)",      "Δθ (rad)"};
+
+struct Stats {
+  std::array<double, 6> mean{}, stddev{};
+};
+
+Stats stats(const CampaignOutcome& o, std::size_t scenario) {
+  Stats s;
+  const auto n = static_cast<double>(o.sets.size());
+  for (const SetOutcome& set : o.sets) {
+    const auto v = values(set.metrics[scenario]);
+    for (std::size_t k = 0; k < 6; ++k) s.mean[k] += v[k] / n;
+  }
+  for (const SetOutcome& set : o.sets) {
+    const auto v = values(set.metrics[scenario]);
+    for (std::size_t k = 0; k < 6; ++k) s.stddev[k] += (v[k] - s.mean[k]) * (v[k] - s.mean[k]);
+  }
+  // The sample standard deviation over the sets, as the thesis's table gives it.
+  for (double& x : s.stddev) x = o.sets.size() > 1 ? std::sqrt(x / (n - 1.0)) : 0.0;
+  return s;
+}
+
+std::string sci(double x) {
+  std::ostringstream out;
+  out << std::scientific << std::setprecision(2) << x;
+  return out.str();
+}
+
+std::string num(double x) {
+  std::ostringstream out;
+  out << std::setprecision(9) << x;
+  return out.str();
+}
+
+double reduction(double against, double value) { return against > 0.0 ? 100.0 * (1.0 - value / against) : 0.0; }
+
+class File {
+ public:
+  explicit File(const fs::path& path) : path_(path), out_(path) {
+    if (!out_) throw std::runtime_error("cannot write " + path.string());
+  }
+  template <class T>
+  File& operator<<(const T& x) {
+    out_ << x;
+    return *this;
+  }
+  ~File() noexcept(false) {
+    out_.close();
+    if (!out_ && std::uncaught_exceptions() == 0) throw std::runtime_error("cannot write " + path_.string());
+  }
+  File(const File&) = delete;
+  File& operator=(const File&) = delete;
+
+ private:
+  fs::path path_;
+  std::ofstream out_;
+};
+
+void writeTables(const PlanarCampaign& c, const CampaignOutcome& o, const fs::path& dir) {
+  {
+    File csv(dir / "sets.csv");
+    csv << "set,name,group,scenario";
+    for (const char* k : kMetricKeys) csv << "," << k;
+    csv << "\n";
+    for (std::size_t i = 0; i < o.sets.size(); ++i)
+      for (std::size_t s = 0; s < kCompared.size(); ++s) {
+        const ExcitationSet& set = c.sets[i];
+        csv << set.number << "," << set.name << "," << set.group << "," << runKey(kCompared[s]);
+        for (double v : values(o.sets[i].metrics[s])) csv << "," << num(v);
+        csv << "\n";
+      }
+  }
+  // Table 4.1 (HIL) and Table 4.2 (FF): one row per set, each scenario's six errors.
+  const auto table = [&](const std::string& name, const std::string& title, std::size_t a, std::size_t b) {
+    File md(dir / (name + ".md"));
+    md << "# " << title << "\n\nRMS errors against AT, " << c.duration << " s per run.\n\n| set | name |";
+    for (std::size_t s : {a, b})
+      for (const char* t : kMetricTitles) md << " " << runKey(kCompared[s]) << " " << t << " |";
+    md << "\n|---|---|";
+    for (int k = 0; k < 12; ++k) md << "---|";
+    md << "\n";
+    for (std::size_t i = 0; i < o.sets.size(); ++i) {
+      md << "| " << c.sets[i].number << " | " << c.sets[i].name << " |";
+      for (std::size_t s : {a, b})
+        for (double v : values(o.sets[i].metrics[s])) md << " " << sci(v) << " |";
+      md << "\n";
+    }
+  };
+  table("table_hil", "HIL simulated-trajectory tracking (Table 4.1)", 0, 1);
+  table("table_ff", "Force feedback (Table 4.2)", 2, 3);
+}
+
+void writeSummary(const PlanarCampaign& c, const CampaignOutcome& o, const fs::path& dir) {
+  std::array<Stats, 4> s;
+  for (std::size_t k = 0; k < 4; ++k) s[k] = stats(o, k);
+  nlohmann::ordered_json j;
+  j["campaign"] = c.file.string();
+  j["sets"] = o.sets.size();
+  j["duration_per_run"] = c.duration;
+  j["simulated_seconds"] = o.simulated;
+  j["wall_seconds"] = o.wall;
+  for (std::size_t k = 0; k < 4; ++k) {
+    nlohmann::ordered_json m;
+    for (std::size_t q = 0; q < 6; ++q) m[kMetricKeys[q]] = {{"mean", s[k].mean[q]}, {"std", s[k].stddev[q]}};
+    j[runKey(kCompared[k])] = m;
+  }
+  nlohmann::ordered_json red, red_at, red_thesis;
+  for (std::size_t q = 0; q < 6; ++q) {
+    red[kMetricKeys[q]] = reduction(s[1].mean[q], s[2].mean[q]);
+    red_at[kMetricKeys[q]] = reduction(s[1].mean[q], s[0].mean[q]);
+    red_thesis[kMetricKeys[q]] = reduction(kThesisHilMtMean[q], kThesisFfMean[q]);
+  }
+  j["reduction_pct"] = red;
+  j["hil_at_reduction_pct"] = red_at;
+  j["thesis_reduction_pct"] = red_thesis;
+  File(dir / "summary.json") << j.dump(2) << "\n";
+
+  File md(dir / "summary.md");
+  md << "# Planar campaign: summary\n\n" << o.sets.size() << " sets, " << c.duration << " s per run, "
+     << num(o.simulated) << " simulated s in " << std::setprecision(3) << o.wall << " s wall.\n\n";
+  md << "Averages and sample standard deviations over the sets of the RMS errors against AT.\n\n| scenario |";
+  for (const char* t : kMetricTitles) md << " " << t << " |";
+  md << "\n|---|---|---|---|---|---|---|\n";
+  for (std::size_t k = 0; k < 4; ++k) {
+    for (const auto& [label, v] : {std::pair{"average", s[k].mean}, std::pair{"std", s[k].stddev}}) {
+      md << "| " << runKey(kCompared[k]) << ", " << label << " |";
+      for (double x : v) md << " " << sci(x) << " |";
+      md << "\n";
+    }
+  }
+  md << "| thesis HIL-ASR-MT, average |";
+  for (double x : kThesisHilMtMean) md << " " << sci(x) << " |";
+  md << "\n| thesis FF-ASR, average |";
+  for (double x : kThesisFfMean) md << " " << sci(x) << " |";
+  md << "\n\nReduction of the average against HIL-ASR-MT (%; negative: larger).\n\n| |";
+  for (const char* t : kMetricTitles) md << " " << t << " |";
+  md << "\n|---|---|---|---|---|---|---|\n";
+  const auto row = [&](const char* label, const std::array<double, 6>& base, const std::array<double, 6>& v) {
+    md << "| " << label << " |";
+    for (std::size_t q = 0; q < 6; ++q) md << " " << std::fixed << std::setprecision(2) << reduction(base[q], v[q]) << " |";
+    md << "\n";
+  };
+  row("HIL-ASR-AT", s[1].mean, s[0].mean);
+  row("FF-ASR", s[1].mean, s[2].mean);
+  row("FF-COM-ASR", s[1].mean, s[3].mean);
+  row("thesis FF-ASR", kThesisHilMtMean, kThesisFfMean);
+}
+
+// Time series of one set every 10 ms: errors against AT (Figures 4.1-4.3), momenta (4.4).
+void writeSeries(const CampaignOutcome& o, const PlanarCampaign& c, int number, const fs::path& dir) {
+  const SetOutcome& set = o.sets[static_cast<std::size_t>(number - 1)];
+  const SrTrajectory& at = set.runs[0];
+  const auto stride = static_cast<Eigen::Index>(std::max(1L, std::lround(0.01 / c.control_period)));
+  File f(dir / ("set" + std::to_string(number) + "_series.csv"));
+  f << "t";
+  for (std::size_t r = 0; r < kPlanarRuns.size(); ++r)
+    for (const char* col : {"dx", "dy", "dpsi", "dtheta", "px", "py", "hz"}) f << "," << runKey(kPlanarRuns[r]) << ":" << col;
+  f << "\n";
+  const Eigen::Index n = at.pose.rows();
+  for (Eigen::Index k = 0; k < n; k += stride) {
+    f << num(at.t[static_cast<std::size_t>(k)]);
+    for (const SrTrajectory& run : set.runs) {
+      const Eigen::Index i = std::min(k, run.pose.rows() - 1);
+      f << "," << num(run.pose(i, 0) - at.pose(k, 0)) << "," << num(run.pose(i, 1) - at.pose(k, 1)) << ","
+        << num(run.pose(i, 2) - at.pose(k, 2)) << "," << num((run.joints.row(i) - at.joints.row(k)).norm()) << ","
+        << num(run.momentum(i, 0)) << "," << num(run.momentum(i, 1)) << "," << num(run.momentum(i, 2));
+    }
+    f << "\n";
+  }
+}
+
+std::string seriesColumn(PlanarRun run, const char* col) {
+  std::size_t r = 0;
+  while (kPlanarRuns[r] != run) ++r;
+  static constexpr std::array<const char*, 7> cols{"dx", "dy", "dpsi", "dtheta", "px", "py", "hz"};
+  std::size_t c = 0;
+  while (std::string_view(cols[c]) != col) ++c;
+  return std::to_string(2 + r * cols.size() + c);
+}
+
+void writeGnuplot(const PlanarCampaign& c, const fs::path& dir) {
+  const std::string head =
+      "set terminal svg size 900,800 dynamic enhanced font 'Sans,11' background rgb 'white'\n"
+      "set datafile separator ','\nset key outside top center horizontal\nset grid\n";
+  const auto errors = [&](const std::string& name, int set, PlanarRun a, PlanarRun b, const std::string& title) {
+    File gp(dir / (name + ".gp"));
+    const std::string data = "set" + std::to_string(set) + "_series.csv";
+    gp << head << "set output '" << name << ".svg'\nset multiplot layout 4,1 title '" << title << " (set " << set
+       << ": " << c.sets[static_cast<std::size_t>(set - 1)].name << ")'\n";
+    const std::array<std::pair<const char*, const char*>, 4> panels{
+        {{"dx", "Δx (m)"}, {"dy", "Δy (m)"}, {"dpsi", "Δψ (rad)"}, {"dtheta", "|Δθ| (rad)"}}};
+    for (std::size_t p = 0; p < panels.size(); ++p) {
+      gp << "set ylabel '" << panels[p].second << "'\n" << (p + 1 == panels.size() ? "set xlabel 't (s)'\n" : "unset xlabel\n")
+         << (p == 0 ? "" : "unset key\n") << "plot '" << data << "' using 1:" << seriesColumn(a, panels[p].first)
+         << " with lines lw 1.5 lc rgb '#D55E00' title '" << runKey(a) << "', '' using 1:"
+         << seriesColumn(b, panels[p].first) << " with lines lw 1.5 lc rgb '#0072B2' title '" << runKey(b) << "'\n";
+    }
+    gp << "unset multiplot\n";
+  };
+  errors("fig4_1_hil_errors_low", c.figure_low, PlanarRun::HilMt, PlanarRun::HilAt,
+         "Errors against AT: HIL tracking MT and AT");
+  errors("fig4_2_ff_errors_low", c.figure_low, PlanarRun::HilMt, PlanarRun::Ff, "Errors against AT: HIL-ASR-MT and FF-ASR");
+  errors("fig4_3_ff_errors_high", c.figure_high, PlanarRun::HilMt, PlanarRun::Ff,
+         "Errors against AT: HIL-ASR-MT and FF-ASR");
+  {
+    File gp(dir / "fig4_4_momentum_low.gp");
+    const std::string data = "set" + std::to_string(c.figure_low) + "_series.csv";
+    gp << head << "set output 'fig4_4_momentum_low.svg'\nset multiplot layout 3,1 title 'SR momentum (set "
+       << c.figure_low << ")'\n";
+    const std::array<std::pair<const char*, const char*>, 3> panels{
+        {{"px", "p_x (kg m/s)"}, {"py", "p_y (kg m/s)"}, {"hz", "h_z (kg m^2/s)"}}};
+    for (std::size_t p = 0; p < panels.size(); ++p) {
+      gp << "set ylabel '" << panels[p].second << "'\n" << (p + 1 == panels.size() ? "set xlabel 't (s)'\n" : "unset xlabel\n")
+         << (p == 0 ? "" : "unset key\n") << "plot '" << data << "' using 1:" << seriesColumn(PlanarRun::AT, panels[p].first)
+         << " with lines lw 2 lc rgb '#000000' title 'AT', '' using 1:" << seriesColumn(PlanarRun::HilMt, panels[p].first)
+         << " with lines lw 1.5 lc rgb '#D55E00' title 'HIL-ASR-MT', '' using 1:"
+         << seriesColumn(PlanarRun::Ff, panels[p].first) << " with lines lw 1.5 lc rgb '#0072B2' title 'FF-ASR'\n";
+    }
+    gp << "unset multiplot\n";
+  }
+  // Histograms over the sets of log10 of each RMS error (the errors span decades).
+  const auto histogram = [&](const std::string& name, const std::string& title, std::size_t first) {
+    File gp(dir / (name + ".gp"));
+    gp << head << "set output '" << name << ".svg'\nset multiplot layout 3,1 title '" << title << "'\n"
+       << "bw = 0.25\nbin(x) = bw * floor(log10(x) / bw) + bw / 2\nset boxwidth bw * 0.45\nset style fill solid 0.7\n"
+       << "set ylabel 'relative frequency'\nn = " << c.sets.size() << "\n";
+    for (std::size_t q = first; q < first + 3; ++q) {
+      const std::size_t column = 5 + q;  // set,name,group,scenario, then the metrics
+      gp << "set xlabel 'log10 " << kMetricTitles[q] << "'\n" << (q == first ? "" : "unset key\n")
+         << "plot '../sets.csv' using (strcol(4) eq 'HIL-ASR-MT' && $" << column << " > 0 ? bin($" << column
+         << ") - bw / 4 : NaN):(1.0 / n) smooth frequency with boxes lc rgb '#D55E00' title 'HIL-ASR-MT', "
+         << "'' using (strcol(4) eq 'FF-ASR' && $" << column << " > 0 ? bin($" << column
+         << ") + bw / 4 : NaN):(1.0 / n) smooth frequency with boxes lc rgb '#0072B2' title 'FF-ASR'\n";
+    }
+    gp << "unset multiplot\n";
+  };
+  histogram("fig4_5_trajectory_histograms", "Trajectory and joint errors over the sets", 3);
+  histogram("fig4_6_momentum_histograms", "Momentum errors over the sets", 0);
+}
+
+int spawn(const std::string& program, const std::vector<std::string>& args, const fs::path& cwd, bool quiet) {
+  std::vector<char*> argv;
+  argv.push_back(const_cast<char*>(program.c_str()));
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  if (!cwd.empty()) posix_spawn_file_actions_addchdir_np(&actions, cwd.c_str());
+  if (quiet) {
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  }
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) return -1;
+  int status = 0;
+  if (waitpid(pid, &status, 0) < 0) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace
+
+bool programAvailable(const std::string& program) { return spawn(program, {"--version"}, {}, true) == 0; }
+
+void writePlanarReport(const PlanarCampaign& c, const CampaignOutcome& o, const fs::path& dir,
+                       const ReportOptions& options) {
+  if (o.sets.size() != c.sets.size()) throw std::runtime_error("report: the outcome does not match the campaign");
+  const fs::path partial = dir.string() + ".partial";
+  fs::remove_all(partial);
+  fs::create_directories(partial / "figures");
+  writeTables(c, o, partial);
+  writeSummary(c, o, partial);
+  for (int number : {c.figure_low, c.figure_high})
+    if (!o.sets[static_cast<std::size_t>(number - 1)].runs.empty()) writeSeries(o, c, number, partial / "figures");
+  writeGnuplot(c, partial / "figures");
+  if (options.figures) {
+    for (const auto& entry : fs::directory_iterator(partial / "figures")) {
+      if (entry.path().extension() != ".gp") continue;
+      if (spawn(options.gnuplot, {entry.path().filename().string()}, partial / "figures", false) != 0)
+        throw std::runtime_error("report: " + options.gnuplot + " failed on " + entry.path().string());
+    }
+  }
+  // The new report replaces the old one whole.
+  const fs::path old = dir.string() + ".old";
+  fs::remove_all(old);
+  if (fs::exists(dir)) fs::rename(dir, old);
+  fs::rename(partial, dir);
+  fs::remove_all(old);
+}
+
+}  // namespace freefloat

@@ -1,0 +1,117 @@
+// The campaign file (docs/campaign.md): plants, model error, sets, timing and every gain.
+#include "freefloat/experiment/planar_campaign.hpp"
+#include "freefloat/io/config_reader.hpp"
+#include "freefloat/io/scenario.hpp"
+
+namespace freefloat {
+
+namespace {
+
+// The gains of a PID map; the caller checks its keys.
+PidGains readPid(const ConfigReader& r) {
+  PidGains g;
+  if (auto v = r.optional("kp")) g.kp = v->nonNegative("");
+  if (auto v = r.optional("ki")) g.ki = v->nonNegative("");
+  if (auto v = r.optional("kd")) g.kd = v->nonNegative("");
+  if (auto v = r.optional("derivative_filter")) g.derivative_filter = v->nonNegative("s");
+  return g;
+}
+
+std::vector<std::string> readNames(const ConfigReader& r) {
+  std::vector<std::string> names;
+  for (const ConfigReader& item : r.items()) names.push_back(item.string());
+  return names;
+}
+
+PlantDescription readPlant(const ConfigReader& r, const std::filesystem::path& dir) {
+  const std::filesystem::path file = dir / r.string();
+  try {
+    return loadPlantFile(file);
+  } catch (const ConfigError&) {
+    throw;  // already names its own file and line
+  } catch (const std::exception& e) {
+    throw r.error(e.what());
+  }
+}
+
+}  // namespace
+
+PlanarCampaign loadPlanarCampaign(const std::filesystem::path& file, std::span<const std::string> overrides) {
+  ConfigNode root = loadConfigFile(file);
+  for (const std::string& o : overrides) applyOverride(root, o);
+  const ConfigReader r(root, "");
+  r.expectKeys({"name", "testbed", "space_robot", "sets", "model_error", "duration", "control_period", "integrator",
+                "space_robot_frame", "platform_joints", "hil", "ff", "com", "servo", "figures"});
+  const std::filesystem::path dir = file.parent_path();
+  PlanarCampaign c;
+  c.file = file;
+  c.testbed = readPlant(r.at("testbed"), dir);
+  c.space_robot = readPlant(r.at("space_robot"), dir);
+  const ConfigReader frame = r.at("space_robot_frame");
+  frame.expectKeys({"base", "joints"});
+  c.base_body = frame.at("base").string();
+  c.sr_joints = readNames(frame.at("joints"));
+  for (const PlantDescription* d : {&c.testbed, &c.space_robot}) {
+    if (!d->model.bodyId(c.base_body)) throw frame.at("base").error("no body '" + c.base_body + "' in " + d->model.name());
+    for (const std::string& j : c.sr_joints)
+      if (!d->model.jointId(j)) throw frame.at("joints").error("no joint '" + j + "' in " + d->model.name());
+  }
+  const ConfigReader platform = r.at("platform_joints");
+  const std::vector<std::string> axes = readNames(platform);
+  if (axes.size() != 3) throw platform.error("has " + std::to_string(axes.size()) + " joints", "[x, y, psi] joints");
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (!c.testbed.model.jointId(axes[k])) throw platform.error("no joint '" + axes[k] + "' in the testbed");
+    c.platform_joints[k] = axes[k];
+    c.ff.inputs[k] = "V:" + axes[k];
+    c.ff.encoders[k] = axes[k];
+  }
+  const ConfigReader error = r.at("model_error");
+  error.expectKeys({"bodies", "scale"});
+  c.msr_bodies = readNames(error.at("bodies"));
+  for (const std::string& b : c.msr_bodies)
+    if (!c.space_robot.model.bodyId(b)) throw error.at("bodies").error("no body '" + b + "' in the space robot");
+  c.msr_scale = error.at("scale").positive("");
+  c.duration = r.at("duration").positive("s");
+  c.control_period = r.at("control_period").positive("s");
+  if (auto i = r.optional("integrator")) {
+    i->expectKeys({"kind", "step", "rtol", "atol"});
+    c.integrator.kind = parseIntegratorKind(i->at("kind").choice({"rk4", "dopri5", "ros2"}));
+    if (auto v = i->optional("step")) c.integrator.step = v->positive("s");
+    if (auto v = i->optional("rtol")) c.integrator.rtol = v->positive("");
+    if (auto v = i->optional("atol")) c.integrator.atol = v->positive("");
+  }
+  const ConfigReader hil = r.at("hil");
+  hil.expectKeys({"kp", "kd", "velocity_filter"});
+  c.hil.kp = hil.at("kp").nonNegative("1/s^2");
+  c.hil.kd = hil.at("kd").nonNegative("1/s");
+  if (auto v = hil.optional("velocity_filter")) c.hil.velocity_filter = v->nonNegative("s");
+  const ConfigReader ff = r.at("ff");
+  ff.expectKeys({"force", "torque"});
+  for (const char* loop : {"force", "torque"}) ff.at(loop).expectKeys({"kp", "ki", "kd", "derivative_filter"});
+  c.ff.force = readPid(ff.at("force"));
+  c.ff.torque = readPid(ff.at("torque"));
+  const ConfigReader com = r.at("com");
+  com.expectKeys({"kp", "ki", "kd", "derivative_filter", "mass", "height"});
+  c.com.gains = readPid(com);
+  if (auto v = com.optional("mass")) c.com.mass = v->nonNegative("kg");
+  if (auto v = com.optional("height")) c.com.height = v->number();
+  const ConfigReader servo = r.at("servo");
+  servo.expectKeys({"kp", "kd"});
+  c.servo_kp = servo.at("kp").nonNegative("V/rad");
+  c.servo_kd = servo.at("kd").nonNegative("V s/rad");
+  const ConfigReader sets = r.at("sets");
+  c.sets_file = dir / sets.string();
+  const Plant sr(c.space_robot);
+  std::vector<std::string> driven;
+  for (const DriveSpec& d : c.space_robot.drives) driven.push_back(d.joint);
+  c.sets = loadExcitationSets(c.sets_file, sr.inputNames(), driven);
+  if (auto f = r.optional("figures")) {
+    f->expectKeys({"low", "high"});
+    const auto count = static_cast<double>(c.sets.size());
+    c.figure_low = static_cast<int>(f->at("low").number(1, count, "set number"));
+    c.figure_high = static_cast<int>(f->at("high").number(1, count, "set number"));
+  }
+  return c;
+}
+
+}  // namespace freefloat
