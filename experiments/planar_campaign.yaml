@@ -17,10 +17,10 @@ hil:                    # III.32: K_p = ω², K_d = 2ζω with ω = 2π·10 rad/
   kd: 125.66
   velocity_filter: 0
 ff:                     # III.35 on the interface wrench in the inertial frame (docs/campaign.md: tuning)
-  force:  {kp: 0.02, ki: 2.0, kd: 0, derivative_filter: 0}
-  torque: {kp: 2.0, ki: 50, kd: 0, derivative_filter: 0}
+  force:  {kp: 0.05, ki: 40, kd: 0, derivative_filter: 0}     # V/N, V/(N s); kp 0.1 or ki 80 go unstable
+  torque: {kp: 5, ki: 1500, kd: 0, derivative_filter: 0}      # V/(N m), V/(N m s); ki 3000 goes unstable
 com:                    # III.43-46: PID on the CoM estimate from the torques, added to x and y
-  kp: 20
+  kp: 10
   ki: 0
   kd: 0
   derivative_filter: 0

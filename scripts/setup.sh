@@ -14,6 +14,7 @@ packages=(
   libgtest-dev libgmock-dev googletest
   libbenchmark-dev         # bench/
   libmujoco-dev            # the peer timed beside us in bench/
+  gnuplot-nox              # the campaign's figures, from the data files it writes
   clang-format clang-tidy cppcheck
 )
 
