@@ -22,6 +22,7 @@ add_library(freefloat::multibody ALIAS freefloat_multibody)
 
 # Layer io: URDF in (liburdfdom, with tinyxml2 for line numbers and extensions).
 add_library(freefloat_io
+  io/urdf_compose.cpp
   io/urdf_loader.cpp
   io/urdf_writer.cpp)
 target_include_directories(freefloat_io PUBLIC ${PROJECT_SOURCE_DIR}/include)

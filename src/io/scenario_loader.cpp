@@ -3,6 +3,7 @@
 
 #include "freefloat/io/config_reader.hpp"
 #include "freefloat/io/scenario.hpp"
+#include "freefloat/io/urdf_compose.hpp"
 #include "freefloat/multibody/model_error.hpp"
 
 namespace freefloat {
@@ -117,15 +118,133 @@ ThrusterSet readThrusters(const ConfigReader& r) {
   return ThrusterSet(std::move(thrusters));
 }
 
+// One value per sensor axis, each checked where it is written.
+std::vector<double> perAxis(const ConfigReader& r, double (ConfigReader::*check)(const char*) const,
+                            const char* unit) {
+  std::vector<double> values;
+  for (const ConfigReader& x : r.items()) values.push_back((x.*check)(unit));
+  return values;
+}
+
+SensorJointsSpec readSensorJoints(const ConfigReader& r) {
+  r.expectKeys({"name", "axes", "stiffness", "damping", "deflection", "load", "velocity", "body"});
+  SensorJointsSpec s;
+  if (auto n = r.optional("name")) s.name = n->string();
+  for (const ConfigReader& a : r.at("axes").items())
+    s.axes.push_back(a.choice({"x", "y", "z", "rx", "ry", "rz"}));
+  s.stiffness = perAxis(r.at("stiffness"), &ConfigReader::positive, "N/m or N m/rad");
+  s.damping = perAxis(r.at("damping"), &ConfigReader::nonNegative, "N s/m or N m s/rad");
+  s.deflection = perAxis(r.at("deflection"), &ConfigReader::positive, "m or rad");
+  s.load = perAxis(r.at("load"), &ConfigReader::nonNegative, "N or N m");
+  s.velocity = perAxis(r.at("velocity"), &ConfigReader::nonNegative, "m/s or rad/s");
+  const ConfigReader body = r.at("body");
+  body.expectKeys({"mass", "center_of_mass", "inertia"});
+  s.body_mass = body.at("mass").positive("kg");
+  if (auto c = body.optional("center_of_mass")) s.body_center_of_mass = vector3(*c);
+  const ConfigReader inertia = body.at("inertia");
+  const std::size_t count = inertia.node().isSequence() ? inertia.node().items.size() : 0;
+  if (count != 3 && count != 6)
+    throw inertia.error(count == 0 ? "is not a list" : "has " + std::to_string(count) + " numbers",
+                        "[ixx, iyy, izz] (principal, kg m^2) or [ixx, iyy, izz, ixy, ixz, iyz]");
+  const auto I = inertia.numbers(static_cast<int>(count));
+  s.body_inertia.diagonal() << I[0], I[1], I[2];
+  if (count == 6) {
+    s.body_inertia(0, 1) = s.body_inertia(1, 0) = I[3];
+    s.body_inertia(0, 2) = s.body_inertia(2, 0) = I[4];
+    s.body_inertia(1, 2) = s.body_inertia(2, 1) = I[5];
+  }
+  return s;
+}
+
+UrdfPart readPart(const ConfigReader& r, bool first) {
+  r.expectKeys({"urdf", "prefix", "attach"});
+  UrdfPart part;
+  part.urdf = besideItsFile(r.at("urdf"));
+  if (auto p = r.optional("prefix")) part.prefix = p->string();
+  if (first) {
+    if (r.has("attach"))
+      throw r.at("attach").error("is set on the first part",
+                                 "no attach: the first part's root link is the plant's root");
+    return part;
+  }
+  const ConfigReader attach = r.at("attach");
+  attach.expectKeys({"parent", "origin", "joint", "sensor"});
+  part.parent = attach.at("parent").string();
+  if (auto o = attach.optional("origin")) {
+    o->expectKeys({"xyz", "rpy"});
+    if (auto x = o->optional("xyz")) part.xyz = vector3(*x);
+    if (auto x = o->optional("rpy")) part.rpy = vector3(*x);
+  }
+  if (auto j = attach.optional("joint")) part.joint = j->string();
+  if (auto sensor = attach.optional("sensor")) {
+    if (attach.has("joint"))
+      throw attach.error("sets both joint and sensor",
+                         "joint for a weld, or sensor (which names its own joints)");
+    part.sensor = readSensorJoints(*sensor);
+  }
+  return part;
+}
+
+// The plant from plant.parts: s.urdf becomes the parts' file names joined by '+', for messages.
+ComposedUrdf readParts(const ConfigReader& r, const std::string& robot_name, Scenario& s) {
+  std::vector<UrdfPart> parts;
+  const std::vector<ConfigReader> items = r.items();
+  if (items.empty()) throw r.error("is empty", "a list of URDF parts, the plant's root part first");
+  std::string names;
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    parts.push_back(readPart(items[k], k == 0));
+    names += (k == 0 ? "" : "+") + parts.back().urdf.filename().string();
+  }
+  s.urdf = names;
+  try {
+    return composeUrdf(parts, {s.root}, robot_name);
+  } catch (const UrdfCompositionError& e) {
+    if (!e.part) throw r.error(e.problem, e.expected);
+    // Point at the deepest key of the part that the scenario wrote ("attach.sensor.name" may be a default).
+    ConfigReader at = items[*e.part];
+    std::string rest = e.key;
+    while (!rest.empty()) {
+      const std::size_t dot = rest.find('.');
+      const std::string key = rest.substr(0, dot);
+      const auto next = at.optional(key);
+      if (!next) break;
+      at = *next;
+      rest = dot == std::string::npos ? "" : rest.substr(dot + 1);
+    }
+    const std::string path = rest.empty() ? at.path() : at.path() + "." + rest;
+    throw ConfigError(at.node().source, path, e.problem, e.expected);
+  }
+}
+
+bool isSet(const ConfigReader& r, const char* key) {
+  return r.has(key) && r.at(key).node().kind != ConfigNode::Kind::Null;
+}
+
 // Returns the plant's input names, from the Plant built to check the description.
 std::vector<std::string> readPlant(const ConfigReader& r, Scenario& s) {
-  r.expectKeys({"urdf", "root", "coulomb_width", "platform_tilt", "motors", "drives", "thrusters", "sensor",
-                "bodies"});
-  const ConfigReader urdf = r.at("urdf");
-  s.urdf = besideItsFile(urdf);
+  r.expectKeys({"urdf", "parts", "name", "root", "coulomb_width", "platform_tilt", "motors", "drives",
+                "thrusters", "sensor", "bodies"});
   if (auto root = r.optional("root")) s.root = parseRootJoint(root->choice({"fixed", "planar", "floating"}));
-  Model model = loadUrdf(s.urdf.string(), {s.root});
-  const std::string urdf_name = urdf.string();
+  // `urdf: ~` drops an included single URDF, so that a file can compose its plant instead.
+  if (isSet(r, "urdf") && isSet(r, "parts"))
+    throw r.error("sets both urdf and parts", "one of them (urdf: ~ drops an included urdf)");
+  Model model;
+  std::vector<std::string> generated_sensor;
+  std::string urdf_name;  // as messages name the plant's URDF
+  if (isSet(r, "parts")) {
+    ComposedUrdf composed = readParts(r.at("parts"), r.has("name") ? r.at("name").string() : "", s);
+    model = std::move(composed.model);
+    generated_sensor = std::move(composed.sensor_joints);
+    urdf_name = s.urdf.string();
+  } else {
+    if (r.has("name"))
+      throw r.at("name").error("is set for a single urdf",
+                               "a name only with plant.parts (a URDF names its robot)");
+    const ConfigReader urdf = r.at("urdf");
+    s.urdf = besideItsFile(urdf);
+    model = loadUrdf(s.urdf.string(), {s.root});
+    urdf_name = urdf.string();
+  }
 
   if (auto bodies = r.optional("bodies")) {
     for (const std::string& name : bodies->keys()) {
@@ -190,6 +309,8 @@ std::vector<std::string> readPlant(const ConfigReader& r, Scenario& s) {
                       "a compliant joint");
       d.sensor_joints.push_back(j.string());
     }
+  } else {
+    d.sensor_joints = generated_sensor;  // a sensor of plant.parts is the plant's sensor
   }
   d.model = std::move(model);
   try {

@@ -9,7 +9,12 @@
 #include <random>
 
 #include "freefloat/io/scenario.hpp"
+#include "freefloat/io/urdf_writer.hpp"
+#include "freefloat/multibody/aba.hpp"
 #include "freefloat/multibody/configuration.hpp"
+#include "freefloat/multibody/crba.hpp"
+#include "freefloat/multibody/data.hpp"
+#include "freefloat/multibody/passive_forces.hpp"
 
 namespace freefloat {
 namespace {
@@ -226,8 +231,249 @@ instruments:
                 "'counts_per_revolution'?); expected one of counts_per_unit, counts_per_revolution"));
 }
 
+// ---- plant.parts: a plant composed from URDF files and a generated sensor ------------------
+
+/// ‖a − b‖∞ / ‖b‖∞, the measure the agreement tests report.
+double relativeDifference(const MatrixX& a, const MatrixX& b) {
+  const double scale = b.cwiseAbs().maxCoeff();
+  return (a - b).cwiseAbs().maxCoeff() / (scale > 0.0 ? scale : 1.0);
+}
+
+struct Agreement {
+  double mass_matrix = 0.0, aba = 0.0, passive = 0.0;
+};
+
+/// The two models' structure must be the same, and their dynamics at random states.
+Agreement compareModels(const Model& a, const Model& b) {
+  Agreement worst;
+  EXPECT_EQ(a.name(), b.name());
+  EXPECT_EQ(a.nq(), b.nq());
+  EXPECT_EQ(a.nv(), b.nv());
+  EXPECT_EQ(a.gravity(), b.gravity());
+  EXPECT_EQ(a.nbodies(), b.nbodies());
+  if (a.nbodies() != b.nbodies() || a.nv() != b.nv()) return {1.0, 1.0, 1.0};
+  for (int i = 1; i < a.nbodies(); ++i) {
+    const Joint &ja = a.joint(i), &jb = b.joint(i);
+    EXPECT_EQ(ja.name, jb.name) << "body " << i;
+    EXPECT_EQ(ja.type, jb.type) << ja.name;
+    EXPECT_EQ(ja.parent, jb.parent) << ja.name;
+    EXPECT_EQ(ja.idx_q, jb.idx_q) << ja.name;
+    EXPECT_EQ(ja.idx_v, jb.idx_v) << ja.name;
+    EXPECT_EQ(ja.axis, jb.axis) << ja.name;
+    EXPECT_EQ(ja.placement.rotation, jb.placement.rotation) << ja.name;
+    EXPECT_EQ(ja.placement.translation, jb.placement.translation) << ja.name;
+    EXPECT_EQ(ja.limits.lower, jb.limits.lower) << ja.name;
+    EXPECT_EQ(ja.limits.upper, jb.limits.upper) << ja.name;
+    EXPECT_EQ(ja.limits.effort, jb.limits.effort) << ja.name;
+    EXPECT_EQ(ja.limits.velocity, jb.limits.velocity) << ja.name;
+    EXPECT_EQ(ja.viscous_friction, jb.viscous_friction) << ja.name;
+    EXPECT_EQ(ja.coulomb_friction, jb.coulomb_friction) << ja.name;
+    EXPECT_EQ(ja.rotor_inertia, jb.rotor_inertia) << ja.name;
+    EXPECT_EQ(ja.gear_ratio, jb.gear_ratio) << ja.name;
+    EXPECT_EQ(ja.compliance.has_value(), jb.compliance.has_value()) << ja.name;
+    if (ja.compliance && jb.compliance) {
+      EXPECT_EQ(ja.compliance->stiffness, jb.compliance->stiffness) << ja.name;
+      EXPECT_EQ(ja.compliance->damping, jb.compliance->damping) << ja.name;
+      EXPECT_EQ(ja.compliance->rest, jb.compliance->rest) << ja.name;
+    }
+    EXPECT_LE(relativeDifference(a.inertia(i).matrix(), b.inertia(i).matrix()), 1e-12) << ja.name;
+  }
+  EXPECT_EQ(a.frames().size(), b.frames().size());
+  for (std::size_t f = 0; f < std::min(a.frames().size(), b.frames().size()); ++f) {
+    EXPECT_EQ(a.frames()[f].name, b.frames()[f].name);
+    EXPECT_EQ(a.frames()[f].body, b.frames()[f].body) << a.frames()[f].name;
+  }
+
+  Data da(a), db(b);
+  std::mt19937 rng(20240611);
+  std::normal_distribution<double> normal;
+  VectorX pa(a.nv()), pb(b.nv());
+  for (int trial = 0; trial < 50; ++trial) {
+    const VectorX q = randomConfiguration(b, rng);
+    VectorX v(b.nv()), tau(b.nv());
+    for (int k = 0; k < b.nv(); ++k) {
+      v[k] = normal(rng);
+      tau[k] = 10.0 * normal(rng);
+    }
+    worst.mass_matrix = std::max(worst.mass_matrix, relativeDifference(crba(a, da, q), crba(b, db, q)));
+    worst.aba = std::max(worst.aba, relativeDifference(aba(a, da, q, v, tau), aba(b, db, q, v, tau)));
+    passiveJointForces(a, q, v, pa, 0.01);
+    passiveJointForces(b, q, v, pb, 0.01);
+    worst.passive = std::max(worst.passive, relativeDifference(pa, pb));
+  }
+  return worst;
+}
+
+// III.28 assembled from models/planar_platform.urdf, the generated Mini40 and
+// models/space_robot_planar.urdf is the hand-written planar_testbed.urdf. The parts' numbers
+// are the same text and the generated ones are written in round-trip form, so every double
+// should match exactly; 1e-12 relative is the bound the issue asks for.
+TEST(ScenarioParts, TheComposedPlanarTestbedIsTheSingleUrdfTestbed) {
+  const Scenario composed = loadScenario(source("models/planar_testbed_composed.yaml"));
+  const Scenario single = loadScenario(source("models/planar_testbed.yaml"));
+  EXPECT_EQ(composed.urdf, "planar_platform.urdf+space_robot_planar.urdf");
+  const Agreement d = compareModels(composed.plant.model, single.plant.model);
+  std::printf("composed vs single planar testbed, max relative difference: M %.3g, ABA %.3g, passive %.3g\n",
+              d.mass_matrix, d.aba, d.passive);
+  EXPECT_LE(d.mass_matrix, 1e-12);
+  EXPECT_LE(d.aba, 1e-12);
+  EXPECT_LE(d.passive, 1e-12);
+
+  EXPECT_EQ(composed.plant.sensor_joints, single.plant.sensor_joints);
+  ASSERT_EQ(composed.plant.drives.size(), single.plant.drives.size());
+  for (std::size_t k = 0; k < single.plant.drives.size(); ++k)
+    EXPECT_EQ(composed.plant.drives[k].joint, single.plant.drives[k].joint);
+  ASSERT_EQ(composed.run.inputs.size(), single.run.inputs.size());
+  for (std::size_t k = 0; k < single.run.inputs.size(); ++k)
+    EXPECT_EQ(composed.run.inputs[k].name, single.run.inputs[k].name);
+}
+
+// export-urdf's path: the composed plant exports as one URDF, the same text as the single
+// file's export, which loads back into the same dynamics.
+TEST(ScenarioParts, TheComposedPlantExportsAsOneUrdfWithTheSameDynamics) {
+  const Scenario composed = loadScenario(source("models/planar_testbed_composed.yaml"));
+  const Scenario single = loadScenario(source("models/planar_testbed.yaml"));
+  const std::string urdf = toUrdf(composed.plant.model);
+  EXPECT_EQ(urdf, toUrdf(single.plant.model));
+  EXPECT_EQ(urdfRootJoint(composed.plant.model), RootJoint::Fixed);
+  const Model reloaded = loadUrdfString(urdf, {RootJoint::Fixed}, "exported.urdf");
+  const Agreement d = compareModels(reloaded, single.plant.model);
+  std::printf("exported composed vs single planar testbed: M %.3g, ABA %.3g, passive %.3g\n", d.mass_matrix,
+              d.aba, d.passive);
+  EXPECT_LE(d.mass_matrix, 1e-12);
+  EXPECT_LE(d.aba, 1e-12);
+  EXPECT_LE(d.passive, 1e-12);
+}
+
+// A file's paths resolve beside it: the parts' tests' text lives in scenarios/.
+std::string partsErrorOf(const std::string& text) {
+  try {
+    (void)loadScenarioString(text, source("scenarios/bad.yaml").string(), source("scenarios"));
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+const char* kPlatform = R"(plant:
+  root: fixed
+  parts:
+    - urdf: ../models/planar_platform.urdf
+)";
+
+// Without plant.sensor the generated joints are the sensor; welds hang parts rigidly; a prefix
+// keeps two copies of one URDF apart, and the q order follows the parts.
+TEST(ScenarioParts, WeldsPrefixesAndTheGeneratedSensor) {
+  const std::string text = std::string(kPlatform) + R"(    - urdf: ../models/space_robot_planar.urdf
+      attach:
+        parent: rp_psi_link
+        origin: {xyz: [0, 0, 0.0122]}
+        sensor: {axes: [x, y, rz], stiffness: [1e6, 1e6, 1e3], damping: [1, 1, 0.1], deflection: [0.001, 0.001, 0.05],
+                 load: [800, 800, 12], velocity: [1, 1, 10], body: {mass: 0.025, inertia: [3e-6, 3e-6, 5e-6]}}
+    - urdf: ../models/space_robot_planar.urdf
+      prefix: b_
+      attach: {parent: sr_link4, origin: {xyz: [0.1, 0, 0], rpy: [0, 0, 1.5]}}
+)";
+  const Scenario s = loadScenarioString(text, source("scenarios/parts.yaml").string(), source("scenarios"));
+  EXPECT_EQ(s.plant.sensor_joints, (std::vector<std::string>{"ft_x", "ft_y", "ft_rz"}));
+  const Model& m = s.plant.model;
+  EXPECT_EQ(m.nv(), 3 + 3 + 5 + 5);
+  EXPECT_EQ(m.name(), "planar_platform");
+  EXPECT_EQ(m.joint(*m.jointId("b_sr_wheel")).idx_v, 11);  // after the first SR's joints
+  // The second SR's base is welded to sr_link4, 0.1 m along it and turned by 1.5 rad.
+  const auto base = m.frameId("b_sr_base");
+  ASSERT_TRUE(base);
+  const Frame& f = m.frames()[static_cast<std::size_t>(*base)];
+  EXPECT_EQ(f.body, *m.bodyId("sr_link4"));
+  EXPECT_NEAR(f.placement.translation.x(), 0.1, 1e-15);
+  EXPECT_NEAR(f.placement.rotation(1, 0), std::sin(1.5), 1e-15);
+  EXPECT_NEAR(m.inertia(*m.bodyId("ft_link_x")).mass, 0.025, 1e-15);
+  EXPECT_EQ(m.joint(*m.jointId("ft_rz")).compliance->stiffness, 1e3);
+}
+
+const char* kSr = "    - urdf: ../models/space_robot_planar.urdf\n";
+
+TEST(ScenarioPartsErrors, UnknownParentLinkGetsDidYouMean) {
+  EXPECT_THAT(
+      partsErrorOf(std::string(kPlatform) + kSr + "      attach: {parent: rp_psi_lnk}\n"),
+      HasSubstr("bad.yaml:6:24: plant.parts[1].attach.parent: no link 'rp_psi_lnk' in the earlier parts "
+                "(did you mean 'rp_psi_link'?); expected a link of an earlier part"));
+}
+
+TEST(ScenarioPartsErrors, DuplicateLinkNamesAcrossParts) {
+  const std::string text = "plant:\n  parts:\n    - urdf: ../models/planar_testbed.urdf\n" +
+                           std::string(kSr) + "      attach: {parent: sr_link4}\n";
+  EXPECT_THAT(partsErrorOf(text),
+              HasSubstr("bad.yaml:4:13: plant.parts[1].urdf: link 'sr_base' is also a link of part "
+                        "0 (planar_testbed.urdf); expected link names unique across the parts (a "
+                        "prefix for one of them)"));
+}
+
+TEST(ScenarioPartsErrors, DuplicateJointNamesAcrossParts) {
+  // A prefix on the links only would not do: the weld's own name collides with a part's joint.
+  const std::string text =
+      std::string(kPlatform) + kSr + "      attach: {parent: rp_psi_link, joint: rp_x}\n";
+  EXPECT_THAT(partsErrorOf(text),
+              HasSubstr("plant.parts[1].attach.joint: joint 'rp_x' is also a joint of part 0 "
+                        "(planar_platform.urdf); expected joint names unique across the parts"));
+}
+
+TEST(ScenarioPartsErrors, APartThatFailsToLoadPassesItsErrorThrough) {
+  const auto dir = std::filesystem::temp_directory_path() / "freefloat_parts_test";
+  std::filesystem::create_directories(dir);
+  std::ifstream in(source("models/space_robot_planar.urdf"));
+  std::string urdf((std::istreambuf_iterator<char>(in)), {});
+  urdf.replace(urdf.find("ixx=\"2.4552e-5\""), 15, "ixx=\"2.4552\"");
+  std::ofstream(dir / "bad.urdf") << urdf;
+  std::ofstream(dir / "platform.urdf") << std::ifstream(source("models/planar_platform.urdf")).rdbuf();
+  const std::string text =
+      "plant:\n  parts:\n    - urdf: platform.urdf\n    - urdf: bad.urdf\n      attach: {parent: "
+      "rp_psi_link}\n";
+  std::string error = "(no error)";
+  try {
+    (void)loadScenarioString(text, (dir / "s.yaml").string(), dir);
+  } catch (const ConfigError& e) {
+    error = e.what();
+  }
+  EXPECT_THAT(error, HasSubstr("s.yaml:4:13: plant.parts[1].urdf: cannot be loaded: "));
+  EXPECT_THAT(error, HasSubstr("bad.urdf:52: <link 'sr_link1'>: principal moments"));
+  EXPECT_THAT(error, HasSubstr("violate the triangle inequality"));
+}
+
+std::string sensorPart(const std::string& axes, const std::string& stiffness) {
+  return std::string(kPlatform) + kSr +
+         "      attach:\n        parent: rp_psi_link\n        sensor:\n          axes: " + axes +
+         "\n          stiffness: " + stiffness +
+         "\n          damping: [1, 1, 1]\n          deflection: [0.001, 0.001, 0.05]\n"
+         "          load: [800, 800, 12]\n          velocity: [1, 1, 10]\n"
+         "          body: {mass: 0.025, inertia: [3e-6, 3e-6, 5e-6]}\n";
+}
+
+TEST(ScenarioPartsErrors, WrongSensorAxisCount) {
+  EXPECT_THAT(
+      partsErrorOf(sensorPart("[x, y]", "[1e6, 1e6]")),
+      HasSubstr(
+          "bad.yaml:9:17: plant.parts[1].attach.sensor.axes: has 2 axes; expected 3 axes (planar: x, y, "
+          "rz) or 6 (x, y, z and rx, ry, rz in any order)"));
+  EXPECT_THAT(
+      partsErrorOf(sensorPart("[x, y, rz]", "[1e6, 1e6]")),
+      HasSubstr("bad.yaml:10:22: plant.parts[1].attach.sensor.stiffness: has 2 values for 3 axes; expected "
+                "one value per axis, in the order of axes"));
+  EXPECT_THAT(partsErrorOf(sensorPart("[x, y, rw]", "[1e6, 1e6, 1e3]")),
+              HasSubstr("plant.parts[1].attach.sensor.axes[2]: 'rw' is not a valid choice; expected one of "
+                        "x, y, z, rx, ry, rz"));
+}
+
+TEST(ScenarioPartsErrors, UrdfAndPartsTogetherOrAttachOnTheFirstPart) {
+  EXPECT_THAT(
+      partsErrorOf(std::string(kBase) + "plant:\n  parts:\n    - urdf: ../models/planar_platform.urdf\n"),
+      HasSubstr("plant: sets both urdf and parts; expected one of them (urdf: ~ drops an included urdf)"));
+  EXPECT_THAT(partsErrorOf(std::string(kPlatform) + "      attach: {parent: rp_base}\n"),
+              HasSubstr("plant.parts[0].attach: is set on the first part"));
+}
+
 TEST(ScenarioErrors, NotYaml) {
-  EXPECT_THAT(errorOf("plant: {urdf: [\n"), HasSubstr("bad.yaml:2:1: not valid YAML"));
+  EXPECT_THAT(partsErrorOf("plant: {urdf: [\n"), HasSubstr("bad.yaml:2:1: not valid YAML"));
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 #pragma once
-// A scenario file (YAML): the plant (a URDF plus drives, thrusters and sensor by joint name),
-// inputs with saturation and excitation, the initial state, the simulation's timing and
-// integrator, what to log, and how bodies are drawn. docs/scenario.md lists every key.
+// A scenario file (YAML): the plant (a URDF, or URDF parts joined at links, plus drives,
+// thrusters and sensor by joint name), inputs with saturation and excitation, the initial
+// state, the simulation's timing and integrator, what to log, and how bodies are drawn.
+// docs/scenario.md lists every key.
 #include <array>
 #include <filesystem>
 #include <optional>
@@ -31,7 +32,8 @@ struct VisualSpec {
 struct Scenario {
   std::string name;
   std::filesystem::path file;  ///< where it was read from ("" for text)
-  std::filesystem::path urdf;  ///< the plant's URDF, resolved
+  /// The plant's URDF, resolved; for a plant of `plant.parts`, their file names joined by '+'.
+  std::filesystem::path urdf;
   RootJoint root = RootJoint::Fixed;
   PlantDescription plant;
   RunSpec run;  ///< inputs, initial state, timing, log
