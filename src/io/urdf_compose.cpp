@@ -117,7 +117,7 @@ class Composer {
     try {
       (void)loadUrdf(part.urdf.string(), {k == 0 ? options_.root : RootJoint::Fixed});
     } catch (const UrdfError& e) {
-      fail(k, "urdf", std::string("cannot be loaded: ") + e.what(), "a URDF that loads on its own");
+      fail(k, "urdf", std::string("cannot be loaded: ") + e.what(), "");  // its own "expected" says what
     }
     std::ifstream file(part.urdf, std::ios::binary);
     const std::string text{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};

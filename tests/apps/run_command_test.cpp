@@ -158,4 +158,29 @@ TEST(ExportUrdfCommand, TheAssembledPlantReloadsWithTheSameMassMatrix) {
   std::filesystem::remove(out);
 }
 
+TEST(ExportUrdfCommand, TheComposedTestbedExportsAsOneUrdfThatIsTheSingleOne) {
+  // models/planar_testbed_composed.yaml joins three parts; its export is one URDF, the same
+  // text as the export of the hand-written planar_testbed.urdf, and it evaluates the same.
+  const std::string models = std::string(FREEFLOAT_SOURCE_DIR) + "/models/";
+  const CommandResult composed = runFreefloat("export-urdf " + models + "planar_testbed_composed.yaml");
+  ASSERT_EQ(composed.status, 0) << composed.out;
+  const CommandResult single = runFreefloat("export-urdf " + models + "planar_testbed.yaml");
+  ASSERT_EQ(single.status, 0) << single.out;
+  EXPECT_EQ(composed.out, single.out);
+  const auto out = std::filesystem::temp_directory_path() / "freefloat_export_composed.urdf";
+  std::ofstream(out) << composed.out;
+  const std::string state =
+      " --q 0.01,0.02,0.3,1e-5,-2e-5,1e-4,1,0.4,-0.3,0.2,-0.1 --v 0,0,0,0,0,0,0,1,0,0,0 --json";
+  const CommandResult a = runFreefloat("eval " + out.string() + state);
+  const CommandResult b = runFreefloat("eval " + models + "planar_testbed.urdf" + state);
+  ASSERT_EQ(a.status, 0) << a.out;
+  ASSERT_EQ(b.status, 0) << b.out;
+  const auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
+  EXPECT_EQ(ja["joints"], jb["joints"]);  // names, types, q order, parameters
+  EXPECT_EQ(ja["M"], jb["M"]);
+  EXPECT_EQ(ja["qdd_passive"], jb["qdd_passive"]);
+  EXPECT_EQ(ja, jb);  // and everything else eval prints
+  std::filesystem::remove(out);
+}
+
 }  // namespace
