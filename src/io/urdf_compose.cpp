@@ -18,7 +18,7 @@
 
 namespace freefloat {
 
-UrdfCompositionError::UrdfCompositionError(std::optional<std::size_t> part_index, std::string file,
+UrdfCompositionError::UrdfCompositionError(std::optional<std::size_t> part_index, const std::string& file,
                                            std::string key_name, std::string problem_text,
                                            std::string expected_text)
     : std::runtime_error(
@@ -130,13 +130,13 @@ class Composer {
 
     // The part's names, with its prefix, and its root link (no joint's child).
     std::vector<std::string> links, joints;
-    std::unordered_map<std::string, bool> is_child;
+    std::unordered_set<std::string> is_child;
     for (const XMLElement* e = robot.FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
       const std::string_view tag = e->Name();
       if (tag == "link") links.push_back(part.prefix + e->Attribute("name"));
       if (tag == "joint") {
         joints.push_back(part.prefix + e->Attribute("name"));
-        is_child[part.prefix + e->FirstChildElement("child")->Attribute("link")] = true;
+        is_child.insert(part.prefix + e->FirstChildElement("child")->Attribute("link"));
       }
     }
     std::string root;

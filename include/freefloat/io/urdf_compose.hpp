@@ -49,7 +49,7 @@ struct UrdfPart {
 /// PROBLEM; expected WHAT".
 class UrdfCompositionError : public std::runtime_error {
  public:
-  UrdfCompositionError(std::optional<std::size_t> part, std::string file, std::string key,
+  UrdfCompositionError(std::optional<std::size_t> part, const std::string& file, std::string key,
                        std::string problem, std::string expected);
   std::optional<std::size_t> part;
   std::string key, problem, expected;
