@@ -345,6 +345,41 @@ TEST(ScenarioParts, TheComposedPlantExportsAsOneUrdfWithTheSameDynamics) {
   EXPECT_LE(d.passive, 1e-12);
 }
 
+// The six-axis generator against the hand-written spatial testbed (III.71): its iiwa part cut
+// out of spatial_testbed.urdf, the Mini40's six joints generated (ᵉT_b = R_z R_y R_x, so the
+// axes run x, y, z, rz, ry, rx), and space_robot_spatial.urdf on them.
+TEST(ScenarioParts, TheSixAxisSensorRebuildsTheSpatialTestbed) {
+  const auto dir = std::filesystem::temp_directory_path() / "freefloat_parts_spatial";
+  std::filesystem::create_directories(dir);
+  std::ifstream in(source("models/spatial_testbed.urdf"));
+  std::string urdf((std::istreambuf_iterator<char>(in)), {});
+  urdf = urdf.substr(0, urdf.find("  <!-- ==== Force-torque sensor")) + "</robot>\n";
+  std::ofstream(dir / "iiwa.urdf") << urdf;
+  const std::string text = "plant:\n  name: spatial_testbed\n  parts:\n    - urdf: iiwa.urdf\n    - urdf: " +
+                           source("models/space_robot_spatial.urdf").string() + R"(
+      attach:
+        parent: rp_flange
+        origin: {xyz: [0, 0, 0.0122]}
+        sensor:
+          axes: [x, y, z, rz, ry, rx]
+          stiffness: [8.2e6, 8.2e6, 1.1e7, 2700, 1700, 1700]
+          damping: [1.24e3, 1.24e3, 1.44e3, 2.24, 9.97, 9.95]
+          deflection: [0.001, 0.001, 0.001, 0.05, 0.05, 0.05]
+          load: [800, 800, 2400, 12, 10, 10]
+          velocity: [1, 1, 1, 10, 10, 10]
+          body: {mass: 0.01, center_of_mass: [0, 0, -0.0061], inertia: [1.124e-6, 1.124e-6, 2e-6]}
+)";
+  const Scenario s = loadScenarioString(text, (dir / "spatial.yaml").string(), dir);
+  EXPECT_EQ(s.plant.sensor_joints,
+            (std::vector<std::string>{"ft_x", "ft_y", "ft_z", "ft_rz", "ft_ry", "ft_rx"}));
+  const Agreement d = compareModels(s.plant.model, loadUrdf(source("models/spatial_testbed.urdf").string()));
+  std::printf("composed vs single spatial testbed, max relative difference: M %.3g, ABA %.3g, passive %.3g\n",
+              d.mass_matrix, d.aba, d.passive);
+  EXPECT_LE(d.mass_matrix, 1e-12);
+  EXPECT_LE(d.aba, 1e-12);
+  EXPECT_LE(d.passive, 1e-12);
+}
+
 // A file's paths resolve beside it: the parts' tests' text lives in scenarios/.
 std::string partsErrorOf(const std::string& text) {
   try {
@@ -462,6 +497,19 @@ TEST(ScenarioPartsErrors, WrongSensorAxisCount) {
   EXPECT_THAT(partsErrorOf(sensorPart("[x, y, rw]", "[1e6, 1e6, 1e3]")),
               HasSubstr("plant.parts[1].attach.sensor.axes[2]: 'rw' is not a valid choice; expected one of "
                         "x, y, z, rx, ry, rz"));
+}
+
+TEST(ScenarioPartsErrors, ASecondSensor) {
+  const std::string sensor =
+      "        sensor: {axes: [x, y, rz], stiffness: [1, 1, 1], damping: [1, 1, 1], deflection: [1, 1, 1], "
+      "load: [1, "
+      "1, 1],\n                 velocity: [1, 1, 1], body: {mass: 1, inertia: [1, 1, 1]}}\n";
+  const std::string text = std::string(kPlatform) + kSr + "      attach:\n        parent: rp_psi_link\n" +
+                           sensor + kSr + "      prefix: b_\n      attach:\n        parent: sr_link4\n" +
+                           sensor;
+  EXPECT_THAT(partsErrorOf(text),
+              HasSubstr("bad.yaml:14:17: plant.parts[2].attach.sensor: a second sensor (part 1 "
+                        "(space_robot_planar.urdf) has one); expected at most one sensor in a plant"));
 }
 
 TEST(ScenarioPartsErrors, UrdfAndPartsTogetherOrAttachOnTheFirstPart) {
