@@ -17,8 +17,11 @@ hil:                    # III.32: K_p = ω², K_d = 2ζω with ω = 2π·10 rad/
   kd: 125.66
   velocity_filter: 0
 ff:                     # III.35 on the interface wrench in the inertial frame (docs/campaign.md: tuning)
-  force:  {kp: 0.05, ki: 40, kd: 0, derivative_filter: 0}     # V/N, V/(N s); kp 0.1 or ki 80 go unstable
-  torque: {kp: 5, ki: 1500, kd: 0, derivative_filter: 0}      # V/(N m), V/(N m s); ki 3000 goes unstable
+  # V/N, V/(N s), s. The sensor's 220 Hz mode sets the limits: unfiltered, kp 0.1 or ki 80 go
+  # unstable once the platform moves (friction no longer damps it); through 20 ms, ki 3000 does.
+  force:  {kp: 0.1, ki: 1500, kd: 0, derivative_filter: 0, input_filter: 0.02}
+  # V/(N m), V/(N m s): the 37 Hz torsional mode; kp 8 or ki 3000 go unstable, any input filter too.
+  torque: {kp: 4, ki: 1200, kd: 0, derivative_filter: 0, input_filter: 0}
 com:                    # III.43-46: PID on the CoM estimate from the torques, added to x and y
   kp: 10
   ki: 0

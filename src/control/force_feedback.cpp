@@ -27,7 +27,10 @@ ForceFeedbackController::ForceFeedbackController(const ControlContext& context, 
     : config_(std::move(config)),
       outputs_(resolve(context, config_.inputs, true)),
       encoders_(resolve(context, config_.encoders, false)),
-      force_pid_(forcePids(context, config_, outputs_)) {
+      force_pid_(forcePids(context, config_, outputs_)),
+      period_(context.period) {
+  if (!(config_.force_filter >= 0.0) || !(config_.torque_filter >= 0.0))
+    throw std::invalid_argument("force feedback: the filters' time constants must be >= 0");
   if (!config_.com) return;
   const ComRegulatorConfig& com = *config_.com;
   if (com.static_model) {
@@ -63,10 +66,19 @@ void ForceFeedbackController::reset() {
 void ForceFeedbackController::update(const Measurement& m, std::span<double> command) {
   const auto enc = [&](int k) { return m.joint_positions[encoders_[static_cast<std::size_t>(k)]]; };
   const double x = enc(0), y = enc(1), psi = enc(2);
+  // The wrench through 1/(T_f s + 1), by backward Euler; started at the first reading.
+  const double a_force = config_.force_filter / (config_.force_filter + period_);
+  const double a_torque = config_.torque_filter / (config_.torque_filter + period_);
+  if (first_) filtered_ = m.wrench;
+  for (int k = 0; k < 6; ++k) {
+    const double a = k == 5 ? a_torque : a_force;
+    filtered_[k] = a * filtered_[k] + (1.0 - a) * m.wrench[k];
+  }
+  const Wrench6& w = filtered_;
   // III.34: the reading's in-plane force into the inertial frame (ψ_RP from the encoder).
   const double c = std::cos(psi), s = std::sin(psi);
-  const double fx = c * m.wrench[0] - s * m.wrench[1], fy = s * m.wrench[0] + c * m.wrench[1];
-  const double tz = m.wrench[5];
+  const double fx = c * w[0] - s * w[1], fy = s * w[0] + c * w[1];
+  const double tz = w[5];
   values_[0] = fx;
   values_[1] = fy;
   values_[2] = tz;
@@ -74,16 +86,19 @@ void ForceFeedbackController::update(const Measurement& m, std::span<double> com
   command[0] = force_pid_[0].update(fx);
   command[1] = force_pid_[1].update(fy);
   command[2] = force_pid_[2].update(tz);
-  if (!com_pid_) return;
+  if (!com_pid_) {
+    first_ = false;
+    return;
+  }
   const ComRegulatorConfig& com = *config_.com;
-  if (first_) mass_ = com.mass > 0.0 ? com.mass : -m.wrench[2] / com.gravity;
+  if (first_) mass_ = com.mass > 0.0 ? com.mass : -w[2] / com.gravity;
   Vector2 c_e;
   if (static_com_) {
     for (std::size_t k = 0; k < joint_angles_.size(); ++k)
       joint_angles_[k] = m.joint_positions[static_joint_encoders_[k]];
     c_e = static_com_->at(joint_angles_).head<2>();  // III.47
   } else {
-    c_e = comFromTorques(m.wrench, mass_, com.gravity, com.height);  // III.44-45
+    c_e = comFromTorques(w, mass_, com.gravity, com.height);  // III.44-45
   }
   const Vector2 r = inInertialFrame(x, y, psi, c_e);  // III.46
   if (first_) com_target_ = r;  // momentum zero: the centre of mass stays where it starts

@@ -87,12 +87,16 @@ PlanarCampaign loadPlanarCampaign(const std::filesystem::path& file, std::span<c
   if (auto v = hil.optional("velocity_filter")) c.hil.velocity_filter = v->nonNegative("s");
   const ConfigReader ff = r.at("ff");
   ff.expectKeys({"force", "torque"});
-  for (const char* loop : {"force", "torque"}) ff.at(loop).expectKeys({"kp", "ki", "kd", "derivative_filter"});
+  for (const char* loop : {"force", "torque"})
+    ff.at(loop).expectKeys({"kp", "ki", "kd", "derivative_filter", "input_filter"});
   c.ff.force = readPid(ff.at("force"));
   c.ff.torque = readPid(ff.at("torque"));
+  if (auto v = ff.at("force").optional("input_filter")) c.ff.force_filter = v->nonNegative("s");
+  if (auto v = ff.at("torque").optional("input_filter")) c.ff.torque_filter = v->nonNegative("s");
   const ConfigReader com = r.at("com");
   com.expectKeys({"kp", "ki", "kd", "derivative_filter", "mass", "height"});
   c.com.gains = readPid(com);
+  c.com.gravity = c.testbed.model.gravity().norm();  // −F_z/g must use the plant's g
   if (auto v = com.optional("mass")) c.com.mass = v->nonNegative("kg");
   if (auto v = com.optional("height")) c.com.height = v->number();
   const ConfigReader servo = r.at("servo");

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "freefloat/io/config_reader.hpp"
+#include "freefloat/io/excitation_reader.hpp"
 #include "freefloat/io/scenario.hpp"
 #include "freefloat/io/urdf_compose.hpp"
 #include "freefloat/multibody/model_error.hpp"
@@ -318,31 +319,6 @@ std::vector<std::string> readPlant(const ConfigReader& r, Scenario& s) {
   } catch (const PlantError& e) {
     throw r.error(e.what());
   }
-}
-
-Excitation readExcitation(const ConfigReader& r) {
-  r.expectKeys({"constant", "sine", "step"});
-  if (r.keys().size() != 1)
-    throw r.error("has " + std::to_string(r.keys().size()) + " kinds", "exactly one of constant, sine, step");
-  Excitation e;
-  if (auto c = r.optional("constant")) {
-    e.value = c->number();
-  } else if (auto s = r.optional("sine")) {
-    s->expectKeys({"amplitude", "frequency", "phase", "offset"});
-    e.kind = Excitation::Kind::Sine;
-    e.amplitude = s->at("amplitude").number();
-    e.frequency = s->at("frequency").nonNegative("Hz");
-    if (auto p = s->optional("phase")) e.phase = p->number();
-    if (auto o = s->optional("offset")) e.offset = o->number();
-  } else {
-    const ConfigReader st = r.at("step");
-    st.expectKeys({"time", "value", "initial"});
-    e.kind = Excitation::Kind::Step;
-    e.time = st.at("time").nonNegative("s");
-    e.value = st.at("value").number();
-    if (auto i = st.optional("initial")) e.initial = i->number();
-  }
-  return e;
 }
 
 void readInputs(const ConfigReader& r, const std::vector<std::string>& names, Scenario& s) {

@@ -27,6 +27,12 @@ struct ForceFeedbackConfig {
   std::array<std::string, 3> encoders{"rp_x", "rp_y", "rp_psi"};      ///< the platform's axes
   PidGains force;   ///< V per N, on F_x and F_y in the inertial frame
   PidGains torque;  ///< V per N m, on τ_z
+  /// Time constants of first-order low-passes on the measured forces (and the torques about
+  /// x and y the CoM estimate reads) and on τ_z, s (0: none). They keep the loops from
+  /// exciting the SR-on-sensor modes (≈ 220 Hz on the planar testbed), which the platform's
+  /// friction damps only while the platform is nearly still.
+  double force_filter = 0.0;
+  double torque_filter = 0.0;
   std::optional<ComRegulatorConfig> com;
 };
 
@@ -54,6 +60,8 @@ class ForceFeedbackController final : public Controller {
   std::vector<double> joint_angles_;
   double mass_ = 0.0;
   Vector2 com_target_ = Vector2::Zero();
+  Wrench6 filtered_ = Wrench6::Zero();
+  double period_;
   bool first_ = true;
   // [F_x^I, F_y^I, τ_z, (CoM x, CoM y, CoM x error, CoM y error)]
   std::array<double, 7> values_{};
