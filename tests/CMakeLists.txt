@@ -30,7 +30,8 @@ freefloat_test(no_allocation_tests
 freefloat_test(apps_tests
   apps/eval_command_test.cpp
   apps/simulate_command_test.cpp
-  apps/run_command_test.cpp)
+  apps/run_command_test.cpp
+  apps/campaign_command_test.cpp)
 target_link_libraries(apps_tests PRIVATE GTest::gmock nlohmann_json::nlohmann_json)
 target_compile_definitions(apps_tests PRIVATE FREEFLOAT_BINARY="$<TARGET_FILE:freefloat>"
                                               FREEFLOAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

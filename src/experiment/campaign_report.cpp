@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -203,6 +204,34 @@ std::string seriesColumn(PlanarRun run, const char* col) {
   return std::to_string(2 + r * cols.size() + c);
 }
 
+// Relative frequencies over the sets of log10 of each metric, in bins of a quarter decade,
+// one file per metric: the bin's centre, then one column per compared scenario.
+void writeHistograms(const CampaignOutcome& o, const fs::path& dir) {
+  constexpr double kBin = 0.25;
+  const auto n = static_cast<double>(o.sets.size());
+  for (std::size_t q = 0; q < 6; ++q) {
+    int lo = std::numeric_limits<int>::max(), hi = std::numeric_limits<int>::min();
+    const auto bin = [&](double v) { return static_cast<int>(std::floor(std::log10(v) / kBin)); };
+    for (const SetOutcome& set : o.sets)
+      for (const PlanarMetrics& m : set.metrics)
+        if (const double v = values(m)[q]; v > 0.0) lo = std::min(lo, bin(v)), hi = std::max(hi, bin(v));
+    File f(dir / ("hist_" + std::string(kMetricKeys[q]) + ".csv"));
+    f << "log10_center";
+    for (PlanarRun r : kCompared) f << "," << runKey(r);
+    f << "\n";
+    for (int b = lo; b <= hi; ++b) {
+      f << num((b + 0.5) * kBin);
+      for (std::size_t s = 0; s < kCompared.size(); ++s) {
+        int count = 0;
+        for (const SetOutcome& set : o.sets)
+          if (const double v = values(set.metrics[s])[q]; v > 0.0 && bin(v) == b) ++count;
+        f << "," << num(count / n);
+      }
+      f << "\n";
+    }
+  }
+}
+
 void writeGnuplot(const PlanarCampaign& c, const fs::path& dir) {
   const std::string head =
       "set terminal svg size 900,800 dynamic enhanced font 'Sans,11' background rgb 'white'\n"
@@ -243,19 +272,16 @@ void writeGnuplot(const PlanarCampaign& c, const fs::path& dir) {
     }
     gp << "unset multiplot\n";
   }
-  // Histograms over the sets of log10 of each RMS error (the errors span decades).
+  // Histograms over the sets of log10 of each RMS error (the errors span decades), from the
+  // bin files writeHistograms() wrote.
   const auto histogram = [&](const std::string& name, const std::string& title, std::size_t first) {
     File gp(dir / (name + ".gp"));
     gp << head << "set output '" << name << ".svg'\nset multiplot layout 3,1 title '" << title << "'\n"
-       << "bw = 0.25\nbin(x) = bw * floor(log10(x) / bw) + bw / 2\nset boxwidth bw * 0.45\nset style fill solid 0.7\n"
-       << "set ylabel 'relative frequency'\nn = " << c.sets.size() << "\n";
+       << "set style fill solid 0.7 border -1\nset boxwidth 0.1\nset ylabel 'relative frequency'\n";
     for (std::size_t q = first; q < first + 3; ++q) {
-      const std::size_t column = 5 + q;  // set,name,group,scenario, then the metrics
-      gp << "set xlabel 'log10 " << kMetricTitles[q] << "'\n" << (q == first ? "" : "unset key\n")
-         << "plot '../sets.csv' using (strcol(4) eq 'HIL-ASR-MT' && $" << column << " > 0 ? bin($" << column
-         << ") - bw / 4 : NaN):(1.0 / n) smooth frequency with boxes lc rgb '#D55E00' title 'HIL-ASR-MT', "
-         << "'' using (strcol(4) eq 'FF-ASR' && $" << column << " > 0 ? bin($" << column
-         << ") + bw / 4 : NaN):(1.0 / n) smooth frequency with boxes lc rgb '#0072B2' title 'FF-ASR'\n";
+      gp << "set xlabel 'log10 " << kMetricTitles[q] << "'\n" << (q == first ? "" : "unset key\n") << "plot 'hist_"
+         << kMetricKeys[q] << ".csv' using ($1 - 0.06):3 with boxes lc rgb '#D55E00' title 'HIL-ASR-MT', '' using ($1 + 0.06):4"
+         << " with boxes lc rgb '#0072B2' title 'FF-ASR'\n";
     }
     gp << "unset multiplot\n";
   };
@@ -298,6 +324,7 @@ void writePlanarReport(const PlanarCampaign& c, const CampaignOutcome& o, const 
   writeSummary(c, o, partial);
   for (int number : {c.figure_low, c.figure_high})
     if (!o.sets[static_cast<std::size_t>(number - 1)].runs.empty()) writeSeries(o, c, number, partial / "figures");
+  writeHistograms(o, partial / "figures");
   writeGnuplot(c, partial / "figures");
   if (options.figures) {
     for (const auto& entry : fs::directory_iterator(partial / "figures")) {

@@ -1,0 +1,125 @@
+// `freefloat campaign planar` as a user runs it: a reduced campaign (three sets, 2 s) writes
+// every file, its results point the way the physics says, and do not depend on --jobs; a bad
+// sets file stops it before anything runs.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <nlohmann/json.hpp>
+
+#include "command_runner.hpp"
+
+namespace freefloat {
+namespace {
+
+using test::CommandResult;
+using test::runFreefloat;
+using ::testing::HasSubstr;
+
+namespace fs = std::filesystem;
+
+std::string campaign() { return std::string(FREEFLOAT_SOURCE_DIR) + "/experiments/planar_campaign.yaml"; }
+
+nlohmann::json summary(const fs::path& dir) {
+  std::ifstream in(dir / "summary.json");
+  return nlohmann::json::parse(in);
+}
+
+TEST(CampaignCommand, ReducedCampaignWritesEveryFileAndPointsTheRightWay) {
+  const fs::path a = fs::temp_directory_path() / "freefloat_campaign_a", b = fs::temp_directory_path() / "freefloat_campaign_b";
+  fs::remove_all(a);
+  fs::remove_all(b);
+  // A low-frequency arm set, a thruster set, a servo test.
+  const std::string common = "campaign planar --campaign " + campaign() + " --only 1,33,49 --set duration=2 ";
+  const CommandResult r = runFreefloat(common + "--jobs 2 --out " + a.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("HIL-ASR-MT, average"));
+  for (const char* f : {"sets.csv", "table_hil.md", "table_ff.md", "summary.md", "summary.json",
+                        "figures/fig4_1_hil_errors_low.svg", "figures/fig4_2_ff_errors_low.svg",
+                        "figures/fig4_3_ff_errors_high.svg", "figures/fig4_4_momentum_low.svg",
+                        "figures/fig4_5_trajectory_histograms.svg", "figures/fig4_6_momentum_histograms.svg",
+                        "figures/set1_series.csv", "figures/set3_series.csv", "figures/fig4_1_hil_errors_low.gp"})
+    EXPECT_TRUE(fs::exists(a / f)) << f;
+  EXPECT_FALSE(fs::exists(a.string() + ".partial"));
+  // sets.csv: a header and one row per set and compared scenario.
+  std::ifstream sets(a / "sets.csv");
+  std::vector<std::string> rows;
+  for (std::string line; std::getline(sets, line);) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 1u + 3 * 4);
+  EXPECT_EQ(rows[0], "set,name,group,scenario,dpx,dpy,dhz,dr,dpsi,dtheta");
+  // Momentum: the MSR scaled whole moves as the ASR does under internal torques (scaling all
+  // masses keeps the momentum balance), so only an external force tells them apart. On the
+  // thruster set (rows 5-8; it pushes along x only), HIL tracking AT errs ten times less in
+  // p_x than tracking MT.
+  const auto metric = [&](std::size_t row, int column) {
+    std::stringstream in(rows[row]);
+    std::string cell;
+    for (int k = 0; k <= column; ++k) std::getline(in, cell, ',');
+    return std::stod(cell);
+  };
+  EXPECT_THAT(rows[5], HasSubstr(",HIL-ASR-AT,"));
+  EXPECT_THAT(rows[6], HasSubstr(",HIL-ASR-MT,"));
+  EXPECT_GT(metric(6, 4), 0.0);
+  EXPECT_LT(metric(5, 4), 0.1 * metric(6, 4));
+  const nlohmann::json j = summary(a);
+  EXPECT_EQ(j["sets"], 3);
+  for (const char* key : {"dpx", "dpy", "dhz", "dr", "dpsi", "dtheta"}) {
+    for (const char* s : {"HIL-ASR-AT", "HIL-ASR-MT", "FF-ASR", "FF-COM-ASR"}) {
+      EXPECT_GE(j[s][key]["mean"].get<double>(), 0.0) << s << " " << key;
+      EXPECT_GE(j[s][key]["std"].get<double>(), 0.0) << s << " " << key;
+    }
+    EXPECT_TRUE(j["reduction_pct"][key].is_number()) << key;
+  }
+  // Tracking its own model's trajectory, HIL errs far less than tracking the wrong model's:
+  // its error is the model error, not the controller's.
+  for (const char* key : {"dr", "dpsi", "dtheta"})
+    EXPECT_LT(j["HIL-ASR-AT"][key]["mean"].get<double>(), 0.1 * j["HIL-ASR-MT"][key]["mean"].get<double>()) << key;
+  // FF errs, but within bounds: the SR stays within a centimetre and a few degrees of AT.
+  EXPECT_LT(j["FF-ASR"]["dr"]["mean"].get<double>(), 1e-2);
+  EXPECT_LT(j["FF-ASR"]["dpsi"]["mean"].get<double>(), 5e-2);
+  // The same numbers on one thread.
+  const CommandResult one = runFreefloat(common + "--jobs 1 --no-figures --out " + b.string());
+  ASSERT_EQ(one.status, 0) << one.out;
+  const nlohmann::json k = summary(b);
+  for (const char* s : {"HIL-ASR-AT", "HIL-ASR-MT", "FF-ASR", "FF-COM-ASR"}) EXPECT_EQ(j[s], k[s]) << s;
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+TEST(CampaignCommand, ABadSetsFileIsAnErrorBeforeAnythingRuns) {
+  const fs::path dir = fs::temp_directory_path() / "freefloat_campaign_bad";
+  const fs::path sets = fs::temp_directory_path() / "freefloat_bad_sets.yaml";
+  const auto expectError = [&](const std::string& text, const std::string& message) {
+    std::ofstream(sets) << text;
+    fs::remove_all(dir);
+    const CommandResult r = runFreefloat("campaign planar --campaign " + campaign() + " --sets " + sets.string() +
+                                         " --no-figures --out " + dir.string());
+    EXPECT_EQ(r.status, 1) << r.out;
+    EXPECT_THAT(r.out, HasSubstr(message)) << text;
+    EXPECT_FALSE(fs::exists(dir)) << "nothing written";
+  };
+  expectError("sets:\n  - {name: a, inputs: {V:sr_joint9: {constant: 1}}}\n",
+              "freefloat_bad_sets.yaml:2:37: sets[0].inputs.V:sr_joint9: no input 'V:sr_joint9' on the SR (did you mean 'V:sr_joint1'?)");
+  expectError("sets:\n  - {name: a, inputs: {V:sr_joint1: {constant: 1}}, targets: {sr_joint1: 0.5}}\n",
+              "targets joint 'sr_joint1', whose input V:sr_joint1 the set also excites");
+  expectError("sets:\n  - {name: a, inputs: {T1: {sine: {amplitude: 1}}}}\n", "needs its rate once");
+  expectError("sets:\n  - {name: a, inputs: {T1: {constant: 1}}}\n  - {name: a, inputs: {T2: {constant: 1}}}\n",
+              "repeats set name 'a'");
+  expectError("sets:\n  - {name: a}\n", "excites nothing");
+  expectError("sets: [\n", "freefloat_bad_sets.yaml");
+  fs::remove(sets);
+}
+
+TEST(CampaignCommand, UsageErrors) {
+  EXPECT_EQ(runFreefloat("campaign spatial").status, 2);
+  EXPECT_EQ(runFreefloat("campaign planar --jobs 0").status, 2);
+  EXPECT_EQ(runFreefloat("campaign planar --only 99 --campaign " + campaign()).status, 2);
+  const CommandResult help = runFreefloat("campaign --help");
+  EXPECT_EQ(help.status, 0);
+  EXPECT_THAT(help.out, HasSubstr("Usage: freefloat campaign planar"));
+}
+
+}  // namespace
+}  // namespace freefloat
