@@ -59,6 +59,11 @@ struct ScenarioOptions {
 
 enum class Command { Run, Validate, ExportUrdf };
 
+// The scenario's controller, ticked by the run loop on what the instruments read.
+void addController(Simulation& sim, const Scenario& s) {
+  if (s.controller) sim.addController(std::make_unique<ForceFeedbackController>(sim.controlContext(), *s.controller));
+}
+
 ScenarioOptions parseArguments(std::span<const std::string> args, Command command) {
   const bool run = command == Command::Run;
   ScenarioOptions o;
@@ -132,6 +137,7 @@ int validateCommand(std::span<const std::string> args) {
     const ScenarioOptions o = parseArguments(args, Command::Validate);
     const Scenario s = loadScenario(o.file, o.sets);
     Simulation sim(s.plant, s.run, s.instruments);  // the property tree, so that log globs are checked too
+    addController(sim, s);
     for (const std::string& glob : s.run.log.signals)
       if (sim.properties().match(glob).empty())
         throw std::runtime_error(o.file + ": log.signals: '" + glob +
@@ -144,7 +150,9 @@ int validateCommand(std::span<const std::string> args) {
               << (s.plant.sensor_joints.empty() ? std::string("no")
                                                 : std::to_string(s.plant.sensor_joints.size()) + "-axis")
               << " sensor\n"
-              << "  run " << s.run.simulation.duration << " s, control period "
+              << "  controller "
+              << (s.controller ? (s.controller->com ? "force feedback + CoM regulator" : "force feedback") : "none")
+              << "\n  run " << s.run.simulation.duration << " s, control period "
               << s.run.simulation.control_period << " s, " << toString(s.run.simulation.integrator.kind)
               << " step " << s.run.simulation.integrator.step << " s\n"
               << "  " << sim.properties().size() << " signals";
@@ -186,6 +194,7 @@ int runScenarioCommand(std::span<const std::string> args) {
     const ScenarioOptions o = parseArguments(args, Command::Run);
     const Scenario s = loadScenario(o.file, o.sets);
     Simulation sim(s.plant, s.run, s.instruments);
+    addController(sim, s);
     const std::string log_file = o.log ? *o.log : s.run.log.file;
     if (!log_file.empty()) sim.openLog(log_file, s.run.log.period, s.run.log.signals);
     RunSummary summary;

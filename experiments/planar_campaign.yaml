@@ -9,25 +9,24 @@ model_error:            # the MSR (MT, and HIL-ASR-MT's model): +10 % in mass, f
   scale: 1.1
 duration: 10            # s per run
 control_period: 0.001   # s: 1 kHz, every controller
-integrator: {kind: dopri5, rtol: 1.0e-7, atol: 1.0e-10}
+integrator: {kind: dopri5, rtol: 1.0e-6, atol: 1.0e-8}   # metrics within 0.2 % of atol 1e-10 (docs/campaign.md)
 space_robot_frame: {base: sr_base, joints: [sr_wheel, sr_joint1, sr_joint2, sr_joint3, sr_joint4]}
 platform_joints: [rp_x, rp_y, rp_psi]
 hil:                    # III.32: K_p = ω², K_d = 2ζω with ω = 2π·10 rad/s, ζ = 1
   kp: 3947.8
   kd: 125.66
   velocity_filter: 0
-ff:                     # III.35 on the interface wrench in the inertial frame (docs/campaign.md: tuning)
+ff:                     # III.35 on the interface wrench in the inertial frame (docs/scenario.md, controller)
   # V/N, V/(N s), s. The sensor's 220 Hz mode sets the limits: unfiltered, kp 0.1 or ki 80 go
   # unstable once the platform moves (friction no longer damps it); through 20 ms, ki 3000 does.
   force:  {kp: 0.1, ki: 1500, kd: 0, derivative_filter: 0, input_filter: 0.02}
   # V/(N m), V/(N m s): the 37 Hz torsional mode; kp 8 or ki 3000 go unstable, any input filter too.
   torque: {kp: 4, ki: 1200, kd: 0, derivative_filter: 0, input_filter: 0}
-com:                    # III.43-46: PID on the CoM estimate from the torques, added to x and y
-  kp: 10
-  ki: 0
-  kd: 0
-  derivative_filter: 0
-  mass: 0               # 0: the SR's mass from −F_z/g at the first tick
-  height: 0             # m: 0 is III.44-45 as printed
+  com:                  # III.43-46, FF-COM-ASR only: PID on the CoM estimate from the torques, on x and y
+    kp: 10              # V/m
+    ki: 0
+    kd: 0
+    mass: 0             # kg; 0: the SR's mass from −F_z/g at the first tick
+    height: 0           # m: the CoM's height over e; 0 is III.44-45 as printed
 servo: {kp: 12, kd: 0.5}   # the SR's joint servo (sets 49-55), V/rad and V s/rad
 figures: {low: 1, high: 8}

@@ -42,10 +42,11 @@ add_subdirectory(sim)
 add_library(freefloat_scenario
   io/config_reader.cpp
   io/config_tree.cpp
+  io/controller_reader.cpp
   io/excitation_reader.cpp
   io/scenario_loader.cpp)
 target_include_directories(freefloat_scenario PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(freefloat_scenario PUBLIC freefloat_io freefloat_sim
+target_link_libraries(freefloat_scenario PUBLIC freefloat_io freefloat_sim freefloat_control
                                          PRIVATE yaml-cpp freefloat_warnings)
 add_library(freefloat::scenario ALIAS freefloat_scenario)
 add_subdirectory(experiment)

@@ -1,21 +1,12 @@
 // The campaign file (docs/campaign.md): plants, model error, sets, timing and every gain.
 #include "freefloat/experiment/planar_campaign.hpp"
 #include "freefloat/io/config_reader.hpp"
+#include "freefloat/io/controller_reader.hpp"
 #include "freefloat/io/scenario.hpp"
 
 namespace freefloat {
 
 namespace {
-
-// The gains of a PID map; the caller checks its keys.
-PidGains readPid(const ConfigReader& r) {
-  PidGains g;
-  if (auto v = r.optional("kp")) g.kp = v->nonNegative("");
-  if (auto v = r.optional("ki")) g.ki = v->nonNegative("");
-  if (auto v = r.optional("kd")) g.kd = v->nonNegative("");
-  if (auto v = r.optional("derivative_filter")) g.derivative_filter = v->nonNegative("s");
-  return g;
-}
 
 std::vector<std::string> readNames(const ConfigReader& r) {
   std::vector<std::string> names;
@@ -41,7 +32,7 @@ PlanarCampaign loadPlanarCampaign(const std::filesystem::path& file, std::span<c
   for (const std::string& o : overrides) applyOverride(root, o);
   const ConfigReader r(root, "");
   r.expectKeys({"name", "testbed", "space_robot", "sets", "model_error", "duration", "control_period", "integrator",
-                "space_robot_frame", "platform_joints", "hil", "ff", "com", "servo", "figures"});
+                "space_robot_frame", "platform_joints", "hil", "ff", "servo", "figures"});
   const std::filesystem::path dir = file.parent_path();
   PlanarCampaign c;
   c.file = file;
@@ -85,20 +76,15 @@ PlanarCampaign loadPlanarCampaign(const std::filesystem::path& file, std::span<c
   c.hil.kp = hil.at("kp").nonNegative("1/s^2");
   c.hil.kd = hil.at("kd").nonNegative("1/s");
   if (auto v = hil.optional("velocity_filter")) c.hil.velocity_filter = v->nonNegative("s");
+  // FF-ASR runs `ff` without its `com`; FF-COM-ASR with it.
   const ConfigReader ff = r.at("ff");
-  ff.expectKeys({"force", "torque"});
-  for (const char* loop : {"force", "torque"})
-    ff.at(loop).expectKeys({"kp", "ki", "kd", "derivative_filter", "input_filter"});
-  c.ff.force = readPid(ff.at("force"));
-  c.ff.torque = readPid(ff.at("torque"));
-  if (auto v = ff.at("force").optional("input_filter")) c.ff.force_filter = v->nonNegative("s");
-  if (auto v = ff.at("torque").optional("input_filter")) c.ff.torque_filter = v->nonNegative("s");
-  const ConfigReader com = r.at("com");
-  com.expectKeys({"kp", "ki", "kd", "derivative_filter", "mass", "height"});
-  c.com.gains = readPid(com);
-  c.com.gravity = c.testbed.model.gravity().norm();  // −F_z/g must use the plant's g
-  if (auto v = com.optional("mass")) c.com.mass = v->nonNegative("kg");
-  if (auto v = com.optional("height")) c.com.height = v->number();
+  const ForceFeedbackConfig read = readForceFeedback(ff, c.testbed.model.gravity().norm());
+  if (!read.com) throw ff.error("has no `com`", "the CoM regulator's gains for FF-COM-ASR");
+  c.ff.force = read.force;
+  c.ff.torque = read.torque;
+  c.ff.force_filter = read.force_filter;
+  c.ff.torque_filter = read.torque_filter;
+  c.com = *read.com;
   const ConfigReader servo = r.at("servo");
   servo.expectKeys({"kp", "kd"});
   c.servo_kp = servo.at("kp").nonNegative("V/rad");

@@ -41,13 +41,19 @@ ConfigError ConfigReader::error(const std::string& problem, const std::string& e
   return {node_->source, path_, problem, expected};
 }
 
-bool ConfigReader::has(const std::string& key) const { return node_->isMap() && node_->find(key) != nullptr; }
+// A key set to null (`~`) is absent: that is how a file drops what an included one set.
+bool ConfigReader::has(const std::string& key) const {
+  if (!node_->isMap()) return false;
+  const ConfigNode* child = node_->find(key);
+  return child != nullptr && child->kind != ConfigNode::Kind::Null;
+}
 
 ConfigReader ConfigReader::at(const std::string& key) const {
   if (!node_->isMap()) throw error("is " + kindName(*node_), "a map with key '" + key + "'");
   const ConfigNode* child = node_->find(key);
   const std::string child_path = path_.empty() ? key : path_ + "." + key;
-  if (child == nullptr) throw ConfigError(node_->source, child_path, "missing required value");
+  if (child == nullptr || child->kind == ConfigNode::Kind::Null)
+    throw ConfigError(child ? child->source : node_->source, child_path, "missing required value");
   return {*child, child_path};
 }
 
@@ -71,7 +77,8 @@ void ConfigReader::expectKeys(std::initializer_list<const char*> allowed) const 
 std::vector<std::string> ConfigReader::keys() const {
   if (!node_->isMap()) throw error("is " + kindName(*node_), "a map");
   std::vector<std::string> out;
-  for (const auto& [key, value] : node_->entries) out.push_back(key);
+  for (const auto& [key, value] : node_->entries)
+    if (value.kind != ConfigNode::Kind::Null) out.push_back(key);
   return out;
 }
 

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "freefloat/io/config_reader.hpp"
+#include "freefloat/io/controller_reader.hpp"
 #include "freefloat/io/excitation_reader.hpp"
 #include "freefloat/io/scenario.hpp"
 #include "freefloat/io/urdf_compose.hpp"
@@ -521,8 +522,23 @@ Scenario interpretScenario(const ConfigNode& root, const std::filesystem::path& 
   if (auto sim = r.optional("simulation")) readSimulation(*sim, s.run.simulation);
   if (auto log = r.optional("log")) readLog(*log, s);
   if (auto vis = r.optional("visual")) readVisuals(*vis, s);
-  if (auto c = r.optional("controller")) s.controller = c->choice({"none"});
   if (auto i = r.optional("instruments")) readInstruments(*i, s);
+  if (auto c = r.optional("controller")) {
+    c->expectKeys({"force_feedback"});
+    if (!s.instruments) throw c->error("reads instruments the scenario does not have", "an `instruments` section");
+    s.controller = readForceFeedback(c->at("force_feedback"), s.plant.model.gravity().norm());
+    // The names must be the plant's: checked as the run would build it.
+    try {
+      ControlContext context;
+      context.inputs = Plant(s.plant).inputNames();
+      context.input_min.assign(context.inputs.size(), -1.0);
+      context.input_max.assign(context.inputs.size(), 1.0);
+      for (const EncoderSpec& e : s.instruments->encoders) context.encoders.push_back(e.joint);
+      ForceFeedbackController check(context, *s.controller);
+    } catch (const std::invalid_argument& e) {
+      throw c->at("force_feedback").error(e.what());
+    }
+  }
   return s;
 }
 

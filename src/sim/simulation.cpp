@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "freefloat/multibody/center_of_mass.hpp"
 #include "freefloat/multibody/energy.hpp"
 #include "freefloat/multibody/momentum.hpp"
 
@@ -97,6 +98,9 @@ Simulation::Simulation(PlantDescription plant, RunSpec spec,
                                     {"N", "N", "N", "N m", "N m", "N m"});
   p_block_ = tree_.addVector("/sr/momentum/linear", {"x", "y", "z"}, "kg m/s");
   h_block_ = tree_.addVector("/sr/momentum/angular", {"x", "y", "z"}, "kg m^2/s");
+  com_block_ = tree_.addVector("/sr/com/position", {"x", "y", "z"}, "m");
+  com_velocity_block_ = tree_.addVector("/sr/com/velocity", {"x", "y", "z"}, "m/s");
+  sr_mass_ = subtreeMass(m, sr_body_);
   if (instruments) {
     instruments_.emplace(plant_, *instruments);
     // What the control station reads: the sensor through its imperfections, the encoders.
@@ -191,6 +195,8 @@ void Simulation::publish(double t) {
   const Force h = momentum(m, data, q_, v_, sr_body_);
   tree_.set(p_block_, h.linear);
   tree_.set(h_block_, h.angular);
+  tree_.set(com_block_, centerOfMass(m, data, q_, sr_body_));
+  tree_.set(com_velocity_block_, Vector3(h.linear / sr_mass_));  // IV.1: p = m ṙ_cm
   const double T = kineticEnergy(m, data, q_, v_), V = potentialEnergy(m, data, q_);
   tree_.set(kinetic_, T);
   tree_.set(potential_, V);

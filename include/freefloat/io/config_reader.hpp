@@ -17,7 +17,9 @@ class ConfigReader {
   [[nodiscard]] const ConfigNode& node() const { return *node_; }
   [[nodiscard]] const std::string& path() const { return path_; }
   [[nodiscard]] bool has(const std::string& key) const;
-  /// The child at `key`; ConfigError if absent ("missing required value").
+  /// The child at `key`; ConfigError if absent ("missing required value"). A key whose value
+  /// is null (`~`) is absent everywhere (has, at, optional, keys): a file drops with `key: ~`
+  /// what a file it includes set.
   [[nodiscard]] ConfigReader at(const std::string& key) const;
   [[nodiscard]] std::optional<ConfigReader> optional(const std::string& key) const;
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "freefloat/control/force_feedback.hpp"
 #include "freefloat/integrate/integrator.hpp"
 #include "freefloat/io/config_tree.hpp"
 #include "freefloat/io/urdf_loader.hpp"
@@ -40,7 +41,8 @@ struct Scenario {
   /// What the control station reads (docs/scenario.md, `instruments`); none when absent.
   std::optional<InstrumentsDescription> instruments;
   std::vector<VisualSpec> visuals;
-  std::string controller = "none";
+  /// The lab's controller (docs/scenario.md, `controller`); none when absent.
+  std::optional<ForceFeedbackConfig> controller;
 };
 
 /// Loads SCENARIO.yaml with its includes, then applies each "key.path=value" override in

@@ -94,6 +94,8 @@ class Simulation {
   int sr_body_ = 0;
   Property time_, kinetic_, potential_, total_;
   PropertyBlock q_block_, v_block_, u_block_, current_block_, wrench_block_, p_block_, h_block_;
+  PropertyBlock com_block_, com_velocity_block_;
+  double sr_mass_ = 0.0;
 };
 
 }  // namespace freefloat

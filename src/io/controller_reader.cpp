@@ -1,0 +1,47 @@
+#include "freefloat/io/controller_reader.hpp"
+
+namespace freefloat {
+
+namespace {
+
+PidGains readPid(const ConfigReader& r, std::initializer_list<const char*> keys) {
+  r.expectKeys(keys);
+  PidGains g;
+  if (auto v = r.optional("kp")) g.kp = v->nonNegative("");
+  if (auto v = r.optional("ki")) g.ki = v->nonNegative("");
+  if (auto v = r.optional("kd")) g.kd = v->nonNegative("");
+  if (auto v = r.optional("derivative_filter")) g.derivative_filter = v->nonNegative("s");
+  return g;
+}
+
+}  // namespace
+
+ForceFeedbackConfig readForceFeedback(const ConfigReader& r, double gravity) {
+  r.expectKeys({"platform_joints", "force", "torque", "com"});
+  ForceFeedbackConfig c;
+  if (auto p = r.optional("platform_joints")) {
+    const std::vector<ConfigReader> axes = p->items();
+    if (axes.size() != 3) throw p->error("has " + std::to_string(axes.size()) + " joints", "[x, y, psi] joints");
+    for (std::size_t k = 0; k < 3; ++k) {
+      c.encoders[k] = axes[k].string();
+      c.inputs[k] = "V:" + c.encoders[k];
+    }
+  }
+  const std::initializer_list<const char*> loop{"kp", "ki", "kd", "derivative_filter", "input_filter"};
+  const ConfigReader force = r.at("force"), torque = r.at("torque");
+  c.force = readPid(force, loop);
+  c.torque = readPid(torque, loop);
+  if (auto v = force.optional("input_filter")) c.force_filter = v->nonNegative("s");
+  if (auto v = torque.optional("input_filter")) c.torque_filter = v->nonNegative("s");
+  if (auto com = r.optional("com")) {
+    ComRegulatorConfig g;
+    g.gains = readPid(*com, {"kp", "ki", "kd", "derivative_filter", "mass", "height"});
+    if (auto v = com->optional("mass")) g.mass = v->nonNegative("kg");
+    if (auto v = com->optional("height")) g.height = v->number();
+    g.gravity = gravity;
+    c.com = g;
+  }
+  return c;
+}
+
+}  // namespace freefloat
