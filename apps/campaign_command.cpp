@@ -15,6 +15,7 @@
 #include "commands.hpp"
 #include "freefloat/experiment/campaign_report.hpp"
 #include "freefloat/experiment/planar_campaign.hpp"
+#include "freefloat/experiment/planar_lab.hpp"
 
 #ifndef FREEFLOAT_EXPERIMENTS_DIR
 #define FREEFLOAT_EXPERIMENTS_DIR "experiments"
@@ -25,6 +26,7 @@ namespace freefloat::apps {
 namespace {
 
 constexpr const char* kHelp = R"(Usage: freefloat campaign planar [OPTIONS]
+       freefloat campaign planar-lab [OPTIONS]
 
 Runs the planar campaign (docs/campaign.md): for each excitation set, the ASR and the MSR
 free-floating (AT, MT), HIL tracking of each on the testbed carrying the ASR (HIL-ASR-AT,
@@ -44,6 +46,13 @@ Options:
   --out DIR              Where to write (default: campaign-planar)
   --no-figures           Write the figures' data and scripts but do not run gnuplot
   -h, --help             Show this help
+
+planar-lab runs the thesis's hardware experiment in simulation (experiments/planar_lab.yaml:
+scenarios/planar_lab.yaml with sensor noise, bias, quantisation, latency, encoder resolution
+and a misaligned platform) once per controller variant, and writes lab.md, lab.json, the
+series and lab_figure.svg to DIR (default campaign-planar-lab): RMS forces and torque as
+read, RMS CoM speed, CoM drift, beside the thesis's hardware table. --set duration=600 is the
+long-run drift study. Options: --lab FILE, --set, --jobs, --out, --no-figures.
 )";
 
 std::vector<int> parseSetList(const std::string& text) {
@@ -55,6 +64,39 @@ std::vector<int> parseSetList(const std::string& text) {
   return out;
 }
 
+int labCommand(ArgumentCursor& cursor) {
+  std::string lab_file = std::string(FREEFLOAT_EXPERIMENTS_DIR) + "/planar_lab.yaml";
+  std::vector<std::string> overrides;
+  std::string out = "campaign-planar-lab";
+  int jobs = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+  bool figures = true;
+  while (cursor.next()) {
+    const std::string& n = cursor.name();
+    if (n == "-h" || n == "--help") {
+      std::cout << kHelp;
+      return static_cast<int>(kOk);
+    }
+    if (n == "--lab") lab_file = cursor.value();
+    else if (n == "--set") overrides.push_back(cursor.value());
+    else if (n == "--jobs") jobs = static_cast<int>(parseNumber("--jobs", cursor.value()));
+    else if (n == "--out") out = cursor.value();
+    else if (n == "--no-figures") figures = false;
+    else throw UsageError("unknown option '" + n + "' (see freefloat campaign --help)");
+  }
+  if (jobs < 1) throw UsageError("--jobs: expected a number >= 1");
+  const PlanarLab lab = loadPlanarLab(lab_file, overrides);
+  if (figures && !programAvailable("gnuplot"))
+    throw std::runtime_error("gnuplot not found (scripts/setup.sh installs it); or use --no-figures");
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<LabRun> runs = runPlanarLab(lab, jobs);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  writePlanarLabReport(lab, runs, out, figures);
+  std::ifstream table(std::filesystem::path(out) / "lab.md");
+  std::cout << table.rdbuf() << "\nwritten to " << out << "/ (" << runs.size() << " runs of " << lab.duration
+            << " s in " << std::setprecision(3) << wall << " s wall)\n";
+  return static_cast<int>(kOk);
+}
+
 }  // namespace
 
 int campaignCommand(std::span<const std::string> args) {
@@ -64,8 +106,9 @@ int campaignCommand(std::span<const std::string> args) {
       std::cout << kHelp;
       return args.empty() ? static_cast<int>(kUsage) : static_cast<int>(kOk);
     }
+    if (cursor.name() == "planar-lab") return labCommand(cursor);
     if (cursor.name() != "planar")
-      throw UsageError("unknown campaign '" + cursor.name() + "'; expected planar (see --help)");
+      throw UsageError("unknown campaign '" + cursor.name() + "'; expected planar or planar-lab (see --help)");
     std::string campaign_file = std::string(FREEFLOAT_EXPERIMENTS_DIR) + "/planar_campaign.yaml";
     std::vector<std::string> overrides;
     std::vector<int> only;

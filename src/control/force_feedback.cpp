@@ -1,6 +1,7 @@
 #include "freefloat/control/force_feedback.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace freefloat {
@@ -31,6 +32,7 @@ ForceFeedbackController::ForceFeedbackController(const ControlContext& context, 
       period_(context.period) {
   if (!(config_.force_filter >= 0.0) || !(config_.torque_filter >= 0.0))
     throw std::invalid_argument("force feedback: the filters' time constants must be >= 0");
+  if (config_.tare_samples < 0) throw std::invalid_argument("force feedback: tare_samples must be >= 0");
   if (!config_.com) return;
   const ComRegulatorConfig& com = *config_.com;
   if (com.static_model) {
@@ -38,9 +40,12 @@ ForceFeedbackController::ForceFeedbackController(const ControlContext& context, 
     for (const std::string& j : com.static_model_joints) static_joint_encoders_.push_back(context.encoder(j));
     joint_angles_.resize(com.static_model_joints.size());
   }
-  // The regulator's correction shares the x and y drives' range with the force loop.
+  // A voltage correction shares the x and y drives' range with the force loop; a force set
+  // point is not limited here.
+  const bool volts = com.output == ComRegulatorConfig::Output::Voltage;
   const auto limit = [&](int k, bool upper) {
     const auto i = static_cast<std::size_t>(outputs_[static_cast<std::size_t>(k)]);
+    if (!volts) return upper ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
     return upper ? context.input_max[i] : context.input_min[i];
   };
   com_pid_.emplace(std::array<Pid, 2>{Pid(com.gains, context.period, limit(0, false), limit(0, true)),
@@ -61,18 +66,30 @@ void ForceFeedbackController::reset() {
     for (Pid& p : *com_pid_) p.reset();
   first_ = true;
   values_.fill(0.0);
+  tare_.setZero();
+  ticks_ = 0;
 }
 
 void ForceFeedbackController::update(const Measurement& m, std::span<double> command) {
+  if (ticks_ < config_.tare_samples) {  // hold still and learn the in-plane offsets
+    tare_ += Vector3(m.wrench[0], m.wrench[1], m.wrench[5]) / config_.tare_samples;
+    ++ticks_;
+    for (double& c : command) c = 0.0;
+    return;
+  }
   const auto enc = [&](int k) { return m.joint_positions[encoders_[static_cast<std::size_t>(k)]]; };
   const double x = enc(0), y = enc(1), psi = enc(2);
   // The wrench through 1/(T_f s + 1), by backward Euler; started at the first reading.
   const double a_force = config_.force_filter / (config_.force_filter + period_);
   const double a_torque = config_.torque_filter / (config_.torque_filter + period_);
-  if (first_) filtered_ = m.wrench;
+  Wrench6 reading = m.wrench;
+  reading[0] -= tare_[0];
+  reading[1] -= tare_[1];
+  reading[5] -= tare_[2];
+  if (first_) filtered_ = reading;
   for (int k = 0; k < 6; ++k) {
     const double a = k == 5 ? a_torque : a_force;
-    filtered_[k] = a * filtered_[k] + (1.0 - a) * m.wrench[k];
+    filtered_[k] = a * filtered_[k] + (1.0 - a) * reading[k];
   }
   const Wrench6& w = filtered_;
   // III.34: the reading's in-plane force into the inertial frame (ψ_RP from the encoder).
@@ -82,11 +99,11 @@ void ForceFeedbackController::update(const Measurement& m, std::span<double> com
   values_[0] = fx;
   values_[1] = fy;
   values_[2] = tz;
-  // III.35: drive the interface wrench to zero.
-  command[0] = force_pid_[0].update(fx);
-  command[1] = force_pid_[1].update(fy);
+  // III.35: drive the interface wrench to zero (or to the CoM cascade's set point).
   command[2] = force_pid_[2].update(tz);
   if (!com_pid_) {
+    command[0] = force_pid_[0].update(fx);
+    command[1] = force_pid_[1].update(fy);
     first_ = false;
     return;
   }
@@ -104,8 +121,15 @@ void ForceFeedbackController::update(const Measurement& m, std::span<double> com
   if (first_) com_target_ = r;  // momentum zero: the centre of mass stays where it starts
   first_ = false;
   const Vector2 error = com_target_ - r;
-  command[0] += (*com_pid_)[0].update(error.x());
-  command[1] += (*com_pid_)[1].update(error.y());
+  const double ux = (*com_pid_)[0].update(error.x()), uy = (*com_pid_)[1].update(error.y());
+  if (com.output == ComRegulatorConfig::Output::Voltage) {
+    command[0] = force_pid_[0].update(fx) + ux;
+    command[1] = force_pid_[1].update(fy) + uy;
+  } else {
+    // The force the SR should feel is (ux, uy) on it, so the sensor should read its opposite.
+    command[0] = force_pid_[0].update(fx + ux);
+    command[1] = force_pid_[1].update(fy + uy);
+  }
   values_[3] = r.x();
   values_[4] = r.y();
   values_[5] = error.x();

@@ -314,6 +314,10 @@ int spawn(const std::string& program, const std::vector<std::string>& args, cons
 
 bool programAvailable(const std::string& program) { return spawn(program, {"--version"}, {}, true) == 0; }
 
+bool runGnuplot(const std::string& program, const std::string& script, const fs::path& dir) {
+  return spawn(program, {script}, dir, false) == 0;
+}
+
 void writePlanarReport(const PlanarCampaign& c, const CampaignOutcome& o, const fs::path& dir,
                        const ReportOptions& options) {
   if (o.sets.size() != c.sets.size()) throw std::runtime_error("report: the outcome does not match the campaign");
@@ -329,7 +333,7 @@ void writePlanarReport(const PlanarCampaign& c, const CampaignOutcome& o, const 
   if (options.figures) {
     for (const auto& entry : fs::directory_iterator(partial / "figures")) {
       if (entry.path().extension() != ".gp") continue;
-      if (spawn(options.gnuplot, {entry.path().filename().string()}, partial / "figures", false) != 0)
+      if (!runGnuplot(options.gnuplot, entry.path().filename().string(), partial / "figures"))
         throw std::runtime_error("report: " + options.gnuplot + " failed on " + entry.path().string());
     }
   }

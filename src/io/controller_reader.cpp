@@ -17,7 +17,7 @@ PidGains readPid(const ConfigReader& r, std::initializer_list<const char*> keys)
 }  // namespace
 
 ForceFeedbackConfig readForceFeedback(const ConfigReader& r, double gravity) {
-  r.expectKeys({"platform_joints", "force", "torque", "com"});
+  r.expectKeys({"platform_joints", "force", "torque", "com", "tare"});
   ForceFeedbackConfig c;
   if (auto p = r.optional("platform_joints")) {
     const std::vector<ConfigReader> axes = p->items();
@@ -33,9 +33,13 @@ ForceFeedbackConfig readForceFeedback(const ConfigReader& r, double gravity) {
   c.torque = readPid(torque, loop);
   if (auto v = force.optional("input_filter")) c.force_filter = v->nonNegative("s");
   if (auto v = torque.optional("input_filter")) c.torque_filter = v->nonNegative("s");
+  if (auto t = r.optional("tare")) c.tare_samples = static_cast<int>(t->number(0, 1e6, "ticks"));
   if (auto com = r.optional("com")) {
     ComRegulatorConfig g;
-    g.gains = readPid(*com, {"kp", "ki", "kd", "derivative_filter", "mass", "height"});
+    g.gains = readPid(*com, {"kp", "ki", "kd", "derivative_filter", "mass", "height", "output"});
+    if (auto o = com->optional("output"))
+      g.output = o->choice({"voltage", "force"}) == "force" ? ComRegulatorConfig::Output::Force
+                                                            : ComRegulatorConfig::Output::Voltage;
     if (auto v = com->optional("mass")) g.mass = v->nonNegative("kg");
     if (auto v = com->optional("height")) g.height = v->number();
     g.gravity = gravity;

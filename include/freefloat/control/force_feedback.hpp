@@ -13,7 +13,13 @@
 namespace freefloat {
 
 struct ComRegulatorConfig {
-  PidGains gains;               ///< V per m of CoM error, x and y alike
+  /// Where the regulator acts. Voltage: its PID output is added to the force loop's voltages
+  /// (III.43-47 as the thesis has it; the force loop's integral then works against it).
+  /// Force: its output is the force loop's set point, a cascade (ours): the interface pushes
+  /// the CoM back with the force that holds it, and the force loop realises that force.
+  enum class Output { Voltage, Force };
+  Output output = Output::Voltage;
+  PidGains gains;               ///< V per m (Voltage) or N per m (Force) of CoM error, x and y alike
   double mass = 0.0;            ///< kg, the SR's; 0: read from −Fz/g at the first tick
   double gravity = 9.80665;     ///< m/s²
   double height = 0.0;          ///< m, the SR CoM's height over e (0: III.44-45 as printed)
@@ -33,6 +39,10 @@ struct ForceFeedbackConfig {
   /// friction damps only while the platform is nearly still.
   double force_filter = 0.0;
   double torque_filter = 0.0;
+  /// Ticks at the start over which the controller holds the platform (zero commands) and
+  /// averages the in-plane readings (F_x, F_y, τ_z), then subtracts that mean from them: the
+  /// tare a lab does with the SR at rest (a Net F/T "bias"). 0: no tare.
+  int tare_samples = 0;
   std::optional<ComRegulatorConfig> com;
 };
 
@@ -61,6 +71,8 @@ class ForceFeedbackController final : public Controller {
   double mass_ = 0.0;
   Vector2 com_target_ = Vector2::Zero();
   Wrench6 filtered_ = Wrench6::Zero();
+  Vector3 tare_ = Vector3::Zero();  // F_x, F_y, τ_z
+  int ticks_ = 0;
   double period_;
   bool first_ = true;
   // [F_x^I, F_y^I, τ_z, (CoM x, CoM y, CoM x error, CoM y error)]

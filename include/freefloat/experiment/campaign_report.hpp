@@ -25,4 +25,7 @@ extern const std::array<double, 6> kThesisHilMtMean, kThesisFfMean;
 /// Whether `program` runs (`program --version` exits 0).
 bool programAvailable(const std::string& program);
 
+/// Runs `program script` in `dir`; true when it exits 0.
+bool runGnuplot(const std::string& program, const std::string& script, const std::filesystem::path& dir);
+
 }  // namespace freefloat

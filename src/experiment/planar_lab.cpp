@@ -1,0 +1,187 @@
+#include "freefloat/experiment/planar_lab.hpp"
+
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <fstream>
+#include <iomanip>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "freefloat/experiment/campaign_report.hpp"
+#include "freefloat/io/config_reader.hpp"
+#include "freefloat/io/scenario.hpp"
+#include "freefloat/sim/simulation.hpp"
+
+namespace freefloat {
+
+namespace fs = std::filesystem;
+
+PlanarLab loadPlanarLab(const fs::path& file, std::span<const std::string> overrides) {
+  ConfigNode root = loadConfigFile(file);
+  for (const std::string& o : overrides) applyOverride(root, o);
+  const ConfigReader r(root, "");
+  r.expectKeys({"name", "scenario", "duration", "variants"});
+  PlanarLab lab;
+  lab.file = file;
+  lab.scenario = file.parent_path() / r.at("scenario").string();
+  lab.duration = r.at("duration").positive("s");
+  for (const ConfigReader& v : r.at("variants").items()) {
+    v.expectKeys({"name", "set"});
+    LabVariant variant{v.at("name").string(), {}};
+    if (auto s = v.optional("set"))
+      for (const ConfigReader& o : s->items()) variant.overrides.push_back(o.string());
+    lab.variants.push_back(std::move(variant));
+  }
+  if (lab.variants.empty()) throw r.at("variants").error("is empty", "at least one variant");
+  // Every variant must make a valid scenario with a controller: checked before anything runs.
+  for (const LabVariant& v : lab.variants) {
+    std::vector<std::string> o = v.overrides;
+    o.push_back("simulation.duration=" + std::to_string(lab.duration));
+    const Scenario s = loadScenario(lab.scenario, o);
+    if (!s.controller) throw r.at("variants").error("variant '" + v.name + "' has no controller", "force feedback");
+  }
+  return lab;
+}
+
+namespace {
+
+LabRun runVariant(const PlanarLab& lab, const LabVariant& variant) {
+  std::vector<std::string> overrides = variant.overrides;
+  overrides.push_back("simulation.duration=" + std::to_string(lab.duration));
+  Scenario s = loadScenario(lab.scenario, overrides);
+  s.run.log.file.clear();
+  Simulation sim(s.plant, s.run, s.instruments);
+  sim.addController(std::make_unique<ForceFeedbackController>(sim.controlContext(), *s.controller));
+  const PropertyTree& tree = sim.properties();
+  const auto handle = [&](const char* path) {
+    const auto p = tree.find(path);
+    if (!p) throw std::runtime_error(std::string("lab: the run publishes no ") + path);
+    return *p;
+  };
+  const Property fx = handle("/ft/measured/fx"), fy = handle("/ft/measured/fy"), tz = handle("/ft/measured/tz"),
+                 cx = handle("/sr/com/position/x"), cy = handle("/sr/com/position/y"),
+                 vx = handle("/sr/com/velocity/x"), vy = handle("/sr/com/velocity/y"), px = handle("/q/rp_x"),
+                 py = handle("/q/rp_y");
+  LabRun run;
+  run.name = variant.name;
+  const double period = s.run.simulation.control_period;
+  const long stride = std::max(1L, std::lround(0.01 / period));
+  std::vector<double> rows;
+  double sum_fx = 0, sum_fy = 0, sum_tz = 0, sum_v = 0;
+  long n = 0, tick = 0;
+  Vector2 start = Vector2::Zero();
+  sim.run([&](double t) {
+    const Vector2 com(tree.value(cx), tree.value(cy));
+    if (tick == 0) start = com;
+    const double speed = std::hypot(tree.value(vx), tree.value(vy));
+    sum_fx += std::pow(tree.value(fx), 2);
+    sum_fy += std::pow(tree.value(fy), 2);
+    sum_tz += std::pow(tree.value(tz), 2);
+    sum_v += speed * speed;
+    ++n;
+    const double drift = (com - start).norm();
+    run.com_drift_max = std::max(run.com_drift_max, drift);
+    run.com_drift_final = drift;
+    run.platform_travel_max = std::max(run.platform_travel_max, std::hypot(tree.value(px), tree.value(py)));
+    if (tick++ % stride == 0)
+      rows.insert(rows.end(), {t, tree.value(fx), tree.value(fy), tree.value(tz), com.x(), com.y(), speed});
+  });
+  run.rms_fx = std::sqrt(sum_fx / static_cast<double>(n));
+  run.rms_fy = std::sqrt(sum_fy / static_cast<double>(n));
+  run.rms_tz = std::sqrt(sum_tz / static_cast<double>(n));
+  run.rms_com_speed = std::sqrt(sum_v / static_cast<double>(n));
+  run.series = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 7, Eigen::RowMajor>>(
+      rows.data(), static_cast<Eigen::Index>(rows.size() / 7), 7);
+  return run;
+}
+
+}  // namespace
+
+std::vector<LabRun> runPlanarLab(const PlanarLab& lab, int jobs) {
+  std::vector<LabRun> runs(lab.variants.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex mutex;
+  std::exception_ptr failure;
+  const auto worker = [&] {
+    for (std::size_t i = next++; i < runs.size(); i = next++) try {
+        runs[i] = runVariant(lab, lab.variants[i]);
+      } catch (...) {
+        const std::lock_guard lock(mutex);
+        if (!failure) failure = std::current_exception();
+      }
+  };
+  std::vector<std::thread> threads;
+  for (int k = 1; k < std::min<int>(jobs, static_cast<int>(runs.size())); ++k) threads.emplace_back(worker);
+  worker();
+  for (std::thread& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
+  return runs;
+}
+
+void writePlanarLabReport(const PlanarLab& lab, const std::vector<LabRun>& runs, const fs::path& dir, bool figures) {
+  const fs::path partial = dir.string() + ".partial";
+  fs::remove_all(partial);
+  fs::create_directories(partial);
+  const auto open = [](const fs::path& p) {
+    std::ofstream out(p);
+    if (!out) throw std::runtime_error("cannot write " + p.string());
+    return out;
+  };
+  {
+    std::ofstream md = open(partial / "lab.md");
+    md << "# Planar lab run\n\n" << lab.scenario.filename().string() << ", " << lab.duration
+       << " s per run. Forces and torque as the sensor read them (tared, through its imperfections);\n"
+       << "the CoM speed and drift are the SR's true ones.\n\n"
+       << "| controller | RMS F_x (N) | RMS F_y (N) | RMS τ_z (N m) | RMS CoM speed (m/s) | CoM drift, end (m) | CoM drift, max (m) | platform travel, max (m) |\n"
+       << "|---|---|---|---|---|---|---|---|\n"
+       << std::setprecision(3);
+    for (const LabRun& r : runs)
+      md << "| " << r.name << " | " << r.rms_fx << " | " << r.rms_fy << " | " << r.rms_tz << " | " << r.rms_com_speed
+         << " | " << r.com_drift_final << " | " << r.com_drift_max << " | " << r.platform_travel_max << " |\n";
+    md << "| thesis hardware, pure FF | 0.233 | 0.332 | 0.022 | 0.290 | | | |\n"
+       << "| thesis hardware, FF + CoM regulator | 0.255 | 0.404 | 0.024 | 0.158 | | | |\n";
+  }
+  nlohmann::ordered_json j;
+  j["scenario"] = lab.scenario.string();
+  j["duration"] = lab.duration;
+  for (const LabRun& r : runs)
+    j["runs"].push_back({{"name", r.name}, {"rms_fx", r.rms_fx}, {"rms_fy", r.rms_fy}, {"rms_tz", r.rms_tz},
+                         {"rms_com_speed", r.rms_com_speed}, {"com_drift_final", r.com_drift_final},
+                         {"com_drift_max", r.com_drift_max}, {"platform_travel_max", r.platform_travel_max}});
+  open(partial / "lab.json") << j.dump(2) << "\n";
+  std::ofstream gp = open(partial / "lab_figure.gp");
+  gp << "set terminal svg size 900,800 dynamic enhanced font 'Sans,11' background rgb 'white'\n"
+     << "set output 'lab_figure.svg'\nset datafile separator ','\nset key outside top center horizontal\nset grid\n"
+     << "set multiplot layout 4,1 title 'Lab run: interface forces and SR centre of mass'\n";
+  const std::array<const char*, 8> colors{"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#F0E442", "#000000"};
+  const std::array<std::pair<int, const char*>, 4> panels{{{2, "F_x (N)"}, {3, "F_y (N)"}, {5, "CoM x (m)"}, {6, "CoM y (m)"}}};
+  for (std::size_t p = 0; p < panels.size(); ++p) {
+    gp << "set ylabel '" << panels[p].second << "'\n" << (p + 1 == panels.size() ? "set xlabel 't (s)'\n" : "unset xlabel\n")
+       << (p == 0 ? "" : "unset key\n") << "plot ";
+    for (std::size_t k = 0; k < runs.size(); ++k)
+      gp << (k ? ", " : "") << "'lab_series_" << k + 1 << ".csv' using 1:" << panels[p].first << " with lines lc rgb '"
+         << colors[k % colors.size()] << "' title '" << runs[k].name << "'";
+    gp << "\n";
+  }
+  gp << "unset multiplot\n";
+  gp.close();
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    std::ofstream f = open(partial / ("lab_series_" + std::to_string(k + 1) + ".csv"));
+    f << "t,fx,fy,tz,com_x,com_y,com_speed\n" << std::setprecision(9);
+    for (Eigen::Index i = 0; i < runs[k].series.rows(); ++i) {
+      for (Eigen::Index c = 0; c < 7; ++c) f << (c ? "," : "") << runs[k].series(i, c);
+      f << "\n";
+    }
+  }
+  if (figures && !runGnuplot("gnuplot", "lab_figure.gp", partial))
+    throw std::runtime_error("lab: gnuplot failed on " + (partial / "lab_figure.gp").string());
+  const fs::path old = dir.string() + ".old";
+  fs::remove_all(old);
+  if (fs::exists(dir)) fs::rename(dir, old);
+  fs::rename(partial, dir);
+  fs::remove_all(old);
+}
+
+}  // namespace freefloat
