@@ -51,15 +51,4 @@ void Instruments::reset() {
   if (gauge_) gauge_->reset();
 }
 
-InstrumentsDescription planarTestbedInstruments() {
-  const double counts_per_motor_turn = kRe65EncoderLines * kQuadratureEdgesPerLine;
-  InstrumentsDescription d;
-  d.encoders.push_back({"rp_x", leadScrewEncoder(counts_per_motor_turn, 4.3, 0.010)});
-  d.encoders.push_back({"rp_y", leadScrewEncoder(counts_per_motor_turn, 4.3, 0.010)});
-  d.encoders.push_back({"rp_psi", re65JointEncoder(12.0)});
-  for (const char* j : {"sr_joint1", "sr_joint2", "sr_joint3", "sr_joint4"})
-    d.encoders.push_back({j, mx28Encoder()});
-  return d;
-}
-
 }  // namespace freefloat

@@ -27,7 +27,7 @@ Sample deflectedState(const Model& model, unsigned seed) {
 
 TEST(Instruments, PerfectPathsReadTheTrueWrenchAndEncodersQuantise) {
   Plant plant(test::planarTestbedDescription());
-  InstrumentsDescription desc = planarTestbedInstruments();
+  InstrumentsDescription desc = test::planarTestbedInstruments();
   desc.gauge = GaugePathSpec{GaugeCalibration::mini40(), {}};
   Instruments instruments(plant, desc);
   const GaugeDecoder decoder = [&] {
@@ -55,7 +55,7 @@ TEST(Instruments, PerfectPathsReadTheTrueWrenchAndEncodersQuantise) {
 
 TEST(Instruments, ImperfectionsAreSetPerRunAndSeeded) {
   Plant plant(test::planarTestbedDescription());
-  InstrumentsDescription desc = planarTestbedInstruments();
+  InstrumentsDescription desc = test::planarTestbedInstruments();
   desc.wrench = typicalWrenchImperfections(kMini40SI40_2);
   desc.seed = 42;
   Instruments a(plant, desc), b(plant, desc);

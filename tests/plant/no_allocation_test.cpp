@@ -15,7 +15,7 @@ namespace {
 TEST(PlantNoAllocation, IntegratingAndSamplingRunOnPreallocatedWorkspaces) {
   for (PlantDescription d : {test::planarTestbedDescription(), test::spatialTestbedDescription()}) {
     Plant plant(std::move(d));
-    InstrumentsDescription desc = planarTestbedInstruments();
+    InstrumentsDescription desc = test::planarTestbedInstruments();
     if (plant.model().nv() != 11) desc.encoders.clear();  // the planar set only fits the planar testbed
     desc.wrench = typicalWrenchImperfections(kMini40SI40_2);
     desc.wrench.channels.latency_samples = 3;

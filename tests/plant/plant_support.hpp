@@ -12,6 +12,19 @@ inline std::string modelPath(const std::string& file) {
   return std::string(dir ? dir : ".") + "/models/" + file;
 }
 
+inline std::string scenarioPath(const std::string& file) {
+  const char* dir = std::getenv("FREEFLOAT_SOURCE_DIR");
+  return std::string(dir ? dir : ".") + "/scenarios/" + file;
+}
+
+/// The planar testbed's encoders as the lab scenario has them (RE 65 on the platform axes,
+/// MX-28 on sr_joint1..4), with a perfect wrench path and no gauge path: tests set the rest.
+inline InstrumentsDescription planarTestbedInstruments() {
+  InstrumentsDescription d = loadScenario(scenarioPath("planar_lab.yaml")).instruments.value();
+  d.wrench = {};
+  return d;
+}
+
 inline PlantDescription planarSpaceRobotDescription() {
   return loadPlantFile(modelPath("planar_space_robot.yaml"));
 }

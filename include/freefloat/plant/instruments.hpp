@@ -79,9 +79,4 @@ class Instruments {
   std::vector<int> encoder_q_;  // q index of each encoder's joint
 };
 
-/// The planar testbed's instruments: RE 65 quadrature encoders (500 lines, EST) on rp_x,
-/// rp_y (through 4.3:1 and the 10 mm screw) and rp_psi (12:1), MX-28 encoders (4096 counts)
-/// on sr_joint1..4; a perfect wrench path; no gauge path. Set imperfections per run.
-InstrumentsDescription planarTestbedInstruments();
-
 }  // namespace freefloat
