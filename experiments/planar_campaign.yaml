@@ -23,7 +23,7 @@ ff:                     # III.35 on the interface wrench in the inertial frame (
   # V/(N m), V/(N m s): the 37 Hz torsional mode; kp 8 or ki 3000 go unstable, any input filter too.
   torque: {kp: 4, ki: 1200, kd: 0, derivative_filter: 0, input_filter: 0}
   com:                  # III.43-46, FF-COM-ASR only: PID on the CoM estimate from the torques, on x and y
-    kp: 10              # V/m
+    kp: 1000            # V/m: tuned on the lab run (docs/campaign.md); 3000 goes unstable
     ki: 0
     kd: 0
     mass: 0             # kg; 0: the SR's mass from −F_z/g at the first tick

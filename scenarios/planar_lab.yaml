@@ -25,7 +25,7 @@ controller:
     tare: 200                  # loop detuned for the sensor's one-sample latency: the campaign's kp 4,
     force:  {kp: 0.1, ki: 1500, input_filter: 0.02}   # ki 1200 go unstable with it, as do kp 1 or ki 200
     torque: {kp: 0.25, ki: 100}
-    com:    {kp: 10, ki: 0, kd: 0, mass: 0, height: 0}
+    com:    {kp: 1000, ki: 0, kd: 0, mass: 0, height: 0}   # V/m; 300 leaves 14 cm of drift in 20 s, 3000 goes unstable
 inputs:                        # the arm, 1-2 rad/s; below ~1.3 V the MX-28's friction holds it, so it
                                # stays still through the 0.2 s tare
   V:sr_joint1: {min: -12, max: 12, excitation: {sine: {amplitude: 3, omega: 1.0}}}

@@ -174,7 +174,10 @@ void applyOverride(ConfigNode& root, const std::string& assignment) {
   if (eq + 1 == assignment.size()) {
     value.kind = ConfigNode::Kind::Scalar;
   } else {
-    value = parse(assignment.substr(eq + 1), from.file);
+    const std::string text = assignment.substr(eq + 1);
+    value = parse(text, from.file);
+    // `~` or `null` is YAML's null, which drops the key (docs/scenario.md), not an empty map.
+    if (value.isMap() && value.entries.empty() && text.find('{') == std::string::npos) value.kind = ConfigNode::Kind::Null;
   }
   std::string walked;
   std::stringstream ss(path);
