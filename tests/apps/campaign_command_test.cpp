@@ -112,6 +112,31 @@ TEST(CampaignCommand, ABadSetsFileIsAnErrorBeforeAnythingRuns) {
   fs::remove(sets);
 }
 
+// The lab run (misaligned platform, noisy, biased, late sensor): force feedback alone lets
+// the SR's centre of mass drift; both regulators hold it far closer.
+TEST(CampaignCommand, LabRunWritesItsTableAndTheRegulatorsHoldTheCentreOfMass) {
+  const fs::path dir = fs::temp_directory_path() / "freefloat_campaign_lab";
+  fs::remove_all(dir);
+  const CommandResult r = runFreefloat("campaign planar-lab --lab " + std::string(FREEFLOAT_SOURCE_DIR) +
+                                       "/experiments/planar_lab.yaml --out " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("thesis hardware, pure FF"));
+  for (const char* f : {"lab.md", "lab.json", "lab_figure.gp", "lab_figure.svg", "lab_series_1.csv",
+                        "lab_series_2.csv", "lab_series_3.csv"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  std::ifstream in(dir / "lab.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_EQ(j["runs"].size(), 3u);
+  EXPECT_EQ(j["duration"], 20);
+  for (const auto& run : j["runs"])
+    for (const char* k : {"rms_fx", "rms_fy", "rms_tz", "rms_com_speed"}) EXPECT_GT(run[k].get<double>(), 0.0) << k;
+  const double pure = j["runs"][0]["com_drift_final"].get<double>();
+  EXPECT_GT(pure, 0.5);  // the leaked weight has pushed it by a metre in 20 s
+  EXPECT_LT(j["runs"][1]["com_drift_final"].get<double>(), 0.5 * pure);
+  EXPECT_LT(j["runs"][2]["com_drift_final"].get<double>(), 0.5 * pure);
+  fs::remove_all(dir);
+}
+
 TEST(CampaignCommand, UsageErrors) {
   EXPECT_EQ(runFreefloat("campaign spatial").status, 2);
   EXPECT_EQ(runFreefloat("campaign planar --jobs 0").status, 2);

@@ -91,6 +91,19 @@ TEST(Scenario, OverridesReplaceMergeAndCreateValues) {
   EXPECT_NEAR(m.inertia(*m.bodyId("sr_link2")).mass, 0.21, 1e-15);
 }
 
+// `~` drops a value an included file set, in a file or on the command line.
+TEST(Scenario, NullDropsAnIncludedValue) {
+  const Scenario lab = loadScenario(source("scenarios/planar_lab.yaml"));
+  EXPECT_EQ(lab.plant.thrusters.size(), 0);  // models/planar_testbed_lab.yaml: `thrusters: ~`
+  for (const DriveSpec& d : lab.plant.drives) EXPECT_NE(d.joint, "sr_wheel");  // `drives: {sr_wheel: ~}`
+  ASSERT_TRUE(lab.controller && lab.controller->com);
+  const std::vector<std::string> drop{"controller.force_feedback.com=~"};
+  const Scenario pure = loadScenario(source("scenarios/planar_lab.yaml"), drop);
+  ASSERT_TRUE(pure.controller);
+  EXPECT_FALSE(pure.controller->com);
+  EXPECT_EQ(pure.controller->force.ki, lab.controller->force.ki);  // the rest stays
+}
+
 // Every malformed input: the error's text names where and what.
 std::string errorOf(const std::string& text, const std::vector<std::string>& sets = {}) {
   try {
