@@ -4,8 +4,8 @@
 
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <cstdio>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <mutex>
@@ -76,12 +76,18 @@ int labCommand(ArgumentCursor& cursor) {
       std::cout << kHelp;
       return static_cast<int>(kOk);
     }
-    if (n == "--lab") lab_file = cursor.value();
-    else if (n == "--set") overrides.push_back(cursor.value());
-    else if (n == "--jobs") jobs = static_cast<int>(parseNumber("--jobs", cursor.value()));
-    else if (n == "--out") out = cursor.value();
-    else if (n == "--no-figures") figures = false;
-    else throw UsageError("unknown option '" + n + "' (see freefloat campaign --help)");
+    if (n == "--lab")
+      lab_file = cursor.value();
+    else if (n == "--set")
+      overrides.push_back(cursor.value());
+    else if (n == "--jobs")
+      jobs = static_cast<int>(parseNumber("--jobs", cursor.value()));
+    else if (n == "--out")
+      out = cursor.value();
+    else if (n == "--no-figures")
+      figures = false;
+    else
+      throw UsageError("unknown option '" + n + "' (see freefloat campaign --help)");
   }
   if (jobs < 1) throw UsageError("--jobs: expected a number >= 1");
   const PlanarLab lab = loadPlanarLab(lab_file, overrides);
@@ -108,7 +114,8 @@ int campaignCommand(std::span<const std::string> args) {
     }
     if (cursor.name() == "planar-lab") return labCommand(cursor);
     if (cursor.name() != "planar")
-      throw UsageError("unknown campaign '" + cursor.name() + "'; expected planar or planar-lab (see --help)");
+      throw UsageError("unknown campaign '" + cursor.name() +
+                       "'; expected planar or planar-lab (see --help)");
     std::string campaign_file = std::string(FREEFLOAT_EXPERIMENTS_DIR) + "/planar_campaign.yaml";
     std::vector<std::string> overrides;
     std::vector<int> only;
@@ -121,14 +128,22 @@ int campaignCommand(std::span<const std::string> args) {
         std::cout << kHelp;
         return static_cast<int>(kOk);
       }
-      if (n == "--campaign") campaign_file = cursor.value();
-      else if (n == "--sets") overrides.push_back("sets=" + std::filesystem::absolute(cursor.value()).string());
-      else if (n == "--set") overrides.push_back(cursor.value());
-      else if (n == "--only") only = parseSetList(cursor.value());
-      else if (n == "--jobs") jobs = static_cast<int>(parseNumber("--jobs", cursor.value()));
-      else if (n == "--out") out = cursor.value();
-      else if (n == "--no-figures") report.figures = false;
-      else throw UsageError("unknown option '" + n + "' (see freefloat campaign --help)");
+      if (n == "--campaign")
+        campaign_file = cursor.value();
+      else if (n == "--sets")
+        overrides.push_back("sets=" + std::filesystem::absolute(cursor.value()).string());
+      else if (n == "--set")
+        overrides.push_back(cursor.value());
+      else if (n == "--only")
+        only = parseSetList(cursor.value());
+      else if (n == "--jobs")
+        jobs = static_cast<int>(parseNumber("--jobs", cursor.value()));
+      else if (n == "--out")
+        out = cursor.value();
+      else if (n == "--no-figures")
+        report.figures = false;
+      else
+        throw UsageError("unknown option '" + n + "' (see freefloat campaign --help)");
     }
     if (jobs < 1) throw UsageError("--jobs: expected a number >= 1");
     PlanarCampaign campaign = loadPlanarCampaign(campaign_file, overrides);
@@ -164,8 +179,8 @@ int campaignCommand(std::span<const std::string> args) {
     const CampaignOutcome outcome = runPlanarCampaign(campaign, jobs, keep, progress);
     writePlanarReport(campaign, outcome, out, report);
     std::ifstream summary(std::filesystem::path(out) / "summary.md");
-    std::cout << summary.rdbuf() << "\nwritten to " << out << "/ (" << std::setprecision(4) << outcome.simulated
-              << " simulated s in " << outcome.wall << " s wall, "
+    std::cout << summary.rdbuf() << "\nwritten to " << out << "/ (" << std::setprecision(4)
+              << outcome.simulated << " simulated s in " << outcome.wall << " s wall, "
               << outcome.simulated / outcome.wall << " simulated s per wall s, " << jobs << " jobs)\n";
     return static_cast<int>(kOk);
   });

@@ -49,7 +49,8 @@ int main(int argc, char** argv) {
   if (args[0] == "validate") return freefloat::apps::validateCommand(rest);
   if (args[0] == "export-urdf") return freefloat::apps::exportUrdfCommand(rest);
   if (args[0] == "campaign") return freefloat::apps::campaignCommand(rest);
-  std::cerr << "freefloat: unknown command '" << args[0]
-            << "'; expected one of: eval, run, validate, export-urdf, campaign, simulate (see freefloat --help)\n";
+  std::cerr
+      << "freefloat: unknown command '" << args[0]
+      << "'; expected one of: eval, run, validate, export-urdf, campaign, simulate (see freefloat --help)\n";
   return freefloat::apps::kUsage;
 }

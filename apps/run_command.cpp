@@ -61,7 +61,8 @@ enum class Command { Run, Validate, ExportUrdf };
 
 // The scenario's controller, ticked by the run loop on what the instruments read.
 void addController(Simulation& sim, const Scenario& s) {
-  if (s.controller) sim.addController(std::make_unique<ForceFeedbackController>(sim.controlContext(), *s.controller));
+  if (s.controller)
+    sim.addController(std::make_unique<ForceFeedbackController>(sim.controlContext(), *s.controller));
 }
 
 ScenarioOptions parseArguments(std::span<const std::string> args, Command command) {
@@ -151,7 +152,8 @@ int validateCommand(std::span<const std::string> args) {
                                                 : std::to_string(s.plant.sensor_joints.size()) + "-axis")
               << " sensor\n"
               << "  controller "
-              << (s.controller ? (s.controller->com ? "force feedback + CoM regulator" : "force feedback") : "none")
+              << (s.controller ? (s.controller->com ? "force feedback + CoM regulator" : "force feedback")
+                               : "none")
               << "\n  run " << s.run.simulation.duration << " s, control period "
               << s.run.simulation.control_period << " s, " << toString(s.run.simulation.integrator.kind)
               << " step " << s.run.simulation.integrator.step << " s\n"

@@ -22,8 +22,8 @@ StaticComModel::StaticComModel(Model sr, const std::vector<std::string>& joints)
   for (const std::string& name : joints) {
     const auto id = model_.jointId(name);
     if (!id || !model_.joint(*id).isOneDof())
-      throw std::invalid_argument("static CoM model: no 1-DOF joint '" + name + "' in model '" + model_.name() +
-                                  "'");
+      throw std::invalid_argument("static CoM model: no 1-DOF joint '" + name + "' in model '" +
+                                  model_.name() + "'");
     q_index_.push_back(model_.joint(*id).idx_q);
   }
   for (int i = 1; i < model_.nbodies(); ++i) mass_ += model_.inertia(i).mass;

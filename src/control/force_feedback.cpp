@@ -8,7 +8,8 @@ namespace freefloat {
 
 namespace {
 
-std::array<Pid, 3> forcePids(const ControlContext& c, const ForceFeedbackConfig& f, const std::array<int, 3>& out) {
+std::array<Pid, 3> forcePids(const ControlContext& c, const ForceFeedbackConfig& f,
+                             const std::array<int, 3>& out) {
   auto pid = [&](const PidGains& g, int k) {
     return Pid(g, c.period, c.input_min[static_cast<std::size_t>(out[static_cast<std::size_t>(k)])],
                c.input_max[static_cast<std::size_t>(out[static_cast<std::size_t>(k)])]);
@@ -45,7 +46,8 @@ ForceFeedbackController::ForceFeedbackController(const ControlContext& context, 
   const bool volts = com.output == ComRegulatorConfig::Output::Voltage;
   const auto limit = [&](int k, bool upper) {
     const auto i = static_cast<std::size_t>(outputs_[static_cast<std::size_t>(k)]);
-    if (!volts) return upper ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+    if (!volts)
+      return upper ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
     return upper ? context.input_max[i] : context.input_min[i];
   };
   com_pid_.emplace(std::array<Pid, 2>{Pid(com.gains, context.period, limit(0, false), limit(0, true)),
@@ -53,9 +55,11 @@ ForceFeedbackController::ForceFeedbackController(const ControlContext& context, 
 }
 
 std::vector<ControllerSignal> ForceFeedbackController::signals() const {
-  std::vector<ControllerSignal> s{{"ff/force_inertial/x", "N"}, {"ff/force_inertial/y", "N"}, {"ff/torque/z", "N m"}};
+  std::vector<ControllerSignal> s{
+      {"ff/force_inertial/x", "N"}, {"ff/force_inertial/y", "N"}, {"ff/torque/z", "N m"}};
   if (com_pid_) {
-    for (const char* n : {"com/estimate/x", "com/estimate/y", "com/error/x", "com/error/y"}) s.push_back({n, "m"});
+    for (const char* n : {"com/estimate/x", "com/estimate/y", "com/error/x", "com/error/y"})
+      s.push_back({n, "m"});
   }
   return s;
 }

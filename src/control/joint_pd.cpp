@@ -2,8 +2,8 @@
 
 namespace freefloat {
 
-JointPdController::JointPdController(const ControlContext& context, std::vector<JointTarget> targets, double kp,
-                                     double kd)
+JointPdController::JointPdController(const ControlContext& context, std::vector<JointTarget> targets,
+                                     double kp, double kd)
     : targets_(std::move(targets)), kp_(kp), kd_(kd), period_(context.period) {
   for (const JointTarget& t : targets_) {
     outputs_.push_back(context.input("V:" + t.joint));

@@ -11,6 +11,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "text_file.hpp"
+
 extern char** environ;
 
 namespace freefloat {
@@ -21,8 +23,10 @@ const std::array<double, 6> kThesisFfMean{7.97e-4, 2.44e-3, 2.28e-3, 4.53e-4, 2.
 namespace {
 
 namespace fs = std::filesystem;
+using experiment_detail::TextFile;
 
-constexpr std::array<PlanarRun, 4> kCompared{PlanarRun::HilAt, PlanarRun::HilMt, PlanarRun::Ff, PlanarRun::FfCom};
+constexpr std::array<PlanarRun, 4> kCompared{PlanarRun::HilAt, PlanarRun::HilMt, PlanarRun::Ff,
+                                             PlanarRun::FfCom};
 constexpr std::array<const char*, 6> kMetricTitles{"Δp_x (kg m/s)", "Δp_y (kg m/s)", "Δh_z (kg m²/s)",
                                                    "Δr (m)",        "Δψ (rad)",      "Δθ (rad)"};
 
@@ -58,33 +62,13 @@ std::string num(double x) {
   return out.str();
 }
 
-double reduction(double against, double value) { return against > 0.0 ? 100.0 * (1.0 - value / against) : 0.0; }
-
-class File {
- public:
-  explicit File(const fs::path& path) : path_(path), out_(path) {
-    if (!out_) throw std::runtime_error("cannot write " + path.string());
-  }
-  template <class T>
-  File& operator<<(const T& x) {
-    out_ << x;
-    return *this;
-  }
-  ~File() noexcept(false) {
-    out_.close();
-    if (!out_ && std::uncaught_exceptions() == 0) throw std::runtime_error("cannot write " + path_.string());
-  }
-  File(const File&) = delete;
-  File& operator=(const File&) = delete;
-
- private:
-  fs::path path_;
-  std::ofstream out_;
-};
+double reduction(double against, double value) {
+  return against > 0.0 ? 100.0 * (1.0 - value / against) : 0.0;
+}
 
 void writeTables(const PlanarCampaign& c, const CampaignOutcome& o, const fs::path& dir) {
   {
-    File csv(dir / "sets.csv");
+    TextFile csv(dir / "sets.csv");
     csv << "set,name,group,scenario";
     for (const char* k : kMetricKeys) csv << "," << k;
     csv << "\n";
@@ -95,10 +79,11 @@ void writeTables(const PlanarCampaign& c, const CampaignOutcome& o, const fs::pa
         for (double v : values(o.sets[i].metrics[s])) csv << "," << num(v);
         csv << "\n";
       }
+    csv.close();
   }
   // Table 4.1 (HIL) and Table 4.2 (FF): one row per set, each scenario's six errors.
   const auto table = [&](const std::string& name, const std::string& title, std::size_t a, std::size_t b) {
-    File md(dir / (name + ".md"));
+    TextFile md(dir / (name + ".md"));
     md << "# " << title << "\n\nRMS errors against AT, " << c.duration << " s per run.\n\n| set | name |";
     for (std::size_t s : {a, b})
       for (const char* t : kMetricTitles) md << " " << runKey(kCompared[s]) << " " << t << " |";
@@ -111,6 +96,7 @@ void writeTables(const PlanarCampaign& c, const CampaignOutcome& o, const fs::pa
         for (double v : values(o.sets[i].metrics[s])) md << " " << sci(v) << " |";
       md << "\n";
     }
+    md.close();
   };
   table("table_hil", "HIL simulated-trajectory tracking (Table 4.1)", 0, 1);
   table("table_ff", "Force feedback (Table 4.2)", 2, 3);
@@ -139,11 +125,14 @@ void writeSummary(const PlanarCampaign& c, const CampaignOutcome& o, const fs::p
   j["reduction_pct"] = red;
   j["hil_at_reduction_pct"] = red_at;
   j["thesis_reduction_pct"] = red_thesis;
-  File(dir / "summary.json") << j.dump(2) << "\n";
+  TextFile json(dir / "summary.json");
+  json << j.dump(2) << "\n";
+  json.close();
 
-  File md(dir / "summary.md");
-  md << "# Planar campaign: summary\n\n" << o.sets.size() << " sets, " << c.duration << " s per run, "
-     << num(o.simulated) << " simulated s in " << std::setprecision(3) << o.wall << " s wall.\n\n";
+  TextFile md(dir / "summary.md");
+  md << "# Planar campaign: summary\n\n"
+     << o.sets.size() << " sets, " << c.duration << " s per run, " << num(o.simulated) << " simulated s in "
+     << std::setprecision(3) << o.wall << " s wall.\n\n";
   md << "Averages and sample standard deviations over the sets of the RMS errors against AT.\n\n| scenario |";
   for (const char* t : kMetricTitles) md << " " << t << " |";
   md << "\n|---|---|---|---|---|---|---|\n";
@@ -163,13 +152,15 @@ void writeSummary(const PlanarCampaign& c, const CampaignOutcome& o, const fs::p
   md << "\n|---|---|---|---|---|---|---|\n";
   const auto row = [&](const char* label, const std::array<double, 6>& base, const std::array<double, 6>& v) {
     md << "| " << label << " |";
-    for (std::size_t q = 0; q < 6; ++q) md << " " << std::fixed << std::setprecision(2) << reduction(base[q], v[q]) << " |";
+    for (std::size_t q = 0; q < 6; ++q)
+      md << " " << std::fixed << std::setprecision(2) << reduction(base[q], v[q]) << " |";
     md << "\n";
   };
   row("HIL-ASR-AT", s[1].mean, s[0].mean);
   row("FF-ASR", s[1].mean, s[2].mean);
   row("FF-COM-ASR", s[1].mean, s[3].mean);
   row("thesis FF-ASR", kThesisHilMtMean, kThesisFfMean);
+  md.close();
 }
 
 // Time series of one set every 10 ms: errors against AT (Figures 4.1-4.3), momenta (4.4).
@@ -177,10 +168,11 @@ void writeSeries(const CampaignOutcome& o, const PlanarCampaign& c, int number, 
   const SetOutcome& set = o.sets[static_cast<std::size_t>(number - 1)];
   const SrTrajectory& at = set.runs[0];
   const auto stride = static_cast<Eigen::Index>(std::max(1L, std::lround(0.01 / c.control_period)));
-  File f(dir / ("set" + std::to_string(number) + "_series.csv"));
+  TextFile f(dir / ("set" + std::to_string(number) + "_series.csv"));
   f << "t";
   for (std::size_t r = 0; r < kPlanarRuns.size(); ++r)
-    for (const char* col : {"dx", "dy", "dpsi", "dtheta", "px", "py", "hz"}) f << "," << runKey(kPlanarRuns[r]) << ":" << col;
+    for (const char* col : {"dx", "dy", "dpsi", "dtheta", "px", "py", "hz"})
+      f << "," << runKey(kPlanarRuns[r]) << ":" << col;
   f << "\n";
   const Eigen::Index n = at.pose.rows();
   for (Eigen::Index k = 0; k < n; k += stride) {
@@ -188,11 +180,12 @@ void writeSeries(const CampaignOutcome& o, const PlanarCampaign& c, int number, 
     for (const SrTrajectory& run : set.runs) {
       const Eigen::Index i = std::min(k, run.pose.rows() - 1);
       f << "," << num(run.pose(i, 0) - at.pose(k, 0)) << "," << num(run.pose(i, 1) - at.pose(k, 1)) << ","
-        << num(run.pose(i, 2) - at.pose(k, 2)) << "," << num((run.joints.row(i) - at.joints.row(k)).norm()) << ","
-        << num(run.momentum(i, 0)) << "," << num(run.momentum(i, 1)) << "," << num(run.momentum(i, 2));
+        << num(run.pose(i, 2) - at.pose(k, 2)) << "," << num((run.joints.row(i) - at.joints.row(k)).norm())
+        << "," << num(run.momentum(i, 0)) << "," << num(run.momentum(i, 1)) << "," << num(run.momentum(i, 2));
     }
     f << "\n";
   }
+  f.close();
 }
 
 std::string seriesColumn(PlanarRun run, const char* col) {
@@ -215,7 +208,7 @@ void writeHistograms(const CampaignOutcome& o, const fs::path& dir) {
     for (const SetOutcome& set : o.sets)
       for (const PlanarMetrics& m : set.metrics)
         if (const double v = values(m)[q]; v > 0.0) lo = std::min(lo, bin(v)), hi = std::max(hi, bin(v));
-    File f(dir / ("hist_" + std::string(kMetricKeys[q]) + ".csv"));
+    TextFile f(dir / ("hist_" + std::string(kMetricKeys[q]) + ".csv"));
     f << "log10_center";
     for (PlanarRun r : kCompared) f << "," << runKey(r);
     f << "\n";
@@ -229,6 +222,7 @@ void writeHistograms(const CampaignOutcome& o, const fs::path& dir) {
       }
       f << "\n";
     }
+    f.close();
   }
 }
 
@@ -236,54 +230,66 @@ void writeGnuplot(const PlanarCampaign& c, const fs::path& dir) {
   const std::string head =
       "set terminal svg size 900,800 dynamic enhanced font 'Sans,11' background rgb 'white'\n"
       "set datafile separator ','\nset key outside top center horizontal\nset grid\n";
-  const auto errors = [&](const std::string& name, int set, PlanarRun a, PlanarRun b, const std::string& title) {
-    File gp(dir / (name + ".gp"));
+  const auto errors = [&](const std::string& name, int set, PlanarRun a, PlanarRun b,
+                          const std::string& title) {
+    TextFile gp(dir / (name + ".gp"));
     const std::string data = "set" + std::to_string(set) + "_series.csv";
-    gp << head << "set output '" << name << ".svg'\nset multiplot layout 4,1 title '" << title << " (set " << set
-       << ": " << c.sets[static_cast<std::size_t>(set - 1)].name << ")'\n";
+    gp << head << "set output '" << name << ".svg'\nset multiplot layout 4,1 title '" << title << " (set "
+       << set << ": " << c.sets[static_cast<std::size_t>(set - 1)].name << ")'\n";
     const std::array<std::pair<const char*, const char*>, 4> panels{
         {{"dx", "Δx (m)"}, {"dy", "Δy (m)"}, {"dpsi", "Δψ (rad)"}, {"dtheta", "|Δθ| (rad)"}}};
     for (std::size_t p = 0; p < panels.size(); ++p) {
-      gp << "set ylabel '" << panels[p].second << "'\n" << (p + 1 == panels.size() ? "set xlabel 't (s)'\n" : "unset xlabel\n")
-         << (p == 0 ? "" : "unset key\n") << "plot '" << data << "' using 1:" << seriesColumn(a, panels[p].first)
-         << " with lines lw 1.5 lc rgb '#D55E00' title '" << runKey(a) << "', '' using 1:"
-         << seriesColumn(b, panels[p].first) << " with lines lw 1.5 lc rgb '#0072B2' title '" << runKey(b) << "'\n";
+      gp << "set ylabel '" << panels[p].second << "'\n"
+         << (p + 1 == panels.size() ? "set xlabel 't (s)'\n" : "unset xlabel\n")
+         << (p == 0 ? "" : "unset key\n") << "plot '" << data
+         << "' using 1:" << seriesColumn(a, panels[p].first) << " with lines lw 1.5 lc rgb '#D55E00' title '"
+         << runKey(a) << "', '' using 1:" << seriesColumn(b, panels[p].first)
+         << " with lines lw 1.5 lc rgb '#0072B2' title '" << runKey(b) << "'\n";
     }
     gp << "unset multiplot\n";
+    gp.close();
   };
   errors("fig4_1_hil_errors_low", c.figure_low, PlanarRun::HilMt, PlanarRun::HilAt,
          "Errors against AT: HIL tracking MT and AT");
-  errors("fig4_2_ff_errors_low", c.figure_low, PlanarRun::HilMt, PlanarRun::Ff, "Errors against AT: HIL-ASR-MT and FF-ASR");
+  errors("fig4_2_ff_errors_low", c.figure_low, PlanarRun::HilMt, PlanarRun::Ff,
+         "Errors against AT: HIL-ASR-MT and FF-ASR");
   errors("fig4_3_ff_errors_high", c.figure_high, PlanarRun::HilMt, PlanarRun::Ff,
          "Errors against AT: HIL-ASR-MT and FF-ASR");
   {
-    File gp(dir / "fig4_4_momentum_low.gp");
+    TextFile gp(dir / "fig4_4_momentum_low.gp");
     const std::string data = "set" + std::to_string(c.figure_low) + "_series.csv";
     gp << head << "set output 'fig4_4_momentum_low.svg'\nset multiplot layout 3,1 title 'SR momentum (set "
        << c.figure_low << ")'\n";
     const std::array<std::pair<const char*, const char*>, 3> panels{
         {{"px", "p_x (kg m/s)"}, {"py", "p_y (kg m/s)"}, {"hz", "h_z (kg m^2/s)"}}};
     for (std::size_t p = 0; p < panels.size(); ++p) {
-      gp << "set ylabel '" << panels[p].second << "'\n" << (p + 1 == panels.size() ? "set xlabel 't (s)'\n" : "unset xlabel\n")
-         << (p == 0 ? "" : "unset key\n") << "plot '" << data << "' using 1:" << seriesColumn(PlanarRun::AT, panels[p].first)
-         << " with lines lw 2 lc rgb '#000000' title 'AT', '' using 1:" << seriesColumn(PlanarRun::HilMt, panels[p].first)
+      gp << "set ylabel '" << panels[p].second << "'\n"
+         << (p + 1 == panels.size() ? "set xlabel 't (s)'\n" : "unset xlabel\n")
+         << (p == 0 ? "" : "unset key\n") << "plot '" << data
+         << "' using 1:" << seriesColumn(PlanarRun::AT, panels[p].first)
+         << " with lines lw 2 lc rgb '#000000' title 'AT', '' using 1:"
+         << seriesColumn(PlanarRun::HilMt, panels[p].first)
          << " with lines lw 1.5 lc rgb '#D55E00' title 'HIL-ASR-MT', '' using 1:"
-         << seriesColumn(PlanarRun::Ff, panels[p].first) << " with lines lw 1.5 lc rgb '#0072B2' title 'FF-ASR'\n";
+         << seriesColumn(PlanarRun::Ff, panels[p].first)
+         << " with lines lw 1.5 lc rgb '#0072B2' title 'FF-ASR'\n";
     }
     gp << "unset multiplot\n";
+    gp.close();
   }
   // Histograms over the sets of log10 of each RMS error (the errors span decades), from the
   // bin files writeHistograms() wrote.
   const auto histogram = [&](const std::string& name, const std::string& title, std::size_t first) {
-    File gp(dir / (name + ".gp"));
+    TextFile gp(dir / (name + ".gp"));
     gp << head << "set output '" << name << ".svg'\nset multiplot layout 3,1 title '" << title << "'\n"
        << "set style fill solid 0.7 border -1\nset boxwidth 0.1\nset ylabel 'relative frequency'\n";
     for (std::size_t q = first; q < first + 3; ++q) {
-      gp << "set xlabel 'log10 " << kMetricTitles[q] << "'\n" << (q == first ? "" : "unset key\n") << "plot 'hist_"
-         << kMetricKeys[q] << ".csv' using ($1 - 0.06):3 with boxes lc rgb '#D55E00' title 'HIL-ASR-MT', '' using ($1 + 0.06):4"
+      gp << "set xlabel 'log10 " << kMetricTitles[q] << "'\n"
+         << (q == first ? "" : "unset key\n") << "plot 'hist_" << kMetricKeys[q]
+         << ".csv' using ($1 - 0.06):3 with boxes lc rgb '#D55E00' title 'HIL-ASR-MT', '' using ($1 + 0.06):4"
          << " with boxes lc rgb '#0072B2' title 'FF-ASR'\n";
     }
     gp << "unset multiplot\n";
+    gp.close();
   };
   histogram("fig4_5_trajectory_histograms", "Trajectory and joint errors over the sets", 3);
   histogram("fig4_6_momentum_histograms", "Momentum errors over the sets", 0);
@@ -320,14 +326,16 @@ bool runGnuplot(const std::string& program, const std::string& script, const fs:
 
 void writePlanarReport(const PlanarCampaign& c, const CampaignOutcome& o, const fs::path& dir,
                        const ReportOptions& options) {
-  if (o.sets.size() != c.sets.size()) throw std::runtime_error("report: the outcome does not match the campaign");
+  if (o.sets.size() != c.sets.size())
+    throw std::runtime_error("report: the outcome does not match the campaign");
   const fs::path partial = dir.string() + ".partial";
   fs::remove_all(partial);
   fs::create_directories(partial / "figures");
   writeTables(c, o, partial);
   writeSummary(c, o, partial);
   for (int number : {c.figure_low, c.figure_high})
-    if (!o.sets[static_cast<std::size_t>(number - 1)].runs.empty()) writeSeries(o, c, number, partial / "figures");
+    if (!o.sets[static_cast<std::size_t>(number - 1)].runs.empty())
+      writeSeries(o, c, number, partial / "figures");
   writeHistograms(o, partial / "figures");
   writeGnuplot(c, partial / "figures");
   if (options.figures) {

@@ -8,14 +8,17 @@ namespace freefloat {
 
 namespace {
 
-std::string unknownName(const std::string& what, const std::string& name, std::span<const std::string> known) {
+std::string unknownName(const std::string& what, const std::string& name,
+                        std::span<const std::string> known) {
   const auto suggestion = didYouMean(name, known);
-  return "no " + what + " '" + name + "' on the SR" + (suggestion ? " (did you mean '" + *suggestion + "'?)" : "");
+  return "no " + what + " '" + name + "' on the SR" +
+         (suggestion ? " (did you mean '" + *suggestion + "'?)" : "");
 }
 
 }  // namespace
 
-std::vector<ExcitationSet> loadExcitationSets(const std::filesystem::path& file, std::span<const std::string> inputs,
+std::vector<ExcitationSet> loadExcitationSets(const std::filesystem::path& file,
+                                              std::span<const std::string> inputs,
                                               std::span<const std::string> joints) {
   const ConfigNode root = loadConfigFile(file);
   const ConfigReader top(root, "");

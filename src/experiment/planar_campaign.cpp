@@ -20,12 +20,18 @@ namespace freefloat {
 
 const char* runKey(PlanarRun run) {
   switch (run) {
-    case PlanarRun::AT: return "AT";
-    case PlanarRun::MT: return "MT";
-    case PlanarRun::HilAt: return "HIL-ASR-AT";
-    case PlanarRun::HilMt: return "HIL-ASR-MT";
-    case PlanarRun::Ff: return "FF-ASR";
-    case PlanarRun::FfCom: return "FF-COM-ASR";
+    case PlanarRun::AT:
+      return "AT";
+    case PlanarRun::MT:
+      return "MT";
+    case PlanarRun::HilAt:
+      return "HIL-ASR-AT";
+    case PlanarRun::HilMt:
+      return "HIL-ASR-MT";
+    case PlanarRun::Ff:
+      return "FF-ASR";
+    case PlanarRun::FfCom:
+      return "FF-COM-ASR";
   }
   return "?";
 }
@@ -36,7 +42,10 @@ PlanarMetrics compare(const SrTrajectory& run, const SrTrajectory& reference) {
   const Eigen::Index n = std::min(run.pose.rows(), reference.pose.rows());
   if (n == 0) throw std::invalid_argument("compare: an empty trajectory");
   const auto rms = [n](const auto& a, const auto& b) {
-    return ((a.topRows(n) - b.topRows(n)).colwise().squaredNorm().array() / static_cast<double>(n)).sqrt().transpose().eval();
+    return ((a.topRows(n) - b.topRows(n)).colwise().squaredNorm().array() / static_cast<double>(n))
+        .sqrt()
+        .transpose()
+        .eval();
   };
   const Eigen::ArrayXd pose = rms(run.pose, reference.pose);
   const Eigen::ArrayXd joints = rms(run.joints, reference.joints);
@@ -63,10 +72,12 @@ std::vector<InputSpec> inputSpecs(const Plant& plant, const ExcitationSet& set, 
   std::vector<InputSpec> specs;
   const PlantDescription& d = plant.description();
   for (const DriveSpec& drive : d.drives)
-    specs.push_back({.name = "V:" + drive.joint, .min = -drive.drive.motor.voltage_limit,
+    specs.push_back({.name = "V:" + drive.joint,
+                     .min = -drive.drive.motor.voltage_limit,
                      .max = drive.drive.motor.voltage_limit});
   for (const Thruster& t : d.thrusters.thrusters())
-    specs.push_back({.name = "T" + std::to_string(specs.size() - d.drives.size() + 1), .min = 0.0, .max = t.max_thrust});
+    specs.push_back(
+        {.name = "T" + std::to_string(specs.size() - d.drives.size() + 1), .min = 0.0, .max = t.max_thrust});
   if (excite)
     for (const InputExcitation& e : set.inputs)
       for (InputSpec& s : specs)
@@ -119,7 +130,8 @@ class SrRecorder {
     if (k > 0) psi = previous_psi_ + std::remainder(psi - previous_psi_, 2.0 * std::numbers::pi);
     previous_psi_ = psi;
     out_.pose.row(k) << X.translation.x(), X.translation.y(), psi;
-    for (std::size_t j = 0; j < joint_q_.size(); ++j) out_.joints(k, static_cast<Eigen::Index>(j)) = q[joint_q_[j]];
+    for (std::size_t j = 0; j < joint_q_.size(); ++j)
+      out_.joints(k, static_cast<Eigen::Index>(j)) = q[joint_q_[j]];
     out_.momentum.row(k) << h.linear.x(), h.linear.y(), h.angular.z();
     if (plant.hasSensor()) {
       const Wrench6 w = plant.sensorWrench(q, v);
@@ -249,7 +261,8 @@ CampaignOutcome runPlanarCampaign(const PlanarCampaign& campaign, int jobs, std:
         const SrTrajectory ff_com = simulate(campaign, set, PlanarRun::FfCom);
         o.metrics = {compare(hil_at, at), compare(hil_mt, at), compare(ff, at), compare(ff_com, at)};
         o.simulated = 6.0 * campaign.duration;
-        if (std::find(keep.begin(), keep.end(), set.number) != keep.end()) o.runs = {at, mt, hil_at, hil_mt, ff, ff_com};
+        if (std::find(keep.begin(), keep.end(), set.number) != keep.end())
+          o.runs = {at, mt, hil_at, hil_mt, ff, ff_com};
       } catch (const std::exception& e) {
         const std::lock_guard lock(mutex);
         if (!failure)

@@ -31,8 +31,8 @@ PlanarCampaign loadPlanarCampaign(const std::filesystem::path& file, std::span<c
   ConfigNode root = loadConfigFile(file);
   for (const std::string& o : overrides) applyOverride(root, o);
   const ConfigReader r(root, "");
-  r.expectKeys({"name", "testbed", "space_robot", "sets", "model_error", "duration", "control_period", "integrator",
-                "space_robot_frame", "platform_joints", "hil", "ff", "servo", "figures"});
+  r.expectKeys({"name", "testbed", "space_robot", "sets", "model_error", "duration", "control_period",
+                "integrator", "space_robot_frame", "platform_joints", "hil", "ff", "servo", "figures"});
   const std::filesystem::path dir = file.parent_path();
   PlanarCampaign c;
   c.file = file;
@@ -43,13 +43,15 @@ PlanarCampaign loadPlanarCampaign(const std::filesystem::path& file, std::span<c
   c.base_body = frame.at("base").string();
   c.sr_joints = readNames(frame.at("joints"));
   for (const PlantDescription* d : {&c.testbed, &c.space_robot}) {
-    if (!d->model.bodyId(c.base_body)) throw frame.at("base").error("no body '" + c.base_body + "' in " + d->model.name());
+    if (!d->model.bodyId(c.base_body))
+      throw frame.at("base").error("no body '" + c.base_body + "' in " + d->model.name());
     for (const std::string& j : c.sr_joints)
       if (!d->model.jointId(j)) throw frame.at("joints").error("no joint '" + j + "' in " + d->model.name());
   }
   const ConfigReader platform = r.at("platform_joints");
   const std::vector<std::string> axes = readNames(platform);
-  if (axes.size() != 3) throw platform.error("has " + std::to_string(axes.size()) + " joints", "[x, y, psi] joints");
+  if (axes.size() != 3)
+    throw platform.error("has " + std::to_string(axes.size()) + " joints", "[x, y, psi] joints");
   for (std::size_t k = 0; k < 3; ++k) {
     if (!c.testbed.model.jointId(axes[k])) throw platform.error("no joint '" + axes[k] + "' in the testbed");
     c.platform_joints[k] = axes[k];
@@ -60,7 +62,8 @@ PlanarCampaign loadPlanarCampaign(const std::filesystem::path& file, std::span<c
   error.expectKeys({"bodies", "scale"});
   c.msr_bodies = readNames(error.at("bodies"));
   for (const std::string& b : c.msr_bodies)
-    if (!c.space_robot.model.bodyId(b)) throw error.at("bodies").error("no body '" + b + "' in the space robot");
+    if (!c.space_robot.model.bodyId(b))
+      throw error.at("bodies").error("no body '" + b + "' in the space robot");
   c.msr_scale = error.at("scale").positive("");
   c.duration = r.at("duration").positive("s");
   c.control_period = r.at("control_period").positive("s");

@@ -13,10 +13,12 @@
 #include "freefloat/io/config_reader.hpp"
 #include "freefloat/io/scenario.hpp"
 #include "freefloat/sim/simulation.hpp"
+#include "text_file.hpp"
 
 namespace freefloat {
 
 namespace fs = std::filesystem;
+using experiment_detail::TextFile;
 
 PlanarLab loadPlanarLab(const fs::path& file, std::span<const std::string> overrides) {
   ConfigNode root = loadConfigFile(file);
@@ -40,7 +42,8 @@ PlanarLab loadPlanarLab(const fs::path& file, std::span<const std::string> overr
     std::vector<std::string> o = v.overrides;
     o.push_back("simulation.duration=" + std::to_string(lab.duration));
     const Scenario s = loadScenario(lab.scenario, o);
-    if (!s.controller) throw r.at("variants").error("variant '" + v.name + "' has no controller", "force feedback");
+    if (!s.controller)
+      throw r.at("variants").error("variant '" + v.name + "' has no controller", "force feedback");
   }
   return lab;
 }
@@ -60,10 +63,10 @@ LabRun runVariant(const PlanarLab& lab, const LabVariant& variant) {
     if (!p) throw std::runtime_error(std::string("lab: the run publishes no ") + path);
     return *p;
   };
-  const Property fx = handle("/ft/measured/fx"), fy = handle("/ft/measured/fy"), tz = handle("/ft/measured/tz"),
-                 cx = handle("/sr/com/position/x"), cy = handle("/sr/com/position/y"),
-                 vx = handle("/sr/com/velocity/x"), vy = handle("/sr/com/velocity/y"), px = handle("/q/rp_x"),
-                 py = handle("/q/rp_y");
+  const Property fx = handle("/ft/measured/fx"), fy = handle("/ft/measured/fy"),
+                 tz = handle("/ft/measured/tz"), cx = handle("/sr/com/position/x"),
+                 cy = handle("/sr/com/position/y"), vx = handle("/sr/com/velocity/x"),
+                 vy = handle("/sr/com/velocity/y"), px = handle("/q/rp_x"), py = handle("/q/rp_y");
   LabRun run;
   run.name = variant.name;
   const double period = s.run.simulation.control_period;
@@ -120,60 +123,72 @@ std::vector<LabRun> runPlanarLab(const PlanarLab& lab, int jobs) {
   return runs;
 }
 
-void writePlanarLabReport(const PlanarLab& lab, const std::vector<LabRun>& runs, const fs::path& dir, bool figures) {
+void writePlanarLabReport(const PlanarLab& lab, const std::vector<LabRun>& runs, const fs::path& dir,
+                          bool figures) {
   const fs::path partial = dir.string() + ".partial";
   fs::remove_all(partial);
   fs::create_directories(partial);
-  const auto open = [](const fs::path& p) {
-    std::ofstream out(p);
-    if (!out) throw std::runtime_error("cannot write " + p.string());
-    return out;
-  };
   {
-    std::ofstream md = open(partial / "lab.md");
-    md << "# Planar lab run\n\n" << lab.scenario.filename().string() << ", " << lab.duration
+    TextFile md(partial / "lab.md");
+    md << "# Planar lab run\n\n"
+       << lab.scenario.filename().string() << ", " << lab.duration
        << " s per run. Forces and torque as the sensor read them (tared, through its imperfections);\n"
        << "the CoM speed and drift are the SR's true ones.\n\n"
-       << "| controller | RMS F_x (N) | RMS F_y (N) | RMS τ_z (N m) | RMS CoM speed (m/s) | CoM drift, end (m) | CoM drift, max (m) | platform travel, max (m) |\n"
+       << "| controller | RMS F_x (N) | RMS F_y (N) | RMS τ_z (N m) | RMS CoM speed (m/s) | CoM drift, end "
+          "(m) | CoM drift, max (m) | platform travel, max (m) |\n"
        << "|---|---|---|---|---|---|---|---|\n"
        << std::setprecision(3);
     for (const LabRun& r : runs)
-      md << "| " << r.name << " | " << r.rms_fx << " | " << r.rms_fy << " | " << r.rms_tz << " | " << r.rms_com_speed
-         << " | " << r.com_drift_final << " | " << r.com_drift_max << " | " << r.platform_travel_max << " |\n";
+      md << "| " << r.name << " | " << r.rms_fx << " | " << r.rms_fy << " | " << r.rms_tz << " | "
+         << r.rms_com_speed << " | " << r.com_drift_final << " | " << r.com_drift_max << " | "
+         << r.platform_travel_max << " |\n";
     md << "| thesis hardware, pure FF | 0.233 | 0.332 | 0.022 | 0.290 | | | |\n"
        << "| thesis hardware, FF + CoM regulator | 0.255 | 0.404 | 0.024 | 0.158 | | | |\n";
+    md.close();
   }
   nlohmann::ordered_json j;
   j["scenario"] = lab.scenario.string();
   j["duration"] = lab.duration;
   for (const LabRun& r : runs)
-    j["runs"].push_back({{"name", r.name}, {"rms_fx", r.rms_fx}, {"rms_fy", r.rms_fy}, {"rms_tz", r.rms_tz},
-                         {"rms_com_speed", r.rms_com_speed}, {"com_drift_final", r.com_drift_final},
-                         {"com_drift_max", r.com_drift_max}, {"platform_travel_max", r.platform_travel_max}});
-  open(partial / "lab.json") << j.dump(2) << "\n";
-  std::ofstream gp = open(partial / "lab_figure.gp");
+    j["runs"].push_back({{"name", r.name},
+                         {"rms_fx", r.rms_fx},
+                         {"rms_fy", r.rms_fy},
+                         {"rms_tz", r.rms_tz},
+                         {"rms_com_speed", r.rms_com_speed},
+                         {"com_drift_final", r.com_drift_final},
+                         {"com_drift_max", r.com_drift_max},
+                         {"platform_travel_max", r.platform_travel_max}});
+  TextFile json(partial / "lab.json");
+  json << j.dump(2) << "\n";
+  json.close();
+  TextFile gp(partial / "lab_figure.gp");
   gp << "set terminal svg size 900,800 dynamic enhanced font 'Sans,11' background rgb 'white'\n"
-     << "set output 'lab_figure.svg'\nset datafile separator ','\nset key outside top center horizontal\nset grid\n"
+     << "set output 'lab_figure.svg'\nset datafile separator ','\nset key outside top center horizontal\nset "
+        "grid\n"
      << "set multiplot layout 4,1 title 'Lab run: interface forces and SR centre of mass'\n";
-  const std::array<const char*, 8> colors{"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#F0E442", "#000000"};
-  const std::array<std::pair<int, const char*>, 4> panels{{{2, "F_x (N)"}, {3, "F_y (N)"}, {5, "CoM x (m)"}, {6, "CoM y (m)"}}};
+  const std::array<const char*, 8> colors{"#0072B2", "#D55E00", "#009E73", "#CC79A7",
+                                          "#E69F00", "#56B4E9", "#F0E442", "#000000"};
+  const std::array<std::pair<int, const char*>, 4> panels{
+      {{2, "F_x (N)"}, {3, "F_y (N)"}, {5, "CoM x (m)"}, {6, "CoM y (m)"}}};
   for (std::size_t p = 0; p < panels.size(); ++p) {
-    gp << "set ylabel '" << panels[p].second << "'\n" << (p + 1 == panels.size() ? "set xlabel 't (s)'\n" : "unset xlabel\n")
+    gp << "set ylabel '" << panels[p].second << "'\n"
+       << (p + 1 == panels.size() ? "set xlabel 't (s)'\n" : "unset xlabel\n")
        << (p == 0 ? "" : "unset key\n") << "plot ";
     for (std::size_t k = 0; k < runs.size(); ++k)
-      gp << (k ? ", " : "") << "'lab_series_" << k + 1 << ".csv' using 1:" << panels[p].first << " with lines lc rgb '"
-         << colors[k % colors.size()] << "' title '" << runs[k].name << "'";
+      gp << (k ? ", " : "") << "'lab_series_" << k + 1 << ".csv' using 1:" << panels[p].first
+         << " with lines lc rgb '" << colors[k % colors.size()] << "' title '" << runs[k].name << "'";
     gp << "\n";
   }
   gp << "unset multiplot\n";
   gp.close();
   for (std::size_t k = 0; k < runs.size(); ++k) {
-    std::ofstream f = open(partial / ("lab_series_" + std::to_string(k + 1) + ".csv"));
+    TextFile f(partial / ("lab_series_" + std::to_string(k + 1) + ".csv"));
     f << "t,fx,fy,tz,com_x,com_y,com_speed\n" << std::setprecision(9);
     for (Eigen::Index i = 0; i < runs[k].series.rows(); ++i) {
       for (Eigen::Index c = 0; c < 7; ++c) f << (c ? "," : "") << runs[k].series(i, c);
       f << "\n";
     }
+    f.close();
   }
   if (figures && !runGnuplot("gnuplot", "lab_figure.gp", partial))
     throw std::runtime_error("lab: gnuplot failed on " + (partial / "lab_figure.gp").string());

@@ -177,7 +177,8 @@ void applyOverride(ConfigNode& root, const std::string& assignment) {
     const std::string text = assignment.substr(eq + 1);
     value = parse(text, from.file);
     // `~` or `null` is YAML's null, which drops the key (docs/scenario.md), not an empty map.
-    if (value.isMap() && value.entries.empty() && text.find('{') == std::string::npos) value.kind = ConfigNode::Kind::Null;
+    if (value.isMap() && value.entries.empty() && text.find('{') == std::string::npos)
+      value.kind = ConfigNode::Kind::Null;
   }
   std::string walked;
   std::stringstream ss(path);

@@ -21,7 +21,8 @@ ForceFeedbackConfig readForceFeedback(const ConfigReader& r, double gravity) {
   ForceFeedbackConfig c;
   if (auto p = r.optional("platform_joints")) {
     const std::vector<ConfigReader> axes = p->items();
-    if (axes.size() != 3) throw p->error("has " + std::to_string(axes.size()) + " joints", "[x, y, psi] joints");
+    if (axes.size() != 3)
+      throw p->error("has " + std::to_string(axes.size()) + " joints", "[x, y, psi] joints");
     for (std::size_t k = 0; k < 3; ++k) {
       c.encoders[k] = axes[k].string();
       c.inputs[k] = "V:" + c.encoders[k];

@@ -16,7 +16,8 @@ Excitation readExcitation(const ConfigReader& r) {
     e.kind = Excitation::Kind::Sine;
     e.amplitude = s->at("amplitude").number();
     const auto f = s->optional("frequency"), w = s->optional("omega");
-    if (f.has_value() == w.has_value()) throw s->error("needs its rate once", "one of frequency (Hz), omega (rad/s)");
+    if (f.has_value() == w.has_value())
+      throw s->error("needs its rate once", "one of frequency (Hz), omega (rad/s)");
     e.frequency = f ? f->nonNegative("Hz") : w->nonNegative("rad/s") / (2.0 * std::numbers::pi);
     if (auto p = s->optional("phase")) e.phase = p->number();
     if (auto o = s->optional("offset")) e.offset = o->number();

@@ -525,7 +525,8 @@ Scenario interpretScenario(const ConfigNode& root, const std::filesystem::path& 
   if (auto i = r.optional("instruments")) readInstruments(*i, s);
   if (auto c = r.optional("controller")) {
     c->expectKeys({"force_feedback"});
-    if (!s.instruments) throw c->error("reads instruments the scenario does not have", "an `instruments` section");
+    if (!s.instruments)
+      throw c->error("reads instruments the scenario does not have", "an `instruments` section");
     s.controller = readForceFeedback(c->at("force_feedback"), s.plant.model.gravity().norm());
     // The names must be the plant's: checked as the run would build it.
     try {

@@ -138,7 +138,8 @@ void Simulation::addController(std::unique_ptr<Controller> controller) {
   if (!instruments_)
     throw std::invalid_argument("run: a controller needs instruments to read (the scenario's `instruments`)");
   for (int out : controller->outputs()) {
-    if (out < 0 || out >= plant_.nu()) throw std::invalid_argument("run: a controller output is not an input");
+    if (out < 0 || out >= plant_.nu())
+      throw std::invalid_argument("run: a controller output is not an input");
     for (const auto& other : controllers_)
       for (int taken : other->outputs())
         if (taken == out)

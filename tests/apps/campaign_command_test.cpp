@@ -6,8 +6,8 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "command_runner.hpp"
 
@@ -28,7 +28,8 @@ nlohmann::json summary(const fs::path& dir) {
 }
 
 TEST(CampaignCommand, ReducedCampaignWritesEveryFileAndPointsTheRightWay) {
-  const fs::path a = fs::temp_directory_path() / "freefloat_campaign_a", b = fs::temp_directory_path() / "freefloat_campaign_b";
+  const fs::path a = fs::temp_directory_path() / "freefloat_campaign_a",
+                 b = fs::temp_directory_path() / "freefloat_campaign_b";
   fs::remove_all(a);
   fs::remove_all(b);
   // A low-frequency arm set, a thruster set, a servo test.
@@ -36,11 +37,12 @@ TEST(CampaignCommand, ReducedCampaignWritesEveryFileAndPointsTheRightWay) {
   const CommandResult r = runFreefloat(common + "--jobs 2 --out " + a.string());
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_THAT(r.out, HasSubstr("HIL-ASR-MT, average"));
-  for (const char* f : {"sets.csv", "table_hil.md", "table_ff.md", "summary.md", "summary.json",
-                        "figures/fig4_1_hil_errors_low.svg", "figures/fig4_2_ff_errors_low.svg",
-                        "figures/fig4_3_ff_errors_high.svg", "figures/fig4_4_momentum_low.svg",
-                        "figures/fig4_5_trajectory_histograms.svg", "figures/fig4_6_momentum_histograms.svg",
-                        "figures/set1_series.csv", "figures/set3_series.csv", "figures/fig4_1_hil_errors_low.gp"})
+  for (const char* f :
+       {"sets.csv", "table_hil.md", "table_ff.md", "summary.md", "summary.json",
+        "figures/fig4_1_hil_errors_low.svg", "figures/fig4_2_ff_errors_low.svg",
+        "figures/fig4_3_ff_errors_high.svg", "figures/fig4_4_momentum_low.svg",
+        "figures/fig4_5_trajectory_histograms.svg", "figures/fig4_6_momentum_histograms.svg",
+        "figures/set1_series.csv", "figures/set3_series.csv", "figures/fig4_1_hil_errors_low.gp"})
     EXPECT_TRUE(fs::exists(a / f)) << f;
   EXPECT_FALSE(fs::exists(a.string() + ".partial"));
   // sets.csv: a header and one row per set and compared scenario.
@@ -75,7 +77,8 @@ TEST(CampaignCommand, ReducedCampaignWritesEveryFileAndPointsTheRightWay) {
   // Tracking its own model's trajectory, HIL errs far less than tracking the wrong model's:
   // its error is the model error, not the controller's.
   for (const char* key : {"dr", "dpsi", "dtheta"})
-    EXPECT_LT(j["HIL-ASR-AT"][key]["mean"].get<double>(), 0.1 * j["HIL-ASR-MT"][key]["mean"].get<double>()) << key;
+    EXPECT_LT(j["HIL-ASR-AT"][key]["mean"].get<double>(), 0.1 * j["HIL-ASR-MT"][key]["mean"].get<double>())
+        << key;
   // FF errs, but within bounds: the SR stays within a centimetre and a few degrees of AT.
   EXPECT_LT(j["FF-ASR"]["dr"]["mean"].get<double>(), 1e-2);
   EXPECT_LT(j["FF-ASR"]["dpsi"]["mean"].get<double>(), 5e-2);
@@ -94,19 +97,21 @@ TEST(CampaignCommand, ABadSetsFileIsAnErrorBeforeAnythingRuns) {
   const auto expectError = [&](const std::string& text, const std::string& message) {
     std::ofstream(sets) << text;
     fs::remove_all(dir);
-    const CommandResult r = runFreefloat("campaign planar --campaign " + campaign() + " --sets " + sets.string() +
-                                         " --no-figures --out " + dir.string());
+    const CommandResult r = runFreefloat("campaign planar --campaign " + campaign() + " --sets " +
+                                         sets.string() + " --no-figures --out " + dir.string());
     EXPECT_EQ(r.status, 1) << r.out;
     EXPECT_THAT(r.out, HasSubstr(message)) << text;
     EXPECT_FALSE(fs::exists(dir)) << "nothing written";
   };
   expectError("sets:\n  - {name: a, inputs: {V:sr_joint9: {constant: 1}}}\n",
-              "freefloat_bad_sets.yaml:2:37: sets[0].inputs.V:sr_joint9: no input 'V:sr_joint9' on the SR (did you mean 'V:sr_joint1'?)");
+              "freefloat_bad_sets.yaml:2:37: sets[0].inputs.V:sr_joint9: no input 'V:sr_joint9' on the SR "
+              "(did you mean 'V:sr_joint1'?)");
   expectError("sets:\n  - {name: a, inputs: {V:sr_joint1: {constant: 1}}, targets: {sr_joint1: 0.5}}\n",
               "targets joint 'sr_joint1', whose input V:sr_joint1 the set also excites");
   expectError("sets:\n  - {name: a, inputs: {T1: {sine: {amplitude: 1}}}}\n", "needs its rate once");
-  expectError("sets:\n  - {name: a, inputs: {T1: {constant: 1}}}\n  - {name: a, inputs: {T2: {constant: 1}}}\n",
-              "repeats set name 'a'");
+  expectError(
+      "sets:\n  - {name: a, inputs: {T1: {constant: 1}}}\n  - {name: a, inputs: {T2: {constant: 1}}}\n",
+      "repeats set name 'a'");
   expectError("sets:\n  - {name: a}\n", "excites nothing");
   expectError("sets: [\n", "freefloat_bad_sets.yaml");
   fs::remove(sets);
@@ -129,7 +134,8 @@ TEST(CampaignCommand, LabRunWritesItsTableAndTheRegulatorsHoldTheCentreOfMass) {
   ASSERT_EQ(j["runs"].size(), 3u);
   EXPECT_EQ(j["duration"], 20);
   for (const auto& run : j["runs"])
-    for (const char* k : {"rms_fx", "rms_fy", "rms_tz", "rms_com_speed"}) EXPECT_GT(run[k].get<double>(), 0.0) << k;
+    for (const char* k : {"rms_fx", "rms_fy", "rms_tz", "rms_com_speed"})
+      EXPECT_GT(run[k].get<double>(), 0.0) << k;
   const double pure = j["runs"][0]["com_drift_final"].get<double>();
   EXPECT_GT(pure, 0.5);  // the leaked weight has pushed it by a metre in 20 s
   EXPECT_LT(j["runs"][1]["com_drift_final"].get<double>(), 0.5 * pure);

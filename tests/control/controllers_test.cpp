@@ -19,7 +19,6 @@ namespace {
 using test::planarSpaceRobotDescription;
 using test::planarTestbedDescription;
 
-
 InstrumentsDescription exactEncoders(const PlantDescription& d) {
   InstrumentsDescription in;
   for (const DriveSpec& drive : d.drives) in.encoders.push_back({drive.joint, Encoder(1.0), true});
@@ -28,7 +27,8 @@ InstrumentsDescription exactEncoders(const PlantDescription& d) {
 
 RunSpec runSpec(const Plant& plant, double duration) {
   RunSpec spec;
-  for (const std::string& name : plant.inputNames()) spec.inputs.push_back({.name = name, .min = -48, .max = 48});
+  for (const std::string& name : plant.inputNames())
+    spec.inputs.push_back({.name = name, .min = -48, .max = 48});
   spec.simulation.duration = duration;
   spec.simulation.integrator = {.kind = IntegratorKind::DormandPrince5, .rtol = 1e-8, .atol = 1e-11};
   return spec;
@@ -79,13 +79,16 @@ TEST(ComEstimate, TorqueEstimateMatchesStaticModelOnASlowExcitation) {
   Plant plant(d);
   RunSpec spec = runSpec(plant, 4.0);
   for (InputSpec& in : spec.inputs) {
-    if (in.name == "V:sr_joint1") in.excitation = {.kind = Excitation::Kind::Sine, .amplitude = 3, .frequency = 0.1};
-    if (in.name == "V:sr_joint2") in.excitation = {.kind = Excitation::Kind::Sine, .amplitude = 2, .frequency = 0.15};
+    if (in.name == "V:sr_joint1")
+      in.excitation = {.kind = Excitation::Kind::Sine, .amplitude = 3, .frequency = 0.1};
+    if (in.name == "V:sr_joint2")
+      in.excitation = {.kind = Excitation::Kind::Sine, .amplitude = 2, .frequency = 0.15};
   }
   Simulation sim(d, spec, exactEncoders(d));
   Plant probe(d);
   const Model& m = probe.model();
-  StaticComModel model(planarSpaceRobotDescription().model, {"sr_joint1", "sr_joint2", "sr_joint3", "sr_joint4"});
+  StaticComModel model(planarSpaceRobotDescription().model,
+                       {"sr_joint1", "sr_joint2", "sr_joint3", "sr_joint4"});
   const double mass = model.mass(), kG = m.gravity().norm();
   VectorX qdd(m.nv());
   double worst = 0, worst_corrected = 0, moved = 0;
@@ -120,7 +123,8 @@ TEST(ComputedTorqueTracker, FollowsAKnownTrajectory) {
   Simulation sim(d, spec, exactEncoders(d));
   auto ref = std::make_shared<ReferenceTrajectory>();
   ref->period = 1e-3;
-  ref->coordinates = {"rp_x", "rp_y", "rp_psi", "sr_wheel", "sr_joint1", "sr_joint2", "sr_joint3", "sr_joint4"};
+  ref->coordinates = {"rp_x",      "rp_y",      "rp_psi",    "sr_wheel",
+                      "sr_joint1", "sr_joint2", "sr_joint3", "sr_joint4"};
   const int n = 3001, nc = 8;
   ref->q.resize(n, nc);
   ref->v.resize(n, nc);
@@ -145,8 +149,10 @@ TEST(ComputedTorqueTracker, FollowsAKnownTrajectory) {
   sim.run([&](double t) {
     const int k = ref->sampleAt(t);
     for (int c = 0; c < nc; ++c) {
-      const double e = std::abs(sim.q()[q(m, ref->coordinates[static_cast<std::size_t>(c)].c_str())] - ref->q(k, c));
-      (t < 0.5 ? start : worst) = std::max(t < 0.5 ? start : worst, e / amplitude[static_cast<std::size_t>(c)]);
+      const double e =
+          std::abs(sim.q()[q(m, ref->coordinates[static_cast<std::size_t>(c)].c_str())] - ref->q(k, c));
+      (t < 0.5 ? start : worst) =
+          std::max(t < 0.5 ? start : worst, e / amplitude[static_cast<std::size_t>(c)]);
     }
   });
   // Relative to each amplitude. The smooth part of the error is the velocity estimate's lag,
@@ -195,7 +201,8 @@ TEST(ForceFeedback, ConstantPushLeavesTheAddedMassThePidPredicts) {
   const double eta = x.transmission.efficiency, N = x.transmission.ratio, C = x.motor.torque_constant,
                R = x.motor.resistance;
   const Model& m = plant.model();
-  const double g = (eta * N * C / R) / (eta * N * N * C * C / R + m.joint(*m.jointId("rp_x")).viscous_friction);
+  const double g =
+      (eta * N * C / R) / (eta * N * N * C * C / R + m.joint(*m.jointId("rp_x")).viscous_friction);
   const double added = 1.0 / (g * ff.force.ki);
   // The spring's far side: the SR and the sensor's own links (the subtree of ft_x's child).
   double carried = 0;

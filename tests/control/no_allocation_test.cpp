@@ -19,13 +19,15 @@ TEST(ControlNoAllocation, ControllersTickOnPreallocatedState) {
   context.input_min.assign(context.inputs.size(), -12.0);
   context.input_max.assign(context.inputs.size(), 12.0);
   for (const DriveSpec& drive : d.drives) context.encoders.push_back(drive.joint);
-  ForceFeedbackConfig ff{.force = {.kp = 0.1, .ki = 1500}, .torque = {.kp = 4, .ki = 1200}, .force_filter = 0.02};
+  ForceFeedbackConfig ff{
+      .force = {.kp = 0.1, .ki = 1500}, .torque = {.kp = 4, .ki = 1200}, .force_filter = 0.02};
   ComRegulatorConfig com{.gains = {.kp = 10}};
   com.static_model = test::planarSpaceRobotDescription().model;
   com.static_model_joints = {"sr_joint1", "sr_joint2", "sr_joint3", "sr_joint4"};
   ff.com = com;
   auto reference = std::make_shared<ReferenceTrajectory>();
-  reference->coordinates = {"rp_x", "rp_y", "rp_psi", "sr_wheel", "sr_joint1", "sr_joint2", "sr_joint3", "sr_joint4"};
+  reference->coordinates = {"rp_x",      "rp_y",      "rp_psi",    "sr_wheel",
+                            "sr_joint1", "sr_joint2", "sr_joint3", "sr_joint4"};
   reference->q = reference->v = reference->a = MatrixX::Constant(100, 8, 0.01);
   ForceFeedbackController force_feedback(context, ff);
   ComputedTorqueTracker tracker(context, d, reference, {.kp = 100, .kd = 20});

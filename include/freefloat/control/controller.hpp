@@ -15,10 +15,10 @@ namespace freefloat {
 
 /// What a controller is built against; names resolve to indices once, at construction.
 struct ControlContext {
-  double period = 1e-3;                ///< s, the control tick
-  std::vector<std::string> inputs;     ///< the plant's inputs, u order ("V:rp_x", "T1", ...)
+  double period = 1e-3;                      ///< s, the control tick
+  std::vector<std::string> inputs;           ///< the plant's inputs, u order ("V:rp_x", "T1", ...)
   std::vector<double> input_min, input_max;  ///< the loop's saturation of each input
-  std::vector<std::string> encoders;   ///< the encoders' joints, in Measurement order
+  std::vector<std::string> encoders;         ///< the encoders' joints, in Measurement order
 
   /// Index of an input or encoder by name; throws std::invalid_argument naming what is missing.
   [[nodiscard]] int input(const std::string& name) const;

@@ -19,10 +19,10 @@ struct ComRegulatorConfig {
   /// the CoM back with the force that holds it, and the force loop realises that force.
   enum class Output { Voltage, Force };
   Output output = Output::Voltage;
-  PidGains gains;               ///< V per m (Voltage) or N per m (Force) of CoM error, x and y alike
-  double mass = 0.0;            ///< kg, the SR's; 0: read from −Fz/g at the first tick
-  double gravity = 9.80665;     ///< m/s²
-  double height = 0.0;          ///< m, the SR CoM's height over e (0: III.44-45 as printed)
+  PidGains gains;            ///< V per m (Voltage) or N per m (Force) of CoM error, x and y alike
+  double mass = 0.0;         ///< kg, the SR's; 0: read from −Fz/g at the first tick
+  double gravity = 9.80665;  ///< m/s²
+  double height = 0.0;       ///< m, the SR CoM's height over e (0: III.44-45 as printed)
   /// III.47's static model instead of the torques: the SR alone, and its joints read by encoders.
   std::optional<Model> static_model;
   std::vector<std::string> static_model_joints;

@@ -30,7 +30,8 @@ struct ExcitationSet {
 /// Reads a sets file. `inputs` are the SR's input names and `joints` its driven joints: a set
 /// that names another, or both excites and targets one joint, is a ConfigError naming file,
 /// line and key, raised before anything runs.
-std::vector<ExcitationSet> loadExcitationSets(const std::filesystem::path& file, std::span<const std::string> inputs,
+std::vector<ExcitationSet> loadExcitationSets(const std::filesystem::path& file,
+                                              std::span<const std::string> inputs,
                                               std::span<const std::string> joints);
 
 }  // namespace freefloat

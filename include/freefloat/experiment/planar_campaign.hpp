@@ -22,8 +22,8 @@ namespace freefloat {
 /// Everything a campaign file (experiments/planar_campaign.yaml, docs/campaign.md) says.
 struct PlanarCampaign {
   std::filesystem::path file;
-  PlantDescription testbed;      ///< the platform carrying the ASR
-  PlantDescription space_robot;  ///< the ASR alone on its planar root
+  PlantDescription testbed;             ///< the platform carrying the ASR
+  PlantDescription space_robot;         ///< the ASR alone on its planar root
   std::vector<std::string> msr_bodies;  ///< the MSR: these bodies' mass moments scaled
   double msr_scale = 1.1;
   std::filesystem::path sets_file;
@@ -43,11 +43,12 @@ struct PlanarCampaign {
 
 /// Reads a campaign file and the files it names, applying "key.path=value" overrides first.
 /// Throws ConfigError (file, line, key, expected) for anything wrong, the sets file included.
-PlanarCampaign loadPlanarCampaign(const std::filesystem::path& file, std::span<const std::string> overrides = {});
+PlanarCampaign loadPlanarCampaign(const std::filesystem::path& file,
+                                  std::span<const std::string> overrides = {});
 
 enum class PlanarRun { AT, MT, HilAt, HilMt, Ff, FfCom };
 inline constexpr std::array<PlanarRun, 6> kPlanarRuns{PlanarRun::AT,    PlanarRun::MT, PlanarRun::HilAt,
-                                                     PlanarRun::HilMt, PlanarRun::Ff, PlanarRun::FfCom};
+                                                      PlanarRun::HilMt, PlanarRun::Ff, PlanarRun::FfCom};
 /// "AT", "MT", "HIL-ASR-AT", "HIL-ASR-MT", "FF-ASR", "FF-COM-ASR".
 const char* runKey(PlanarRun run);
 

@@ -28,10 +28,10 @@ PlanarLab loadPlanarLab(const std::filesystem::path& file, std::span<const std::
 
 struct LabRun {
   std::string name;
-  double rms_fx = 0, rms_fy = 0, rms_tz = 0;  ///< N, N, N m: the measured (tared) reading
-  double rms_com_speed = 0;                   ///< m/s, the SR's true CoM
+  double rms_fx = 0, rms_fy = 0, rms_tz = 0;      ///< N, N, N m: the measured (tared) reading
+  double rms_com_speed = 0;                       ///< m/s, the SR's true CoM
   double com_drift_final = 0, com_drift_max = 0;  ///< m from where it started
-  double platform_travel_max = 0;             ///< m, |(x, y)| of the platform
+  double platform_travel_max = 0;                 ///< m, |(x, y)| of the platform
   MatrixX series;  ///< every 10 ms: t, Fx, Fy, τz (measured), CoM x, y, CoM speed
 };
 
@@ -40,7 +40,7 @@ std::vector<LabRun> runPlanarLab(const PlanarLab& lab, int jobs);
 
 /// lab.md, lab.json, lab_series_K.csv and a gnuplot figure (like Figures 4.7-4.10), written
 /// to DIR.partial and moved to DIR when whole.
-void writePlanarLabReport(const PlanarLab& lab, const std::vector<LabRun>& runs, const std::filesystem::path& dir,
-                          bool figures);
+void writePlanarLabReport(const PlanarLab& lab, const std::vector<LabRun>& runs,
+                          const std::filesystem::path& dir, bool figures);
 
 }  // namespace freefloat

@@ -1,0 +1,34 @@
+#pragma once
+// A results file of the experiment layer: opened or an error naming it, written, and closed
+// by close(), which throws if anything written was lost (a full disk), so that a report is
+// never moved into place with a short file in it.
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+namespace freefloat::experiment_detail {
+
+class TextFile {
+ public:
+  explicit TextFile(const std::filesystem::path& path) : path_(path), out_(path) {
+    if (!out_) throw std::runtime_error("cannot write " + path.string());
+  }
+  template <class T>
+  TextFile& operator<<(const T& x) {
+    out_ << x;
+    return *this;
+  }
+  /// Closes the file; throws if anything written to it was lost.
+  void close() {
+    out_.close();
+    if (!out_) throw std::runtime_error("cannot write " + path_.string());
+  }
+  TextFile(const TextFile&) = delete;
+  TextFile& operator=(const TextFile&) = delete;
+
+ private:
+  std::filesystem::path path_;
+  std::ofstream out_;
+};
+
+}  // namespace freefloat::experiment_detail
