@@ -190,7 +190,7 @@ PlantDescription withMsr(const PlanarCampaign& c, PlantDescription d) {
 
 // A free-floating run keeps its rates for HIL; `reference` receives them.
 SrTrajectory simulate(const PlanarCampaign& c, const ExcitationSet& set, PlanarRun run,
-                      std::shared_ptr<const ReferenceTrajectory> hil_reference = {},
+                      const std::shared_ptr<const ReferenceTrajectory>& hil_reference = {},
                       std::shared_ptr<ReferenceTrajectory>* rates_out = nullptr) {
   const bool free = isFreeFloating(run), hil = isHil(run);
   PlantDescription description = free ? c.space_robot : c.testbed;
