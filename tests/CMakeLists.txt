@@ -9,6 +9,15 @@ function(freefloat_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "FREEFLOAT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()
 
+# A test of threaded code: labelled `parallel`, which the tsan preset builds and runs.
+function(freefloat_parallel_test name)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(${name} PRIVATE freefloat_io GTest::gtest GTest::gtest_main freefloat_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "FREEFLOAT_SOURCE_DIR=${PROJECT_SOURCE_DIR}" LABELS parallel)
+endfunction()
+
 freefloat_test(spatial_tests
   spatial/spatial_algebra_test.cpp)
 freefloat_test(multibody_tests
@@ -43,3 +52,4 @@ add_subdirectory(plant)
 add_subdirectory(integrate)
 add_subdirectory(sim)
 add_subdirectory(control)
+add_subdirectory(experiment)

@@ -1,0 +1,4 @@
+# Tests of layer experiment. The threaded ones are labelled `parallel` (ThreadSanitizer in CI).
+freefloat_parallel_test(parallel_tests
+  parallel_test.cpp)
+target_link_libraries(parallel_tests PRIVATE freefloat_experiment)
