@@ -14,8 +14,8 @@ std::vector<std::string> readNames(const ConfigReader& r) {
   return names;
 }
 
-PlantDescription readPlant(const ConfigReader& r, const std::filesystem::path& dir) {
-  const std::filesystem::path file = dir / r.string();
+PlantDescription readPlant(const ConfigReader& r) {
+  const std::filesystem::path file = r.filePath();
   try {
     return loadPlantFile(file);
   } catch (const ConfigError&) {
@@ -33,11 +33,10 @@ PlanarCampaign loadPlanarCampaign(const std::filesystem::path& file, std::span<c
   const ConfigReader r(root, "");
   r.expectKeys({"name", "testbed", "space_robot", "sets", "model_error", "duration", "control_period",
                 "integrator", "space_robot_frame", "platform_joints", "hil", "ff", "servo", "figures"});
-  const std::filesystem::path dir = file.parent_path();
   PlanarCampaign c;
   c.file = file;
-  c.testbed = readPlant(r.at("testbed"), dir);
-  c.space_robot = readPlant(r.at("space_robot"), dir);
+  c.testbed = readPlant(r.at("testbed"));
+  c.space_robot = readPlant(r.at("space_robot"));
   const ConfigReader frame = r.at("space_robot_frame");
   frame.expectKeys({"base", "joints"});
   c.base_body = frame.at("base").string();
@@ -93,7 +92,7 @@ PlanarCampaign loadPlanarCampaign(const std::filesystem::path& file, std::span<c
   c.servo_kp = servo.at("kp").nonNegative("V/rad");
   c.servo_kd = servo.at("kd").nonNegative("V s/rad");
   const ConfigReader sets = r.at("sets");
-  c.sets_file = dir / sets.string();
+  c.sets_file = sets.filePath();
   const Plant sr(c.space_robot);
   std::vector<std::string> driven;
   for (const DriveSpec& d : c.space_robot.drives) driven.push_back(d.joint);

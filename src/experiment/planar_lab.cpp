@@ -27,7 +27,7 @@ PlanarLab loadPlanarLab(const fs::path& file, std::span<const std::string> overr
   r.expectKeys({"name", "scenario", "duration", "variants"});
   PlanarLab lab;
   lab.file = file;
-  lab.scenario = file.parent_path() / r.at("scenario").string();
+  lab.scenario = r.at("scenario").filePath();
   lab.duration = r.at("duration").positive("s");
   for (const ConfigReader& v : r.at("variants").items()) {
     v.expectKeys({"name", "set"});

@@ -1,5 +1,7 @@
 #include "freefloat/io/controller_reader.hpp"
 
+#include "freefloat/io/scenario.hpp"
+
 namespace freefloat {
 
 namespace {
@@ -37,13 +39,28 @@ ForceFeedbackConfig readForceFeedback(const ConfigReader& r, double gravity) {
   if (auto t = r.optional("tare")) c.tare_samples = static_cast<int>(t->number(0, 1e6, "ticks"));
   if (auto com = r.optional("com")) {
     ComRegulatorConfig g;
-    g.gains = readPid(*com, {"kp", "ki", "kd", "derivative_filter", "mass", "height", "output"});
+    g.gains =
+        readPid(*com, {"kp", "ki", "kd", "derivative_filter", "mass", "height", "output", "static_model"});
     if (auto o = com->optional("output"))
       g.output = o->choice({"voltage", "force"}) == "force" ? ComRegulatorConfig::Output::Force
                                                             : ComRegulatorConfig::Output::Voltage;
     if (auto v = com->optional("mass")) g.mass = v->nonNegative("kg");
     if (auto v = com->optional("height")) g.height = v->number();
     g.gravity = gravity;
+    if (auto m = com->optional("static_model")) {
+      // III.47 instead of the torques: the lab's static model of the SR and its joints' encoders.
+      m->expectKeys({"plant", "joints"});
+      const ConfigReader file = m->at("plant");
+      const std::filesystem::path path = file.filePath();
+      try {
+        g.static_model = loadPlantFile(path).model;
+      } catch (const ConfigError&) {
+        throw;
+      } catch (const std::exception& e) {
+        throw file.error(e.what());
+      }
+      for (const ConfigReader& j : m->at("joints").items()) g.static_model_joints.push_back(j.string());
+    }
     c.com = g;
   }
   return c;

@@ -12,11 +12,7 @@ namespace freefloat {
 
 namespace {
 
-std::filesystem::path besideItsFile(const ConfigReader& r) {
-  std::filesystem::path named(r.string());
-  if (named.is_absolute()) return named;
-  return std::filesystem::path(r.node().source.file).parent_path() / named;
-}
+std::filesystem::path besideItsFile(const ConfigReader& r) { return r.filePath(); }
 
 std::vector<std::string> jointNames(const Model& m) {
   std::vector<std::string> names;

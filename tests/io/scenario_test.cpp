@@ -104,6 +104,26 @@ TEST(Scenario, NullDropsAnIncludedValue) {
   EXPECT_EQ(pure.controller->force.ki, lab.controller->force.ki);  // the rest stays
 }
 
+// III.47's static model as the CoM regulator's estimate: a plant file and the joints it reads;
+// a joint without an encoder is an error at the controller's key.
+TEST(Scenario, ComRegulatorFromAStaticModel) {
+  const std::vector<std::string> model{"controller.force_feedback.com.static_model={plant: " +
+                                       source("models/planar_space_robot.yaml").string() +
+                                       ", joints: [sr_joint1, sr_joint2, sr_joint3, sr_joint4]}"};
+  const Scenario s = loadScenario(source("scenarios/planar_lab.yaml"), model);
+  ASSERT_TRUE(s.controller && s.controller->com && s.controller->com->static_model);
+  EXPECT_EQ(s.controller->com->static_model_joints.size(), 4u);
+  const std::vector<std::string> wheel{"controller.force_feedback.com.static_model={plant: " +
+                                       source("models/planar_space_robot.yaml").string() +
+                                       ", joints: [sr_wheel]}"};
+  try {
+    (void)loadScenario(source("scenarios/planar_lab.yaml"), wheel);
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("controller.force_feedback: controller: no encoder on 'sr_wheel'"));
+  }
+}
+
 // Every malformed input: the error's text names where and what.
 std::string errorOf(const std::string& text, const std::vector<std::string>& sets = {}) {
   try {

@@ -1,6 +1,7 @@
 #pragma once
 // Typed, checked reading of a ConfigNode: every getter knows its key path, so every error
 // names file, line, column, key and what was expected; unknown keys get a did-you-mean.
+#include <filesystem>
 #include <initializer_list>
 #include <optional>
 #include <string>
@@ -31,6 +32,9 @@ class ConfigReader {
   [[nodiscard]] std::vector<ConfigReader> items() const;
 
   [[nodiscard]] std::string string() const;
+  /// A path value: as written when absolute; else relative to the file that wrote it, or to
+  /// the working directory when a `--set` wrote it.
+  [[nodiscard]] std::filesystem::path filePath() const;
   [[nodiscard]] double number() const;
   /// A number in [lo, hi] (inclusive unless told), naming the unit in the error.
   [[nodiscard]] double number(double lo, double hi, const char* unit, bool open_lo = false) const;
