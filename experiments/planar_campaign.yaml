@@ -28,5 +28,10 @@ ff:                     # III.35 on the interface wrench in the inertial frame (
     kd: 0
     mass: 0             # kg; 0: the SR's mass from −F_z/g at the first tick
     height: 0           # m: the CoM's height over e; 0 is III.44-45 as printed
+ff2:                    # FF2-ASR (ours): ff's loops plus a double integral on each (kii), making them
+  # type 2 in the platform's velocity: no added mass under steady acceleration. kii 1e6 is
+  # still stable; 1e5 gains almost all there is (docs/campaign.md).
+  force:  {kp: 0.1, ki: 1500, kii: 1.0e5, input_filter: 0.02}   # kii: V/(N s^2)
+  torque: {kp: 4, ki: 1200, kii: 1.0e5}                          # kii: V/(N m s^2)
 servo: {kp: 12, kd: 0.5}   # the SR's joint servo (sets 49-55), V/rad and V s/rad
 figures: {low: 1, high: 8}

@@ -34,6 +34,13 @@ ForceFeedbackController::ForceFeedbackController(const ControlContext& context, 
   if (!(config_.force_filter >= 0.0) || !(config_.torque_filter >= 0.0))
     throw std::invalid_argument("force feedback: the filters' time constants must be >= 0");
   if (config_.tare_samples < 0) throw std::invalid_argument("force feedback: tare_samples must be >= 0");
+  if (!(config_.force_kii >= 0.0) || !(config_.torque_kii >= 0.0))
+    throw std::invalid_argument("force feedback: kii must be >= 0");
+  kii_ = {config_.force_kii, config_.force_kii, config_.torque_kii};
+  for (std::size_t k = 0; k < 3; ++k) {
+    min_[k] = context.input_min[static_cast<std::size_t>(outputs_[k])];
+    max_[k] = context.input_max[static_cast<std::size_t>(outputs_[k])];
+  }
   if (!config_.com) return;
   const ComRegulatorConfig& com = *config_.com;
   if (com.static_model) {
@@ -54,6 +61,21 @@ ForceFeedbackController::ForceFeedbackController(const ControlContext& context, 
                                       Pid(com.gains, context.period, limit(1, false), limit(1, true))});
 }
 
+void ForceFeedbackController::addDoubleIntegral(const Vector3& error, std::span<double> command) {
+  // Backward Euler twice; frozen while its axis is saturated (the PID's anti-windup rule).
+  for (int k = 0; k < 3; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    if (kii_[i] == 0.0) continue;
+    const double total = command[i] + kii_[i] * double_integral_[k];
+    const bool saturated = (total >= max_[i] && error[k] > 0.0) || (total <= min_[i] && error[k] < 0.0);
+    if (!saturated) {
+      integral_[k] += error[k] * period_;
+      double_integral_[k] += integral_[k] * period_;
+    }
+    command[i] += kii_[i] * double_integral_[k];
+  }
+}
+
 std::vector<ControllerSignal> ForceFeedbackController::signals() const {
   std::vector<ControllerSignal> s{
       {"ff/force_inertial/x", "N"}, {"ff/force_inertial/y", "N"}, {"ff/torque/z", "N m"}};
@@ -72,6 +94,8 @@ void ForceFeedbackController::reset() {
   values_.fill(0.0);
   tare_.setZero();
   ticks_ = 0;
+  integral_.setZero();
+  double_integral_.setZero();
 }
 
 void ForceFeedbackController::update(const Measurement& m, std::span<double> command) {
@@ -108,6 +132,7 @@ void ForceFeedbackController::update(const Measurement& m, std::span<double> com
   if (!com_pid_) {
     command[0] = force_pid_[0].update(fx);
     command[1] = force_pid_[1].update(fy);
+    addDoubleIntegral({fx, fy, tz}, command);
     first_ = false;
     return;
   }
@@ -129,10 +154,12 @@ void ForceFeedbackController::update(const Measurement& m, std::span<double> com
   if (com.output == ComRegulatorConfig::Output::Voltage) {
     command[0] = force_pid_[0].update(fx) + ux;
     command[1] = force_pid_[1].update(fy) + uy;
+    addDoubleIntegral({fx, fy, tz}, command);
   } else {
     // The force the SR should feel is (ux, uy) on it, so the sensor should read its opposite.
     command[0] = force_pid_[0].update(fx + ux);
     command[1] = force_pid_[1].update(fy + uy);
+    addDoubleIntegral({fx + ux, fy + uy, tz}, command);
   }
   values_[3] = r.x();
   values_[4] = r.y();

@@ -25,8 +25,7 @@ namespace {
 namespace fs = std::filesystem;
 using experiment_detail::TextFile;
 
-constexpr std::array<PlanarRun, 4> kCompared{PlanarRun::HilAt, PlanarRun::HilMt, PlanarRun::Ff,
-                                             PlanarRun::FfCom};
+constexpr auto kCompared = kComparedRuns;
 constexpr std::array<const char*, 6> kMetricTitles{"Δp_x (kg m/s)", "Δp_y (kg m/s)", "Δh_z (kg m²/s)",
                                                    "Δr (m)",        "Δψ (rad)",      "Δθ (rad)"};
 
@@ -100,30 +99,33 @@ void writeTables(const PlanarCampaign& c, const CampaignOutcome& o, const fs::pa
   };
   table("table_hil", "HIL simulated-trajectory tracking (Table 4.1)", 0, 1);
   table("table_ff", "Force feedback (Table 4.2)", 2, 3);
+  table("table_ff2", "Force feedback, III.35 against type 2 (ours)", 2, 4);
 }
 
 void writeSummary(const PlanarCampaign& c, const CampaignOutcome& o, const fs::path& dir) {
-  std::array<Stats, 4> s;
-  for (std::size_t k = 0; k < 4; ++k) s[k] = stats(o, k);
+  std::array<Stats, kCompared.size()> s;
+  for (std::size_t k = 0; k < s.size(); ++k) s[k] = stats(o, k);
   nlohmann::ordered_json j;
   j["campaign"] = c.file.string();
   j["sets"] = o.sets.size();
   j["duration_per_run"] = c.duration;
   j["simulated_seconds"] = o.simulated;
   j["wall_seconds"] = o.wall;
-  for (std::size_t k = 0; k < 4; ++k) {
+  for (std::size_t k = 0; k < s.size(); ++k) {
     nlohmann::ordered_json m;
     for (std::size_t q = 0; q < 6; ++q) m[kMetricKeys[q]] = {{"mean", s[k].mean[q]}, {"std", s[k].stddev[q]}};
     j[runKey(kCompared[k])] = m;
   }
-  nlohmann::ordered_json red, red_at, red_thesis;
+  nlohmann::ordered_json red, red_at, red_ff2, red_thesis;
   for (std::size_t q = 0; q < 6; ++q) {
     red[kMetricKeys[q]] = reduction(s[1].mean[q], s[2].mean[q]);
     red_at[kMetricKeys[q]] = reduction(s[1].mean[q], s[0].mean[q]);
+    red_ff2[kMetricKeys[q]] = reduction(s[1].mean[q], s[4].mean[q]);
     red_thesis[kMetricKeys[q]] = reduction(kThesisHilMtMean[q], kThesisFfMean[q]);
   }
   j["reduction_pct"] = red;
   j["hil_at_reduction_pct"] = red_at;
+  j["ff2_reduction_pct"] = red_ff2;
   j["thesis_reduction_pct"] = red_thesis;
   TextFile json(dir / "summary.json");
   json << j.dump(2) << "\n";
@@ -136,7 +138,7 @@ void writeSummary(const PlanarCampaign& c, const CampaignOutcome& o, const fs::p
   md << "Averages and sample standard deviations over the sets of the RMS errors against AT.\n\n| scenario |";
   for (const char* t : kMetricTitles) md << " " << t << " |";
   md << "\n|---|---|---|---|---|---|---|\n";
-  for (std::size_t k = 0; k < 4; ++k) {
+  for (std::size_t k = 0; k < s.size(); ++k) {
     for (const auto& [label, v] : {std::pair{"average", s[k].mean}, std::pair{"std", s[k].stddev}}) {
       md << "| " << runKey(kCompared[k]) << ", " << label << " |";
       for (double x : v) md << " " << sci(x) << " |";
@@ -159,6 +161,7 @@ void writeSummary(const PlanarCampaign& c, const CampaignOutcome& o, const fs::p
   row("HIL-ASR-AT", s[1].mean, s[0].mean);
   row("FF-ASR", s[1].mean, s[2].mean);
   row("FF-COM-ASR", s[1].mean, s[3].mean);
+  row("FF2-ASR", s[1].mean, s[4].mean);
   row("thesis FF-ASR", kThesisHilMtMean, kThesisFfMean);
   md.close();
 }

@@ -32,6 +32,8 @@ const char* runKey(PlanarRun run) {
       return "FF-ASR";
     case PlanarRun::FfCom:
       return "FF-COM-ASR";
+    case PlanarRun::Ff2:
+      return "FF2-ASR";
   }
   return "?";
 }
@@ -211,8 +213,8 @@ SrTrajectory simulate(const PlanarCampaign& c, const ExcitationSet& set, PlanarR
     PlantDescription lab = run == PlanarRun::HilMt ? withMsr(c, c.testbed) : c.testbed;
     sim.addController(std::make_unique<ComputedTorqueTracker>(context, std::move(lab), hil_reference, c.hil));
   }
-  if (run == PlanarRun::Ff || run == PlanarRun::FfCom) {
-    ForceFeedbackConfig ff = c.ff;
+  if (run == PlanarRun::Ff || run == PlanarRun::FfCom || run == PlanarRun::Ff2) {
+    ForceFeedbackConfig ff = run == PlanarRun::Ff2 ? c.ff2 : c.ff;
     if (run == PlanarRun::FfCom) ff.com = c.com;
     sim.addController(std::make_unique<ForceFeedbackController>(context, std::move(ff)));
   }
@@ -255,14 +257,13 @@ CampaignOutcome runPlanarCampaign(const PlanarCampaign& campaign, int jobs, std:
         std::shared_ptr<ReferenceTrajectory> at_rates, mt_rates;
         const SrTrajectory at = simulate(campaign, set, PlanarRun::AT, {}, &at_rates);
         const SrTrajectory mt = simulate(campaign, set, PlanarRun::MT, {}, &mt_rates);
-        const SrTrajectory hil_at = simulate(campaign, set, PlanarRun::HilAt, at_rates);
-        const SrTrajectory hil_mt = simulate(campaign, set, PlanarRun::HilMt, mt_rates);
-        const SrTrajectory ff = simulate(campaign, set, PlanarRun::Ff);
-        const SrTrajectory ff_com = simulate(campaign, set, PlanarRun::FfCom);
-        o.metrics = {compare(hil_at, at), compare(hil_mt, at), compare(ff, at), compare(ff_com, at)};
-        o.simulated = 6.0 * campaign.duration;
-        if (std::find(keep.begin(), keep.end(), set.number) != keep.end())
-          o.runs = {at, mt, hil_at, hil_mt, ff, ff_com};
+        std::vector<SrTrajectory> runs{at, mt, simulate(campaign, set, PlanarRun::HilAt, at_rates),
+                                       simulate(campaign, set, PlanarRun::HilMt, mt_rates)};
+        for (PlanarRun r : {PlanarRun::Ff, PlanarRun::FfCom, PlanarRun::Ff2})
+          runs.push_back(simulate(campaign, set, r));
+        for (std::size_t k = 0; k < kComparedRuns.size(); ++k) o.metrics[k] = compare(runs[k + 2], at);
+        o.simulated = static_cast<double>(runs.size()) * campaign.duration;
+        if (std::find(keep.begin(), keep.end(), set.number) != keep.end()) o.runs = std::move(runs);
       } catch (const std::exception& e) {
         const std::lock_guard lock(mutex);
         if (!failure)

@@ -32,7 +32,8 @@ PlanarCampaign loadPlanarCampaign(const std::filesystem::path& file, std::span<c
   for (const std::string& o : overrides) applyOverride(root, o);
   const ConfigReader r(root, "");
   r.expectKeys({"name", "testbed", "space_robot", "sets", "model_error", "duration", "control_period",
-                "integrator", "space_robot_frame", "platform_joints", "hil", "ff", "servo", "figures"});
+                "integrator", "space_robot_frame", "platform_joints", "hil", "ff", "ff2", "servo",
+                "figures"});
   PlanarCampaign c;
   c.file = file;
   c.testbed = readPlant(r.at("testbed"));
@@ -80,13 +81,19 @@ PlanarCampaign loadPlanarCampaign(const std::filesystem::path& file, std::span<c
   if (auto v = hil.optional("velocity_filter")) c.hil.velocity_filter = v->nonNegative("s");
   // FF-ASR runs `ff` without its `com`; FF-COM-ASR with it.
   const ConfigReader ff = r.at("ff");
-  const ForceFeedbackConfig read = readForceFeedback(ff, c.testbed.model.gravity().norm());
+  ForceFeedbackConfig read = readForceFeedback(ff, c.testbed.model.gravity().norm());
   if (!read.com) throw ff.error("has no `com`", "the CoM regulator's gains for FF-COM-ASR");
-  c.ff.force = read.force;
-  c.ff.torque = read.torque;
-  c.ff.force_filter = read.force_filter;
-  c.ff.torque_filter = read.torque_filter;
   c.com = *read.com;
+  read.com.reset();
+  read.inputs = c.ff.inputs;  // the campaign's platform_joints
+  read.encoders = c.ff.encoders;
+  c.ff = std::move(read);
+  const ConfigReader ff2 = r.at("ff2");
+  ForceFeedbackConfig second = readForceFeedback(ff2, c.testbed.model.gravity().norm());
+  if (second.com) throw ff2.at("com").error("is set", "no `com`: FF2-ASR is force feedback alone");
+  second.inputs = c.ff.inputs;
+  second.encoders = c.ff.encoders;
+  c.ff2 = std::move(second);
   const ConfigReader servo = r.at("servo");
   servo.expectKeys({"kp", "kd"});
   c.servo_kp = servo.at("kp").nonNegative("V/rad");

@@ -30,10 +30,11 @@ ForceFeedbackConfig readForceFeedback(const ConfigReader& r, double gravity) {
       c.inputs[k] = "V:" + c.encoders[k];
     }
   }
-  const std::initializer_list<const char*> loop{"kp", "ki", "kd", "derivative_filter", "input_filter"};
   const ConfigReader force = r.at("force"), torque = r.at("torque");
-  c.force = readPid(force, loop);
-  c.torque = readPid(torque, loop);
+  c.force = readPid(force, {"kp", "ki", "kd", "kii", "derivative_filter", "input_filter"});
+  if (auto v = force.optional("kii")) c.force_kii = v->nonNegative("V/(N s^2)");
+  c.torque = readPid(torque, {"kp", "ki", "kd", "kii", "derivative_filter", "input_filter"});
+  if (auto v = torque.optional("kii")) c.torque_kii = v->nonNegative("V/(N m s^2)");
   if (auto v = force.optional("input_filter")) c.force_filter = v->nonNegative("s");
   if (auto v = torque.optional("input_filter")) c.torque_filter = v->nonNegative("s");
   if (auto t = r.optional("tare")) c.tare_samples = static_cast<int>(t->number(0, 1e6, "ticks"));

@@ -38,7 +38,7 @@ TEST(CampaignCommand, ReducedCampaignWritesEveryFileAndPointsTheRightWay) {
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_THAT(r.out, HasSubstr("HIL-ASR-MT, average"));
   for (const char* f :
-       {"sets.csv", "table_hil.md", "table_ff.md", "summary.md", "summary.json",
+       {"sets.csv", "table_hil.md", "table_ff.md", "table_ff2.md", "summary.md", "summary.json",
         "figures/fig4_1_hil_errors_low.svg", "figures/fig4_2_ff_errors_low.svg",
         "figures/fig4_3_ff_errors_high.svg", "figures/fig4_4_momentum_low.svg",
         "figures/fig4_5_trajectory_histograms.svg", "figures/fig4_6_momentum_histograms.svg",
@@ -49,11 +49,11 @@ TEST(CampaignCommand, ReducedCampaignWritesEveryFileAndPointsTheRightWay) {
   std::ifstream sets(a / "sets.csv");
   std::vector<std::string> rows;
   for (std::string line; std::getline(sets, line);) rows.push_back(line);
-  ASSERT_EQ(rows.size(), 1u + 3 * 4);
+  ASSERT_EQ(rows.size(), 1u + 3 * 5);
   EXPECT_EQ(rows[0], "set,name,group,scenario,dpx,dpy,dhz,dr,dpsi,dtheta");
   // Momentum: the MSR scaled whole moves as the ASR does under internal torques (scaling all
   // masses keeps the momentum balance), so only an external force tells them apart. On the
-  // thruster set (rows 5-8; it pushes along x only), HIL tracking AT errs ten times less in
+  // thruster set (rows 6-10; it pushes along x only), HIL tracking AT errs ten times less in
   // p_x than tracking MT.
   const auto metric = [&](std::size_t row, int column) {
     std::stringstream in(rows[row]);
@@ -61,14 +61,14 @@ TEST(CampaignCommand, ReducedCampaignWritesEveryFileAndPointsTheRightWay) {
     for (int k = 0; k <= column; ++k) std::getline(in, cell, ',');
     return std::stod(cell);
   };
-  EXPECT_THAT(rows[5], HasSubstr(",HIL-ASR-AT,"));
-  EXPECT_THAT(rows[6], HasSubstr(",HIL-ASR-MT,"));
-  EXPECT_GT(metric(6, 4), 0.0);
-  EXPECT_LT(metric(5, 4), 0.1 * metric(6, 4));
+  EXPECT_THAT(rows[6], HasSubstr(",HIL-ASR-AT,"));
+  EXPECT_THAT(rows[7], HasSubstr(",HIL-ASR-MT,"));
+  EXPECT_GT(metric(7, 4), 0.0);
+  EXPECT_LT(metric(6, 4), 0.1 * metric(7, 4));
   const nlohmann::json j = summary(a);
   EXPECT_EQ(j["sets"], 3);
   for (const char* key : {"dpx", "dpy", "dhz", "dr", "dpsi", "dtheta"}) {
-    for (const char* s : {"HIL-ASR-AT", "HIL-ASR-MT", "FF-ASR", "FF-COM-ASR"}) {
+    for (const char* s : {"HIL-ASR-AT", "HIL-ASR-MT", "FF-ASR", "FF-COM-ASR", "FF2-ASR"}) {
       EXPECT_GE(j[s][key]["mean"].get<double>(), 0.0) << s << " " << key;
       EXPECT_GE(j[s][key]["std"].get<double>(), 0.0) << s << " " << key;
     }
@@ -79,14 +79,18 @@ TEST(CampaignCommand, ReducedCampaignWritesEveryFileAndPointsTheRightWay) {
   for (const char* key : {"dr", "dpsi", "dtheta"})
     EXPECT_LT(j["HIL-ASR-AT"][key]["mean"].get<double>(), 0.1 * j["HIL-ASR-MT"][key]["mean"].get<double>())
         << key;
-  // FF errs, but within bounds: the SR stays within a centimetre and a few degrees of AT.
+  // FF errs, but within bounds: the SR stays within a centimetre and a few degrees of AT; the
+  // type-2 loops, without the added mass, err less than the PID in every metric.
   EXPECT_LT(j["FF-ASR"]["dr"]["mean"].get<double>(), 1e-2);
   EXPECT_LT(j["FF-ASR"]["dpsi"]["mean"].get<double>(), 5e-2);
+  for (const char* key : {"dpx", "dpy", "dhz", "dr", "dpsi", "dtheta"})
+    EXPECT_LT(j["FF2-ASR"][key]["mean"].get<double>(), j["FF-ASR"][key]["mean"].get<double>()) << key;
   // The same numbers on one thread.
   const CommandResult one = runFreefloat(common + "--jobs 1 --no-figures --out " + b.string());
   ASSERT_EQ(one.status, 0) << one.out;
   const nlohmann::json k = summary(b);
-  for (const char* s : {"HIL-ASR-AT", "HIL-ASR-MT", "FF-ASR", "FF-COM-ASR"}) EXPECT_EQ(j[s], k[s]) << s;
+  for (const char* s : {"HIL-ASR-AT", "HIL-ASR-MT", "FF-ASR", "FF-COM-ASR", "FF2-ASR"})
+    EXPECT_EQ(j[s], k[s]) << s;
   fs::remove_all(a);
   fs::remove_all(b);
 }

@@ -213,5 +213,39 @@ TEST(ForceFeedback, ConstantPushLeavesTheAddedMassThePidPredicts) {
   RecordProperty("interface_force", std::to_string(late));
 }
 
+// The same push with a double integral on the force (type 2 in the platform's velocity):
+// the interface force goes to zero, the added mass with it.
+TEST(ForceFeedback, TypeTwoLoopDrivesAConstantPushsInterfaceForceToZero) {
+  PlantDescription d = planarTestbedDescription();
+  Plant plant(d);
+  RunSpec spec = runSpec(plant, 4.0);
+  for (InputSpec& in : spec.inputs) {
+    if (in.name == "T7" || in.name == "T8") {
+      in.min = 0, in.max = 1;
+      in.excitation.value = 0.025;  // 0.05 N along +x
+    }
+  }
+  const auto lateForce = [&](double kii) {
+    Simulation sim(d, spec, exactEncoders(d));
+    ForceFeedbackConfig ff;
+    ff.force = {.kp = 0.1, .ki = 1500};
+    ff.force_filter = 0.02;
+    ff.force_kii = kii;
+    ff.torque = {.kp = 4, .ki = 1200};
+    sim.addController(std::make_unique<ForceFeedbackController>(sim.controlContext(), ff));
+    const Property fx = sim.properties().find("/ft/wrench/fx").value();
+    double late = 0;
+    int samples = 0;
+    sim.run([&](double t) {
+      if (t > 3.0) late += sim.properties().value(fx), ++samples;
+    });
+    return late / samples;
+  };
+  const double type1 = lateForce(0.0), type2 = lateForce(1e5);
+  EXPECT_GT(type1, 1e-3);                    // the PID's 3.1 mN (the test above)
+  EXPECT_LT(std::abs(type2), 1e-2 * type1);  // gone to zero, within 1 % of it
+  RecordProperty("type2_interface_force", std::to_string(type2));
+}
+
 }  // namespace
 }  // namespace freefloat

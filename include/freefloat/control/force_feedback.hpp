@@ -31,8 +31,13 @@ struct ComRegulatorConfig {
 struct ForceFeedbackConfig {
   std::array<std::string, 3> inputs{"V:rp_x", "V:rp_y", "V:rp_psi"};  ///< x, y, ψ drives
   std::array<std::string, 3> encoders{"rp_x", "rp_y", "rp_psi"};      ///< the platform's axes
-  PidGains force;   ///< V per N, on F_x and F_y in the inertial frame
-  PidGains torque;  ///< V per N m, on τ_z
+  PidGains force;  ///< V per N, on F_x and F_y in the inertial frame
+  /// V/(N s²): a second integral on F_x and F_y (ours, not III.35). A PID on force against a
+  /// velocity-like drive leaves an added mass 1/(g kᵢ) under steady acceleration; the double
+  /// integral makes the loop type 2 in the platform's velocity, so that force goes to zero.
+  double force_kii = 0.0;
+  double torque_kii = 0.0;  ///< V/(N m s²): the same on τ_z
+  PidGains torque;          ///< V per N m, on τ_z
   /// Time constants of first-order low-passes on the measured forces (and the torques about
   /// x and y the CoM estimate reads) and on τ_z, s (0: none). They keep the loops from
   /// exciting the SR-on-sensor modes (≈ 220 Hz on the planar testbed), which the platform's
@@ -61,7 +66,10 @@ class ForceFeedbackController final : public Controller {
   void update(const Measurement& m, std::span<double> command) override;
 
  private:
+  void addDoubleIntegral(const Vector3& error, std::span<double> command);
+
   ForceFeedbackConfig config_;
+  std::array<double, 3> min_{}, max_{}, kii_{};  // the x, y, ψ inputs' saturation; the gains
   std::array<int, 3> outputs_{}, encoders_{};
   std::array<Pid, 3> force_pid_;
   std::optional<std::array<Pid, 2>> com_pid_;
@@ -71,7 +79,8 @@ class ForceFeedbackController final : public Controller {
   double mass_ = 0.0;
   Vector2 com_target_ = Vector2::Zero();
   Wrench6 filtered_ = Wrench6::Zero();
-  Vector3 tare_ = Vector3::Zero();  // F_x, F_y, τ_z
+  Vector3 tare_ = Vector3::Zero();                                          // F_x, F_y, τ_z
+  Vector3 integral_ = Vector3::Zero(), double_integral_ = Vector3::Zero();  // x, y, ψ loops
   int ticks_ = 0;
   double period_;
   bool first_ = true;

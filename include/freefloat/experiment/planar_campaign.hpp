@@ -1,8 +1,9 @@
 #pragma once
 // The planar campaign (Chapter IV, Tables 4.1-4.2): for each excitation set, the ASR and the
 // MSR free-floating (AT, MT), HIL tracking of each on the testbed carrying the ASR
-// (HIL-ASR-AT, HIL-ASR-MT), force feedback (FF-ASR) and force feedback with the
-// centre-of-mass regulator (FF-COM-ASR); every run compared with AT (IV.1, IV.2).
+// (HIL-ASR-AT, HIL-ASR-MT), force feedback (FF-ASR), force feedback with the centre-of-mass
+// regulator (FF-COM-ASR), and our type-2 force feedback (FF2-ASR); every run compared with AT
+// (IV.1, IV.2).
 #include <array>
 #include <filesystem>
 #include <functional>
@@ -37,6 +38,7 @@ struct PlanarCampaign {
   ComputedTorqueConfig hil;
   ForceFeedbackConfig ff;  ///< FF-ASR; FF-COM-ASR adds `com`
   ComRegulatorConfig com;
+  ForceFeedbackConfig ff2;                ///< FF2-ASR: with the double integrals (force_kii, torque_kii)
   double servo_kp = 0.0, servo_kd = 0.0;  ///< the SR's joint servo, V/rad and V s/rad
   int figure_low = 1, figure_high = 1;    ///< the sets whose time series are plotted
 };
@@ -46,10 +48,14 @@ struct PlanarCampaign {
 PlanarCampaign loadPlanarCampaign(const std::filesystem::path& file,
                                   std::span<const std::string> overrides = {});
 
-enum class PlanarRun { AT, MT, HilAt, HilMt, Ff, FfCom };
-inline constexpr std::array<PlanarRun, 6> kPlanarRuns{PlanarRun::AT,    PlanarRun::MT, PlanarRun::HilAt,
-                                                      PlanarRun::HilMt, PlanarRun::Ff, PlanarRun::FfCom};
-/// "AT", "MT", "HIL-ASR-AT", "HIL-ASR-MT", "FF-ASR", "FF-COM-ASR".
+enum class PlanarRun { AT, MT, HilAt, HilMt, Ff, FfCom, Ff2 };
+inline constexpr std::array<PlanarRun, 7> kPlanarRuns{PlanarRun::AT,    PlanarRun::MT, PlanarRun::HilAt,
+                                                      PlanarRun::HilMt, PlanarRun::Ff, PlanarRun::FfCom,
+                                                      PlanarRun::Ff2};
+/// The runs compared with AT, in SetOutcome::metrics order.
+inline constexpr std::array<PlanarRun, 5> kComparedRuns{PlanarRun::HilAt, PlanarRun::HilMt, PlanarRun::Ff,
+                                                        PlanarRun::FfCom, PlanarRun::Ff2};
+/// "AT", "MT", "HIL-ASR-AT", "HIL-ASR-MT", "FF-ASR", "FF-COM-ASR", "FF2-ASR".
 const char* runKey(PlanarRun run);
 
 /// The SR's trajectory as the metrics see it, one row per control tick.
@@ -74,9 +80,9 @@ PlanarMetrics compare(const SrTrajectory& run, const SrTrajectory& reference);
 SrTrajectory runPlanar(const PlanarCampaign& campaign, const ExcitationSet& set, PlanarRun run);
 
 struct SetOutcome {
-  std::array<PlanarMetrics, 4> metrics;  ///< HIL-ASR-AT, HIL-ASR-MT, FF-ASR, FF-COM-ASR
-  std::vector<SrTrajectory> runs;        ///< all six, for the sets kept for figures
-  double simulated = 0.0;                ///< s, all runs of the set
+  std::array<PlanarMetrics, kComparedRuns.size()> metrics;  ///< in kComparedRuns order
+  std::vector<SrTrajectory> runs;  ///< all of kPlanarRuns, for the sets kept for figures
+  double simulated = 0.0;          ///< s, all runs of the set
 };
 
 struct CampaignOutcome {
