@@ -30,10 +30,11 @@ constexpr const char* kHelp = R"(Usage: freefloat campaign planar [OPTIONS]
 
 Runs the planar campaign (docs/campaign.md): for each excitation set, the ASR and the MSR
 free-floating (AT, MT), HIL tracking of each on the testbed carrying the ASR (HIL-ASR-AT,
-HIL-ASR-MT), force feedback (FF-ASR) and force feedback with the centre-of-mass regulator
-(FF-COM-ASR), each compared with AT. Writes to DIR: sets.csv, table_hil.md, table_ff.md
-(Tables 4.1-4.2), summary.md and summary.json (averages, standard deviations, reductions
-beside the thesis's), figures/ (Figures 4.1-4.6 as SVG, with their data and gnuplot scripts).
+HIL-ASR-MT), force feedback (FF-ASR), force feedback with the centre-of-mass regulator
+(FF-COM-ASR) and type-2 force feedback (FF2-ASR, ours), each compared with AT. Writes to DIR:
+sets.csv, table_hil.md, table_ff.md, table_ff2.md (Tables 4.1-4.2), summary.md and
+summary.json (averages, standard deviations, reductions beside the thesis's), figures/
+(Figures 4.1-4.6 as SVG, with their data and gnuplot scripts).
 The numbers do not depend on --jobs. Prints the summary; exit 0, 1 on an error (a bad
 campaign or sets file is reported before anything runs), 2 on a bad command line.
 
