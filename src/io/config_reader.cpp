@@ -75,7 +75,7 @@ void ConfigReader::expectKeys(std::initializer_list<const char*> allowed) const 
 }
 
 std::filesystem::path ConfigReader::filePath() const {
-  const std::filesystem::path named(string());
+  std::filesystem::path named(string());
   const std::string& from = node_->source.file;
   if (named.is_absolute() || from.rfind("--set ", 0) == 0) return named;
   return std::filesystem::path(from).parent_path() / named;
