@@ -23,6 +23,7 @@ const std::array<double, 6> kThesisFfMean{7.97e-4, 2.44e-3, 2.28e-3, 4.53e-4, 2.
 namespace {
 
 namespace fs = std::filesystem;
+using experiment_detail::replaceDirectory;
 using experiment_detail::TextFile;
 
 constexpr auto kCompared = kComparedRuns;
@@ -348,12 +349,7 @@ void writePlanarReport(const PlanarCampaign& c, const CampaignOutcome& o, const 
         throw std::runtime_error("report: " + options.gnuplot + " failed on " + entry.path().string());
     }
   }
-  // The new report replaces the old one whole.
-  const fs::path old = dir.string() + ".old";
-  fs::remove_all(old);
-  if (fs::exists(dir)) fs::rename(dir, old);
-  fs::rename(partial, dir);
-  fs::remove_all(old);
+  replaceDirectory(partial, dir);
 }
 
 }  // namespace freefloat

@@ -70,9 +70,8 @@ bool isHil(PlanarRun r) { return r == PlanarRun::HilAt || r == PlanarRun::HilMt;
 // The run's inputs: every plant input saturated at its drive's supply or its thruster's
 // range, the set's excitation on those it names (none in HIL: the tracker drives the SR's
 // joints and the reference carries the thrusters' effect).
-std::vector<InputSpec> inputSpecs(const Plant& plant, const ExcitationSet& set, bool excite) {
+std::vector<InputSpec> inputSpecs(const PlantDescription& d, const ExcitationSet& set, bool excite) {
   std::vector<InputSpec> specs;
-  const PlantDescription& d = plant.description();
   for (const DriveSpec& drive : d.drives)
     specs.push_back({.name = "V:" + drive.joint,
                      .min = -drive.drive.motor.voltage_limit,
@@ -197,9 +196,8 @@ SrTrajectory simulate(const PlanarCampaign& c, const ExcitationSet& set, PlanarR
   const bool free = isFreeFloating(run), hil = isHil(run);
   PlantDescription description = free ? c.space_robot : c.testbed;
   if (run == PlanarRun::MT) description = withMsr(c, std::move(description));
-  const Plant shape(description);
   RunSpec spec;
-  spec.inputs = inputSpecs(shape, set, !hil);
+  spec.inputs = inputSpecs(description, set, !hil);
   spec.simulation.duration = c.duration;
   spec.simulation.control_period = c.control_period;
   spec.simulation.integrator = c.integrator;

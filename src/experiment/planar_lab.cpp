@@ -18,6 +18,7 @@
 namespace freefloat {
 
 namespace fs = std::filesystem;
+using experiment_detail::replaceDirectory;
 using experiment_detail::TextFile;
 
 PlanarLab loadPlanarLab(const fs::path& file, std::span<const std::string> overrides) {
@@ -192,11 +193,7 @@ void writePlanarLabReport(const PlanarLab& lab, const std::vector<LabRun>& runs,
   }
   if (figures && !runGnuplot("gnuplot", "lab_figure.gp", partial))
     throw std::runtime_error("lab: gnuplot failed on " + (partial / "lab_figure.gp").string());
-  const fs::path old = dir.string() + ".old";
-  fs::remove_all(old);
-  if (fs::exists(dir)) fs::rename(dir, old);
-  fs::rename(partial, dir);
-  fs::remove_all(old);
+  replaceDirectory(partial, dir);
 }
 
 }  // namespace freefloat

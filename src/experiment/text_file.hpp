@@ -1,5 +1,5 @@
 #pragma once
-// A results file of the experiment layer: opened or an error naming it, written, and closed
+// Results files of the experiment layer. A TextFile is opened or an error naming it, written, and closed
 // by close(), which throws if anything written was lost (a full disk), so that a report is
 // never moved into place with a short file in it.
 #include <filesystem>
@@ -30,5 +30,15 @@ class TextFile {
   std::filesystem::path path_;
   std::ofstream out_;
 };
+
+/// Moves a finished report from `partial` to `dir`, replacing the old one whole: `dir` holds
+/// either the previous report or the new one, never a mix.
+inline void replaceDirectory(const std::filesystem::path& partial, const std::filesystem::path& dir) {
+  const std::filesystem::path old = dir.string() + ".old";
+  std::filesystem::remove_all(old);
+  if (std::filesystem::exists(dir)) std::filesystem::rename(dir, old);
+  std::filesystem::rename(partial, dir);
+  std::filesystem::remove_all(old);
+}
 
 }  // namespace freefloat::experiment_detail

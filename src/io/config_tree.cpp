@@ -56,9 +56,12 @@ ConfigNode convert(const YAML::Node& y, const std::string& file) {
   return n;
 }
 
-ConfigNode parse(const std::string& text, const std::string& source) {
+// An empty or null document is an empty map for a file; for a --set value (`~`) it is null,
+// which drops the key (docs/scenario.md).
+ConfigNode parse(const std::string& text, const std::string& source, bool null_is_empty_map = true) {
   try {
     const YAML::Node y = YAML::Load(text);
+    if (!null_is_empty_map && y.IsNull()) return ConfigNode{};
     if (!y.IsDefined() || y.IsNull()) {
       ConfigNode empty;
       empty.kind = ConfigNode::Kind::Map;
@@ -174,11 +177,7 @@ void applyOverride(ConfigNode& root, const std::string& assignment) {
   if (eq + 1 == assignment.size()) {
     value.kind = ConfigNode::Kind::Scalar;
   } else {
-    const std::string text = assignment.substr(eq + 1);
-    value = parse(text, from.file);
-    // `~` or `null` is YAML's null, which drops the key (docs/scenario.md), not an empty map.
-    if (value.isMap() && value.entries.empty() && text.find('{') == std::string::npos)
-      value.kind = ConfigNode::Kind::Null;
+    value = parse(assignment.substr(eq + 1), from.file, false);
   }
   std::string walked;
   std::stringstream ss(path);

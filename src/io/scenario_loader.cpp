@@ -214,22 +214,18 @@ ComposedUrdf readParts(const ConfigReader& r, const std::string& robot_name, Sce
   }
 }
 
-bool isSet(const ConfigReader& r, const char* key) {
-  return r.has(key) && r.at(key).node().kind != ConfigNode::Kind::Null;
-}
-
 // Returns the plant's input names, from the Plant built to check the description.
 std::vector<std::string> readPlant(const ConfigReader& r, Scenario& s) {
   r.expectKeys({"urdf", "parts", "name", "root", "coulomb_width", "platform_tilt", "motors", "drives",
                 "thrusters", "sensor", "bodies"});
   if (auto root = r.optional("root")) s.root = parseRootJoint(root->choice({"fixed", "planar", "floating"}));
   // `urdf: ~` drops an included single URDF, so that a file can compose its plant instead.
-  if (isSet(r, "urdf") && isSet(r, "parts"))
+  if (r.has("urdf") && r.has("parts"))
     throw r.error("sets both urdf and parts", "one of them (urdf: ~ drops an included urdf)");
   Model model;
   std::vector<std::string> generated_sensor;
   std::string urdf_name;  // as messages name the plant's URDF
-  if (isSet(r, "parts")) {
+  if (r.has("parts")) {
     ComposedUrdf composed = readParts(r.at("parts"), r.has("name") ? r.at("name").string() : "", s);
     model = std::move(composed.model);
     generated_sensor = std::move(composed.sensor_joints);

@@ -175,10 +175,14 @@ Transform Plant::sensorFrame(ConstVectorRef q) {
 
 Wrench6 Plant::sensorWrench(ConstVectorRef q, ConstVectorRef v) {
   if (!hasSensor()) throw PlantError("sensorWrench: the plant has no force-torque sensor");
+  SensorAxes S;
+  return springWrench(q, v, sensorFrame(q).inverse(), S);  // sensorFrame runs the kinematics
+}
+
+Wrench6 Plant::springWrench(ConstVectorRef q, ConstVectorRef v, const Transform& X_ew, SensorAxes& S) const {
   const Model& model = desc_.model;
-  const Transform X_ew = sensorFrame(q).inverse();  // runs the kinematics for the axes below
   const int m = static_cast<int>(sensor_bodies_.size());
-  Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> S(6, m);  // joint axes in e, [F; τ] pairing
+  S.resize(6, m);  // joint axes in e, [F; τ] pairing
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> sigma(m);
   for (int k = 0; k < m; ++k) {
     const Joint& j = model.joint(sensor_bodies_[k]);
@@ -205,19 +209,14 @@ Wrench6 Plant::sensorWrench(ConstVectorRef q, ConstVectorRef v, ConstVectorRef q
   rnea(model, data_, q, v, qdd, {.external = external_});
   const int tip = sensor_bodies_.back();
   const Force f_tip = data_.f[tip];
-  const Wrench6 springs = sensorWrench(q, v);  // runs the kinematics: X_world is current
-  const Transform X_ew = sensorFrame(q).inverse();
+  const Transform X_ew = sensorFrame(q).inverse();  // runs the kinematics once for both parts
+  SensorAxes S;
+  const Wrench6 springs = springWrench(q, v, X_ew, S);
   const Force load = (X_ew * data_.X_world[tip]).act(f_tip);
   Wrench6 transmitted;
   transmitted << -load.linear, -load.angular;
   // Keep the springs' reading on the axes they carry; take the rest from the constraint.
-  Eigen::Matrix<double, 6, 3> S;
-  for (int k = 0; k < 3; ++k) {
-    const Joint& j = model.joint(sensor_bodies_[k]);
-    const Motion s = (X_ew * (data_.X_world[j.parent] * j.placement)).act(jointAxisMotion(j));
-    S.col(k) << s.linear, s.angular;
-  }
-  const Eigen::Matrix3d StS = S.transpose() * S;
+  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> StS = S.transpose() * S;
   const Wrench6 out_of_plane = transmitted - S * StS.ldlt().solve(S.transpose() * transmitted);
   return springs + out_of_plane;
 }

@@ -107,6 +107,10 @@ class Plant final : public SecondOrderSystem {
   [[nodiscard]] Data& data() { return data_; }
 
  private:
+  using SensorAxes = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6>;
+  // The springs' reading, with the kinematics already run and e given; S gets the joint axes in e.
+  Wrench6 springWrench(ConstVectorRef q, ConstVectorRef v, const Transform& X_ew, SensorAxes& S) const;
+
   PlantDescription desc_;
   Data data_;
   std::vector<int> drive_dof_;
