@@ -169,14 +169,13 @@ TEST(ComputedTorqueTracker, FollowsAKnownTrajectory) {
   RecordProperty("relative_error_first_0.5s", std::to_string(start));
 }
 
-// A constant push on the SR (two thrusters): FF moves the platform with the SR, but a PID on
-// force against a velocity-like drive is type 1 in the platform's velocity: the interface
-// keeps F = a/(g kᵢ), the SR seeing an added mass 1/(g kᵢ) (g: the axis's speed per volt).
-TEST(ForceFeedback, ConstantPushLeavesTheAddedMassThePidPredicts) {
-  PlantDescription d = planarTestbedDescription();
-  Plant plant(d);
-  RunSpec spec = runSpec(plant, 4.0);
-  const double thrust = 0.05;  // N along +x: T7 and T8 (III.10)
+// The campaign's FF (experiments/planar_campaign.yaml), with a double integral of `kii` on
+// the force, under a constant push of `thrust` N along +x (T7 and T8, III.10): the mean
+// interface force F_x after 3 s of a 4 s run.
+constexpr double kForceKi = 1500;  // the campaign's kᵢ on force, V/(N s)
+
+double lateInterfaceForce(const PlantDescription& d, double thrust, double kii) {
+  RunSpec spec = runSpec(Plant(d), 4.0);
   for (InputSpec& in : spec.inputs) {
     if (in.name == "T7" || in.name == "T8") {
       in.min = 0, in.max = 1;
@@ -185,25 +184,35 @@ TEST(ForceFeedback, ConstantPushLeavesTheAddedMassThePidPredicts) {
   }
   Simulation sim(d, spec, exactEncoders(d));
   ForceFeedbackConfig ff;
-  ff.force = {.kp = 0.1, .ki = 1500};  // the campaign's (experiments/planar_campaign.yaml)
+  ff.force = {.kp = 0.1, .ki = kForceKi};
   ff.force_filter = 0.02;
+  ff.force_kii = kii;
   ff.torque = {.kp = 4, .ki = 1200};
   sim.addController(std::make_unique<ForceFeedbackController>(sim.controlContext(), ff));
-  const int fx = sim.properties().find("/ft/wrench/fx").value().index;
+  const Property fx = sim.properties().find("/ft/wrench/fx").value();
   double late = 0;
   int samples = 0;
   sim.run([&](double t) {
-    if (t > 3.0) late += sim.properties().value({fx}), ++samples;
+    if (t > 3.0) late += sim.properties().value(fx), ++samples;
   });
-  late /= samples;
+  return late / samples;
+}
+
+// A constant push on the SR: FF moves the platform with the SR, but a PID on force against a
+// velocity-like drive is type 1 in the platform's velocity: the interface keeps F = a/(g kᵢ),
+// the SR seeing an added mass 1/(g kᵢ) (g: the axis's speed per volt).
+TEST(ForceFeedback, ConstantPushLeavesTheAddedMassThePidPredicts) {
+  const PlantDescription d = planarTestbedDescription();
+  const double thrust = 0.05;
+  const double late = lateInterfaceForce(d, thrust, 0.0);
   // g from the drive: dF/dV = η N C/R against dF/dq̇ = η N² C²/R + the joint's viscous friction.
   const DcDrive& x = d.drives[0].drive;
   const double eta = x.transmission.efficiency, N = x.transmission.ratio, C = x.motor.torque_constant,
                R = x.motor.resistance;
-  const Model& m = plant.model();
+  const Model& m = d.model;
   const double g =
       (eta * N * C / R) / (eta * N * N * C * C / R + m.joint(*m.jointId("rp_x")).viscous_friction);
-  const double added = 1.0 / (g * ff.force.ki);
+  const double added = 1.0 / (g * kForceKi);
   // The spring's far side: the SR and the sensor's own links (the subtree of ft_x's child).
   double carried = 0;
   for (int i = *m.bodyId("ft_link_x"); i < m.nbodies(); ++i) carried += m.inertia(i).mass;
@@ -216,32 +225,8 @@ TEST(ForceFeedback, ConstantPushLeavesTheAddedMassThePidPredicts) {
 // The same push with a double integral on the force (type 2 in the platform's velocity):
 // the interface force goes to zero, the added mass with it.
 TEST(ForceFeedback, TypeTwoLoopDrivesAConstantPushsInterfaceForceToZero) {
-  PlantDescription d = planarTestbedDescription();
-  Plant plant(d);
-  RunSpec spec = runSpec(plant, 4.0);
-  for (InputSpec& in : spec.inputs) {
-    if (in.name == "T7" || in.name == "T8") {
-      in.min = 0, in.max = 1;
-      in.excitation.value = 0.025;  // 0.05 N along +x
-    }
-  }
-  const auto lateForce = [&](double kii) {
-    Simulation sim(d, spec, exactEncoders(d));
-    ForceFeedbackConfig ff;
-    ff.force = {.kp = 0.1, .ki = 1500};
-    ff.force_filter = 0.02;
-    ff.force_kii = kii;
-    ff.torque = {.kp = 4, .ki = 1200};
-    sim.addController(std::make_unique<ForceFeedbackController>(sim.controlContext(), ff));
-    const Property fx = sim.properties().find("/ft/wrench/fx").value();
-    double late = 0;
-    int samples = 0;
-    sim.run([&](double t) {
-      if (t > 3.0) late += sim.properties().value(fx), ++samples;
-    });
-    return late / samples;
-  };
-  const double type1 = lateForce(0.0), type2 = lateForce(1e5);
+  const PlantDescription d = planarTestbedDescription();
+  const double type1 = lateInterfaceForce(d, 0.05, 0.0), type2 = lateInterfaceForce(d, 0.05, 1e5);
   EXPECT_GT(type1, 1e-3);                    // the PID's 3.1 mN (the test above)
   EXPECT_LT(std::abs(type2), 1e-2 * type1);  // gone to zero, within 1 % of it
   RecordProperty("type2_interface_force", std::to_string(type2));
