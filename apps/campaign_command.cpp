@@ -16,6 +16,7 @@
 #include "freefloat/experiment/campaign_report.hpp"
 #include "freefloat/experiment/planar_campaign.hpp"
 #include "freefloat/experiment/planar_lab.hpp"
+#include "freefloat/experiment/spatial_report.hpp"
 
 #ifndef FREEFLOAT_EXPERIMENTS_DIR
 #define FREEFLOAT_EXPERIMENTS_DIR "experiments"
@@ -27,6 +28,7 @@ namespace {
 
 constexpr const char* kHelp = R"(Usage: freefloat campaign planar [OPTIONS]
        freefloat campaign planar-lab [OPTIONS]
+       freefloat campaign spatial [OPTIONS]
 
 Runs the planar campaign (docs/campaign.md): for each excitation set, the ASR and the MSR
 free-floating (AT, MT), HIL tracking of each on the testbed carrying the ASR (HIL-ASR-AT,
@@ -54,6 +56,14 @@ and a misaligned platform) once per controller variant, and writes lab.md, lab.j
 series and lab_figure.svg to DIR (default campaign-planar-lab): RMS forces and torque as
 read, RMS CoM speed, CoM drift, beside the thesis's hardware table. --set duration=600 is the
 long-run drift study. Options: --lab FILE, --set, --jobs, --out, --no-figures.
+
+spatial runs the 19-coordinate spatial testbed (experiments/spatial_campaign.yaml: the iiwa
+platform, the 6-axis Mini40, the 6-DOF-arm SR; III.62-87): for each set of
+experiments/spatial_sets.yaml the SR free-floating (FREE), gravity-compensated force feedback
+by the transpose Jacobian (FF-TJ, the thesis's) and in operational space (FF-OS, ours), and
+writes sets.csv, summary.md, summary.json (pos_rms, euler_rms, joint_rms, dp_rms, dh_rms per
+emulation) and figures/ (Figure 4.11) to DIR (default campaign-spatial). Options:
+--campaign FILE, --set, --jobs, --out, --no-figures.
 )";
 
 std::vector<int> parseSetList(const std::string& text) {
@@ -104,6 +114,44 @@ int labCommand(ArgumentCursor& cursor) {
   return static_cast<int>(kOk);
 }
 
+int spatialCommand(ArgumentCursor& cursor) {
+  std::string campaign_file = std::string(FREEFLOAT_EXPERIMENTS_DIR) + "/spatial_campaign.yaml";
+  std::vector<std::string> overrides;
+  std::string out = "campaign-spatial";
+  int jobs = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+  ReportOptions report;
+  while (cursor.next()) {
+    const std::string& n = cursor.name();
+    if (n == "-h" || n == "--help") {
+      std::cout << kHelp;
+      return static_cast<int>(kOk);
+    }
+    if (n == "--campaign")
+      campaign_file = cursor.value();
+    else if (n == "--set")
+      overrides.push_back(cursor.value());
+    else if (n == "--jobs")
+      jobs = static_cast<int>(parseNumber("--jobs", cursor.value()));
+    else if (n == "--out")
+      out = cursor.value();
+    else if (n == "--no-figures")
+      report.figures = false;
+    else
+      throw UsageError("unknown option '" + n + "' (see freefloat campaign --help)");
+  }
+  if (jobs < 1) throw UsageError("--jobs: expected a number >= 1");
+  const SpatialCampaign campaign = loadSpatialCampaign(campaign_file, overrides);
+  if (report.figures && !programAvailable(report.gnuplot))
+    throw std::runtime_error("gnuplot not found (scripts/setup.sh installs it); or use --no-figures");
+  const SpatialOutcome outcome = runSpatialCampaign(campaign, jobs);
+  writeSpatialReport(campaign, outcome, out, report);
+  std::ifstream summary(std::filesystem::path(out) / "summary.md");
+  std::cout << summary.rdbuf() << "\nwritten to " << out << "/ (" << std::setprecision(4) << outcome.simulated
+            << " simulated s in " << outcome.wall << " s wall, " << outcome.simulated / outcome.wall
+            << " simulated s per wall s, " << jobs << " jobs)\n";
+  return static_cast<int>(kOk);
+}
+
 }  // namespace
 
 int campaignCommand(std::span<const std::string> args) {
@@ -114,9 +162,10 @@ int campaignCommand(std::span<const std::string> args) {
       return args.empty() ? static_cast<int>(kUsage) : static_cast<int>(kOk);
     }
     if (cursor.name() == "planar-lab") return labCommand(cursor);
+    if (cursor.name() == "spatial") return spatialCommand(cursor);
     if (cursor.name() != "planar")
       throw UsageError("unknown campaign '" + cursor.name() +
-                       "'; expected planar or planar-lab (see --help)");
+                       "'; expected planar, planar-lab or spatial (see --help)");
     std::string campaign_file = std::string(FREEFLOAT_EXPERIMENTS_DIR) + "/planar_campaign.yaml";
     std::vector<std::string> overrides;
     std::vector<int> only;

@@ -1,13 +1,9 @@
 #include "freefloat/experiment/planar_campaign.hpp"
 
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <exception>
 #include <memory>
-#include <mutex>
 #include <numbers>
-#include <thread>
 
 #include "freefloat/control/joint_pd.hpp"
 #include "freefloat/io/config_reader.hpp"
@@ -15,6 +11,8 @@
 #include "freefloat/multibody/model_error.hpp"
 #include "freefloat/multibody/momentum.hpp"
 #include "freefloat/sim/simulation.hpp"
+#include "parallel_sets.hpp"
+#include "run_inputs.hpp"
 
 namespace freefloat {
 
@@ -66,33 +64,6 @@ namespace {
 
 bool isFreeFloating(PlanarRun r) { return r == PlanarRun::AT || r == PlanarRun::MT; }
 bool isHil(PlanarRun r) { return r == PlanarRun::HilAt || r == PlanarRun::HilMt; }
-
-// The run's inputs: every plant input saturated at its drive's supply or its thruster's
-// range, the set's excitation on those it names (none in HIL: the tracker drives the SR's
-// joints and the reference carries the thrusters' effect).
-std::vector<InputSpec> inputSpecs(const PlantDescription& d, const ExcitationSet& set, bool excite) {
-  std::vector<InputSpec> specs;
-  for (const DriveSpec& drive : d.drives)
-    specs.push_back({.name = "V:" + drive.joint,
-                     .min = -drive.drive.motor.voltage_limit,
-                     .max = drive.drive.motor.voltage_limit});
-  for (const Thruster& t : d.thrusters.thrusters())
-    specs.push_back(
-        {.name = "T" + std::to_string(specs.size() - d.drives.size() + 1), .min = 0.0, .max = t.max_thrust});
-  if (excite)
-    for (const InputExcitation& e : set.inputs)
-      for (InputSpec& s : specs)
-        if (s.name == e.input) s.excitation = e.excitation;
-  return specs;
-}
-
-// Ideal instruments (the thesis's simulations): the true wrench, exact encoders on every
-// driven joint.
-InstrumentsDescription idealInstruments(const PlantDescription& d) {
-  InstrumentsDescription in;
-  for (const DriveSpec& drive : d.drives) in.encoders.push_back({drive.joint, Encoder(1.0), true});
-  return in;
-}
 
 // Reads the SR's base pose, joints and momentum off either plant.
 class SrRecorder {
@@ -243,42 +214,25 @@ CampaignOutcome runPlanarCampaign(const PlanarCampaign& campaign, int jobs, std:
   const int total = static_cast<int>(campaign.sets.size());
   CampaignOutcome outcome;
   outcome.sets.resize(campaign.sets.size());
-  std::atomic<int> next{0};
-  std::mutex mutex;
-  int done = 0;
-  std::exception_ptr failure;
-  const auto worker = [&] {
-    for (int i = next++; i < total; i = next++) {
-      const ExcitationSet& set = campaign.sets[static_cast<std::size_t>(i)];
-      try {
-        SetOutcome& o = outcome.sets[static_cast<std::size_t>(i)];
-        std::shared_ptr<ReferenceTrajectory> at_rates, mt_rates;
-        const SrTrajectory at = simulate(campaign, set, PlanarRun::AT, {}, &at_rates);
-        const SrTrajectory mt = simulate(campaign, set, PlanarRun::MT, {}, &mt_rates);
-        std::vector<SrTrajectory> runs{at, mt, simulate(campaign, set, PlanarRun::HilAt, at_rates),
-                                       simulate(campaign, set, PlanarRun::HilMt, mt_rates)};
-        for (PlanarRun r : {PlanarRun::Ff, PlanarRun::FfCom, PlanarRun::Ff2})
-          runs.push_back(simulate(campaign, set, r));
-        for (std::size_t k = 0; k < kComparedRuns.size(); ++k) o.metrics[k] = compare(runs[k + 2], at);
-        o.simulated = static_cast<double>(runs.size()) * campaign.duration;
-        if (std::find(keep.begin(), keep.end(), set.number) != keep.end()) o.runs = std::move(runs);
-      } catch (const std::exception& e) {
-        const std::lock_guard lock(mutex);
-        if (!failure)
-          failure = std::make_exception_ptr(
-              std::runtime_error("set " + std::to_string(set.number) + " '" + set.name + "': " + e.what()));
-        next = total;  // stop handing out sets
-      }
-      const std::lock_guard lock(mutex);
-      ++done;
-      if (progress) progress(done, total);
-    }
+  const auto run_set = [&](int i) {
+    const ExcitationSet& set = campaign.sets[static_cast<std::size_t>(i)];
+    SetOutcome& o = outcome.sets[static_cast<std::size_t>(i)];
+    std::shared_ptr<ReferenceTrajectory> at_rates, mt_rates;
+    const SrTrajectory at = simulate(campaign, set, PlanarRun::AT, {}, &at_rates);
+    const SrTrajectory mt = simulate(campaign, set, PlanarRun::MT, {}, &mt_rates);
+    std::vector<SrTrajectory> runs{at, mt, simulate(campaign, set, PlanarRun::HilAt, at_rates),
+                                   simulate(campaign, set, PlanarRun::HilMt, mt_rates)};
+    for (PlanarRun r : {PlanarRun::Ff, PlanarRun::FfCom, PlanarRun::Ff2})
+      runs.push_back(simulate(campaign, set, r));
+    for (std::size_t k = 0; k < kComparedRuns.size(); ++k) o.metrics[k] = compare(runs[k + 2], at);
+    o.simulated = static_cast<double>(runs.size()) * campaign.duration;
+    if (std::find(keep.begin(), keep.end(), set.number) != keep.end()) o.runs = std::move(runs);
   };
-  std::vector<std::thread> threads;
-  for (int k = 1; k < std::max(1, jobs); ++k) threads.emplace_back(worker);
-  worker();
-  for (std::thread& t : threads) t.join();
-  if (failure) std::rethrow_exception(failure);
+  const auto set_name = [&](int i) {
+    const ExcitationSet& set = campaign.sets[static_cast<std::size_t>(i)];
+    return "set " + std::to_string(set.number) + " '" + set.name + "'";
+  };
+  runSetsInParallel(total, jobs, run_set, set_name, progress);
   for (const SetOutcome& s : outcome.sets) outcome.simulated += s.simulated;
   outcome.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return outcome;

@@ -216,8 +216,8 @@ ComposedUrdf readParts(const ConfigReader& r, const std::string& robot_name, Sce
 
 // Returns the plant's input names, from the Plant built to check the description.
 std::vector<std::string> readPlant(const ConfigReader& r, Scenario& s) {
-  r.expectKeys({"urdf", "parts", "name", "root", "coulomb_width", "platform_tilt", "motors", "drives",
-                "thrusters", "sensor", "bodies"});
+  r.expectKeys({"urdf", "parts", "name", "root", "gravity", "coulomb_width", "platform_tilt", "motors",
+                "drives", "thrusters", "sensor", "bodies"});
   if (auto root = r.optional("root")) s.root = parseRootJoint(root->choice({"fixed", "planar", "floating"}));
   // `urdf: ~` drops an included single URDF, so that a file can compose its plant instead.
   if (r.has("urdf") && r.has("parts"))
@@ -239,6 +239,8 @@ std::vector<std::string> readPlant(const ConfigReader& r, Scenario& s) {
     model = loadUrdf(s.urdf.string(), {s.root});
     urdf_name = urdf.string();
   }
+
+  if (auto g = r.optional("gravity")) model = model.withGravity(vector3(*g));  // [0, 0, 0]: in orbit
 
   if (auto bodies = r.optional("bodies")) {
     for (const std::string& name : bodies->keys()) {

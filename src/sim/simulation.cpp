@@ -140,10 +140,12 @@ void Simulation::addController(std::unique_ptr<Controller> controller) {
   for (int out : controller->outputs()) {
     if (out < 0 || out >= plant_.nu())
       throw std::invalid_argument("run: a controller output is not an input");
-    for (const auto& other : controllers_)
-      for (int taken : other->outputs())
-        if (taken == out)
-          throw std::invalid_argument("run: two controllers command input " + spec_.inputs[out].name);
+    if (!controller->additive())
+      for (const auto& other : controllers_)
+        if (!other->additive())
+          for (int taken : other->outputs())
+            if (taken == out)
+              throw std::invalid_argument("run: two controllers command input " + spec_.inputs[out].name);
   }
   const PropertyBlock block{tree_.size(), static_cast<int>(controller->signals().size())};
   for (const ControllerSignal& s : controller->signals()) tree_.add("/controller/" + s.name, s.unit);
@@ -217,12 +219,15 @@ RunSummary Simulation::run(const std::function<void(double)>& progress) {
     try {
       measure(t);
       // The controllers read the sample and command their inputs; the loop saturates.
-      for (const auto& c : controllers_) {
-        const std::span<const int> out = c->outputs();
-        const std::span<double> command(command_.data(), out.size());
-        c->update(measurement_, command);
-        for (std::size_t k = 0; k < out.size(); ++k) u_[out[k]] = command[k];
-      }
+      for (const bool additive : {false, true})
+        for (const auto& c : controllers_) {
+          if (c->additive() != additive) continue;
+          const std::span<const int> out = c->outputs();
+          const std::span<double> command(command_.data(), out.size());
+          c->update(measurement_, command);
+          for (std::size_t k = 0; k < out.size(); ++k)
+            u_[out[k]] = additive ? u_[out[k]] + command[k] : command[k];
+        }
       for (std::size_t k = 0; k < spec_.inputs.size(); ++k) {
         const InputSpec& in = spec_.inputs[k];
         u_[static_cast<Eigen::Index>(k)] = std::clamp(u_[static_cast<Eigen::Index>(k)], in.min, in.max);

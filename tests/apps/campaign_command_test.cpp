@@ -147,8 +147,39 @@ TEST(CampaignCommand, LabRunWritesItsTableAndTheRegulatorsHoldTheCentreOfMass) {
   fs::remove_all(dir);
 }
 
+// The spatial campaign, shortened: every file, and summary.json's keys for both emulations.
+TEST(CampaignCommand, SpatialWritesItsSummaryAndFigure) {
+  const fs::path dir = fs::temp_directory_path() / "freefloat_campaign_spatial";
+  fs::remove_all(dir);
+  const CommandResult r =
+      runFreefloat("campaign spatial --campaign " + std::string(FREEFLOAT_SOURCE_DIR) +
+                   "/experiments/spatial_campaign.yaml --set duration=0.5 --out " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("| pos_rms position (m) | 2.700e-02 |"));
+  for (const char* f :
+       {"sets.csv", "summary.md", "summary.json", "figures/fig4_11_series.csv",
+        "figures/fig4_11_position.svg", "figures/fig4_11_euler.svg", "figures/fig4_11_joints.svg"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  std::ifstream in(dir / "summary.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  for (const char* run : {"FF-TJ", "FF-OS"}) {
+    for (const char* k : {"pos_rms", "euler_rms", "joint_rms", "dp_rms", "dh_rms"})
+      EXPECT_GT(j[run][k].get<double>(), 0.0) << run << " " << k;
+    EXPECT_EQ(j[run]["duration_s"], 0.5);
+  }
+  // A bad law is reported before anything runs, naming the key.
+  const CommandResult bad = runFreefloat(
+      "campaign spatial --campaign " + std::string(FREEFLOAT_SOURCE_DIR) +
+      "/experiments/spatial_campaign.yaml --set ff_tj.law=admittance --out " + (dir / "bad").string());
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_THAT(bad.out, HasSubstr("ff_tj.law"));
+  EXPECT_FALSE(fs::exists(dir / "bad"));
+  fs::remove_all(dir);
+}
+
 TEST(CampaignCommand, UsageErrors) {
-  EXPECT_EQ(runFreefloat("campaign spatial").status, 2);
+  EXPECT_EQ(runFreefloat("campaign orbital").status, 2);
+  EXPECT_EQ(runFreefloat("campaign spatial --jobs 0").status, 2);
   EXPECT_EQ(runFreefloat("campaign planar --jobs 0").status, 2);
   EXPECT_EQ(runFreefloat("campaign planar --only 99 --campaign " + campaign()).status, 2);
   const CommandResult help = runFreefloat("campaign --help");

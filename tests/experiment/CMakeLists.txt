@@ -2,3 +2,6 @@
 freefloat_parallel_test(parallel_tests
   parallel_test.cpp)
 target_link_libraries(parallel_tests PRIVATE freefloat_experiment)
+freefloat_test(spatial_testbed_tests
+  spatial_test.cpp)
+target_link_libraries(spatial_testbed_tests PRIVATE freefloat_experiment)

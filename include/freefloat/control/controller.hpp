@@ -39,6 +39,10 @@ class Controller {
 
   /// The inputs it commands (indices into u), in the order update() writes them.
   [[nodiscard]] virtual std::span<const int> outputs() const = 0;
+  /// True: its commands are added to what the inputs get otherwise (their excitation, or the
+  /// command of a controller that is not additive), as III.81 augments the SR's own inputs
+  /// with gravity torques. The loop ticks additive controllers after the others.
+  [[nodiscard]] virtual bool additive() const { return false; }
   /// Internal signals (errors, estimates, integrator states) and their current values.
   [[nodiscard]] virtual std::vector<ControllerSignal> signals() const { return {}; }
   [[nodiscard]] virtual std::span<const double> signalValues() const { return {}; }

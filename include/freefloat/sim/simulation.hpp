@@ -51,8 +51,9 @@ class Simulation {
   /// their saturation, the encoders of the instruments.
   [[nodiscard]] ControlContext controlContext() const;
   /// Adds a controller, ticked at the control period after the instruments are sampled; its
-  /// outputs replace those inputs' excitation. Needs instruments (what it reads); throws
-  /// std::invalid_argument without them or when two controllers command one input. Its
+  /// outputs replace those inputs' excitation, or add to it (Controller::additive). Needs
+  /// instruments (what it reads); throws std::invalid_argument without them or when two
+  /// controllers that are not additive command one input. Its
   /// signals are published as /controller/NAME; call before openLog.
   void addController(std::unique_ptr<Controller> controller);
 

@@ -1,0 +1,37 @@
+# The spatial campaign (III.62-III.87, Figure 4.11): `freefloat campaign spatial` runs it.
+# Every key: docs/campaign.md. Paths are relative to this file.
+name: spatial emulation, 19 coordinates
+testbed: ../models/spatial_testbed.yaml           # iiwa 14 RP, 6-axis Mini40, SR with a 6-DOF arm
+space_robot: ../models/space_robot_spatial.yaml   # the SR alone, free-flyer root, zero g
+sets: spatial_sets.yaml
+duration: 5             # s per run, as the thesis's
+control_period: 0.001   # s: 1 kHz (the iiwa's FRI rate)
+integrator: {kind: dopri5, rtol: 1.0e-6, atol: 1.0e-8}
+space_robot_frame: {base: sr_base, joints: [sr_joint1, sr_joint2, sr_joint3, sr_joint4, sr_joint5, sr_joint6]}
+platform_joints: [rp_joint1, rp_joint2, rp_joint3, rp_joint4, rp_joint5, rp_joint6, rp_joint7]
+start:
+  # rad. The flange points up (q2 − q4 + q6 = 0), the elbow bent, every joint far from its limits.
+  platform: [0, 0.5, 0, 1.4, 0, 0.9, 0]
+  space_robot: [0, 0.5, 1.0, 0, 0.5, 0]
+joint_gravity_compensation: true   # III.75-81 on the SR's joints
+ff_tj:                  # (a) the thesis's: PID → task wrench W → τ = ĝ + Jᵀ W (III.84-85)
+  law: transpose_jacobian
+  # N per N and N m per N m. The sensor (8.2e6 N/m, 1.1e7 N/m in z) against the platform's
+  # few kg at e puts the interface mode at 300-500 Hz: unfiltered, kp ≳ 1 goes unstable at
+  # 1 kHz; through 30 ms, kp 3 holds and 10 does not; kp 2 tracks best (docs/campaign.md).
+  force:  {kp: 2, ki: 0, kd: 0}
+  torque: {kp: 3, ki: 0, kd: 0}
+  posture: {kp: 1, kd: 1}           # N m/rad, N m s/rad, in the null space
+  input_filter: 0.03                # s
+  velocity_filter: 0.002            # s
+  sensor_deflection: true           # the expected wrench with the sensor's tilt (ours; III.70 ignores it)
+ff_os:                  # (b) ours: PID → e's desired acceleration, realised by the platform model
+  law: operational_space
+  force:  {kp: 0.1, ki: 0, kd: 0}   # m/s² per N: 1/kp = 10 kg is the quasi-static added mass
+  torque: {kp: 1, ki: 0, kd: 0}     # rad/s² per N m
+  posture: {kp: 4, kd: 4}           # 1/s², 1/s, in the null space
+  input_filter: 0.03
+  velocity_filter: 0.002
+  sensor_deflection: true
+servo: {kp: 12, kd: 0.5}   # the SR's joint servo (tracking sets), V/rad and V s/rad
+figures: {set: 1}

@@ -1,0 +1,242 @@
+#include "freefloat/experiment/spatial_campaign.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "freefloat/control/joint_gravity_compensation.hpp"
+#include "freefloat/control/joint_pd.hpp"
+#include "freefloat/multibody/momentum.hpp"
+#include "freefloat/multibody/rnea.hpp"
+#include "freefloat/sim/simulation.hpp"
+#include "parallel_sets.hpp"
+#include "run_inputs.hpp"
+
+namespace freefloat {
+
+const char* runKey(SpatialRun run) {
+  switch (run) {
+    case SpatialRun::Free:
+      return "FREE";
+    case SpatialRun::FfTj:
+      return "FF-TJ";
+    case SpatialRun::FfOs:
+      return "FF-OS";
+  }
+  return "?";
+}
+
+std::array<double, 5> values(const SpatialMetrics& m) {
+  return {m.pos_rms, m.euler_rms, m.joint_rms, m.dp_rms, m.dh_rms};
+}
+
+SpatialMetrics compare(const SpatialTrajectory& run, const SpatialTrajectory& reference) {
+  const Eigen::Index n = std::min(run.position.rows(), reference.position.rows());
+  if (n == 0) throw std::invalid_argument("compare: an empty trajectory");
+  // √Σ over the columns of each column's RMS error: the norm of the RMS errors.
+  const auto norm = [n](const MatrixX& a, const MatrixX& b, Eigen::Index first, Eigen::Index cols) {
+    return std::sqrt((a.block(0, first, n, cols) - b.block(0, first, n, cols)).squaredNorm() /
+                     static_cast<double>(n));
+  };
+  SpatialMetrics m;
+  m.pos_rms = norm(run.position, reference.position, 0, 3);
+  m.euler_rms = norm(run.euler, reference.euler, 0, 3);
+  m.joint_rms = norm(run.joints, reference.joints, 0, run.joints.cols());
+  m.dp_rms = norm(run.momentum, reference.momentum, 0, 3);
+  m.dh_rms = norm(run.momentum, reference.momentum, 3, 3);
+  return m;
+}
+
+namespace {
+
+int jointQ(const Model& m, const std::string& joint) {
+  const auto id = m.jointId(joint);
+  if (!id) throw std::invalid_argument("spatial campaign: no joint '" + joint + "' in " + m.name());
+  return m.joint(*id).idx_q;
+}
+
+int bodyOf(const Model& m, const std::string& body) {
+  const auto id = m.bodyId(body);
+  if (!id) throw std::invalid_argument("spatial campaign: no body '" + body + "' in " + m.name());
+  return *id;
+}
+
+// XYZ Euler angles of III.64: R = R_z(ψ) R_y(θ) R_x(φ).
+Vector3 eulerXyz(const Matrix3& R) {
+  return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)),
+          std::atan2(R(1, 0), R(0, 0))};
+}
+
+// Reads the SR's base pose, joints and momentum off either plant.
+class SpatialRecorder {
+ public:
+  SpatialRecorder(const SpatialCampaign& c, const Model& model, long samples)
+      : model_(model), data_(model_), base_(bodyOf(model_, c.base_body)) {
+    for (const std::string& j : c.sr_joints) joint_q_.push_back(jointQ(model_, j));
+    const auto n = static_cast<Eigen::Index>(samples);
+    out_.t.reserve(static_cast<std::size_t>(samples));
+    out_.position.resize(n, 3);
+    out_.euler.resize(n, 3);
+    out_.joints.resize(n, static_cast<Eigen::Index>(joint_q_.size()));
+    out_.momentum.resize(n, 6);
+  }
+
+  void record(double t, const VectorX& q, const VectorX& v) {
+    const auto k = static_cast<Eigen::Index>(out_.t.size());
+    if (k >= out_.position.rows()) return;
+    out_.t.push_back(t);
+    const Force h = momentum(model_, data_, q, v, base_);  // runs the kinematics
+    const Transform& X = data_.X_world[base_];
+    if (k == 0) start_ = X.translation;
+    Vector3 euler = eulerXyz(X.rotation);
+    if (k > 0)  // unwrapped
+      for (int a = 0; a < 3; ++a)
+        euler[a] = previous_[a] + std::remainder(euler[a] - previous_[a], 2.0 * std::numbers::pi);
+    previous_ = euler;
+    out_.position.row(k) = (X.translation - start_).transpose();
+    out_.euler.row(k) = euler.transpose();
+    for (std::size_t j = 0; j < joint_q_.size(); ++j)
+      out_.joints(k, static_cast<Eigen::Index>(j)) = q[joint_q_[j]];
+    out_.momentum.row(k) << h.linear.transpose(), h.angular.transpose();
+  }
+
+  SpatialTrajectory finish() {
+    const auto n = static_cast<Eigen::Index>(out_.t.size());
+    out_.position.conservativeResize(n, Eigen::NoChange);
+    out_.euler.conservativeResize(n, Eigen::NoChange);
+    out_.joints.conservativeResize(n, Eigen::NoChange);
+    out_.momentum.conservativeResize(n, Eigen::NoChange);
+    return std::move(out_);
+  }
+
+  SpatialTrajectory& trajectory() { return out_; }
+
+ private:
+  Model model_;
+  Data data_;
+  int base_;
+  std::vector<int> joint_q_;
+  Vector3 start_ = Vector3::Zero(), previous_ = Vector3::Zero();
+  SpatialTrajectory out_;
+};
+
+// The free SR's start: the base where it sits on the testbed at rest, the same arm angles.
+VectorX freeStart(const SpatialCampaign& c, const VectorX& testbed_q0) {
+  const Model& tb = c.testbed.model;
+  Data data(tb);
+  forwardKinematics(tb, data, testbed_q0);
+  const Transform& X = data.X_world[bodyOf(tb, c.base_body)];
+  const Model& sr = c.space_robot.model;
+  VectorX q = sr.neutralConfiguration();
+  const int base = bodyOf(sr, c.base_body);
+  if (sr.joint(base).type != JointType::FreeFlyer)
+    throw std::invalid_argument("spatial campaign: the space robot's base is not on a free-flyer root");
+  const int i = sr.joint(base).idx_q;
+  q.segment<3>(i) = X.translation;
+  q.segment<4>(i + 3) = Eigen::Quaterniond(X.rotation).coeffs();  // x y z w
+  for (const std::string& j : c.sr_joints) q[jointQ(sr, j)] = testbed_q0[jointQ(tb, j)];
+  return q;
+}
+
+}  // namespace
+
+VectorX spatialStart(const SpatialCampaign& c) {
+  const Model& m = c.testbed.model;
+  VectorX q = m.neutralConfiguration();
+  for (std::size_t k = 0; k < c.platform_joints.size(); ++k)
+    q[jointQ(m, c.platform_joints[k])] = c.platform_start[k];
+  for (std::size_t k = 0; k < c.sr_joints.size(); ++k) q[jointQ(m, c.sr_joints[k])] = c.sr_start[k];
+  // Each spring holds the gravity force on its coordinate, −k (d − d₀) = g(q); g depends on the
+  // deflections only through the SR's tilt, so the fixed point converges in a few steps.
+  Data data(m);
+  for (int iteration = 0; iteration < 20; ++iteration) {
+    const VectorX& g = generalizedGravity(m, data, q);
+    double change = 0.0;
+    for (const std::string& name : c.testbed.sensor_joints) {
+      const Joint& j = m.joint(*m.jointId(name));
+      const double d = j.compliance->rest - g[j.idx_v] / j.compliance->stiffness;
+      change = std::max(change, std::abs(d - q[j.idx_q]));
+      q[j.idx_q] = d;
+    }
+    if (change < 1e-15) break;
+  }
+  return q;
+}
+
+SpatialTrajectory runSpatial(const SpatialCampaign& c, const ExcitationSet& set, SpatialRun run,
+                             bool joint_compensation) {
+  const bool free = run == SpatialRun::Free;
+  const PlantDescription& description = free ? c.space_robot : c.testbed;
+  const VectorX q0 = spatialStart(c);
+  RunSpec spec;
+  spec.inputs = inputSpecs(description, set, true);
+  spec.q0 = free ? freeStart(c, q0) : q0;
+  spec.v0 = VectorX::Zero(description.model.nv());
+  spec.simulation.duration = c.duration;
+  spec.simulation.control_period = c.control_period;
+  spec.simulation.integrator = c.integrator;
+  Simulation sim(description, spec, idealInstruments(description));
+  const ControlContext context = sim.controlContext();
+  if (!set.targets.empty())
+    sim.addController(std::make_unique<JointPdController>(context, set.targets, c.servo_kp, c.servo_kd));
+  if (!free && joint_compensation && c.joint_gravity_compensation)
+    sim.addController(std::make_unique<JointGravityCompensation>(context, c.testbed, c.sr_joints));
+  if (!free)
+    sim.addController(std::make_unique<SpatialForceFeedback>(context, c.testbed,
+                                                             run == SpatialRun::FfTj ? c.ff_tj : c.ff_os));
+  const long ticks = std::lround(c.duration / c.control_period) + 1;
+  SpatialRecorder recorder(c, description.model, ticks);
+  std::vector<int> rp_dofs, rp_drives;
+  for (const std::string& j : free ? std::vector<std::string>{} : c.platform_joints) {
+    const Model& m = description.model;
+    rp_dofs.push_back(m.joint(*m.jointId(j)).idx_v);
+    for (int k = 0; k < sim.plant().ndrives(); ++k)
+      if (description.drives[static_cast<std::size_t>(k)].joint == j) rp_drives.push_back(k);
+  }
+  double speed = 0.0, torque = 0.0;
+  sim.run([&](double t) {
+    recorder.record(t, sim.q(), sim.v());
+    const Model& m = description.model;
+    for (std::size_t k = 0; k < rp_dofs.size(); ++k) {
+      const Joint& j = m.joint(*m.jointId(c.platform_joints[k]));
+      speed = std::max(speed, std::abs(sim.v()[rp_dofs[k]]) / j.limits.velocity);
+      torque = std::max(
+          torque, std::abs(sim.plant().driveOutputs()[static_cast<std::size_t>(rp_drives[k])].joint_force) /
+                      j.limits.effort);
+    }
+  });
+  SpatialTrajectory out = recorder.finish();
+  out.peak_speed_ratio = speed;
+  out.peak_torque_ratio = torque;
+  return out;
+}
+
+SpatialOutcome runSpatialCampaign(const SpatialCampaign& campaign, int jobs,
+                                  const std::function<void(int, int)>& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  SpatialOutcome outcome;
+  outcome.sets.resize(campaign.sets.size());
+  const auto run_set = [&](int i) {
+    const ExcitationSet& set = campaign.sets[static_cast<std::size_t>(i)];
+    SpatialSetOutcome& o = outcome.sets[static_cast<std::size_t>(i)];
+    std::vector<SpatialTrajectory> runs;
+    for (SpatialRun r : kSpatialRuns) runs.push_back(runSpatial(campaign, set, r));
+    for (std::size_t k = 0; k < 2; ++k) {
+      o.metrics[k] = compare(runs[k + 1], runs[0]);
+      o.peak_speed_ratio[k] = runs[k + 1].peak_speed_ratio;
+      o.peak_torque_ratio[k] = runs[k + 1].peak_torque_ratio;
+    }
+    o.simulated = static_cast<double>(runs.size()) * campaign.duration;
+    if (set.number == campaign.figure_set) o.runs = std::move(runs);
+  };
+  const auto set_name = [&](int i) {
+    const ExcitationSet& set = campaign.sets[static_cast<std::size_t>(i)];
+    return "set " + std::to_string(set.number) + " '" + set.name + "'";
+  };
+  runSetsInParallel(static_cast<int>(campaign.sets.size()), jobs, run_set, set_name, progress);
+  for (const SpatialSetOutcome& s : outcome.sets) outcome.simulated += s.simulated;
+  outcome.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return outcome;
+}
+
+}  // namespace freefloat

@@ -1,0 +1,160 @@
+// The spatial testbed (III.62-III.87): its starting state is a static equilibrium; the lab's
+// expected wrench equals the full model's reading at rest; the SR joints' gravity compensation
+// matters; both force-feedback laws stay within the thesis's 5 s numbers.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "freefloat/control/space_robot_gravity.hpp"
+#include "freefloat/experiment/spatial_campaign.hpp"
+#include "freefloat/multibody/rnea.hpp"
+
+namespace freefloat {
+namespace {
+
+std::string experiment(const std::string& file) {
+  const char* dir = std::getenv("FREEFLOAT_SOURCE_DIR");
+  return std::string(dir ? dir : ".") + "/experiments/" + file;
+}
+
+const SpatialCampaign& campaign() {
+  static const SpatialCampaign c = loadSpatialCampaign(experiment("spatial_campaign.yaml"));
+  return c;
+}
+
+// The sensor's reading in the inertial frame, as the lab turns it (III.82).
+Wrench6 inertial(const Wrench6& w, const Transform& e) {
+  Wrench6 out;
+  out << e.rotation * w.head<3>(), e.rotation * w.tail<3>();
+  return out;
+}
+
+// The drives holding the full model's gravity at q0 leave every coordinate at rest: the
+// springs carry the SR's weight at their deflections (the fixed point of spatialStart).
+TEST(SpatialStart, IsAStaticEquilibrium) {
+  const SpatialCampaign& c = campaign();
+  const VectorX q0 = spatialStart(c);
+  Plant plant(c.testbed);
+  const VectorX zero = VectorX::Zero(plant.model().nv());
+  Data data(plant.model());
+  const VectorX g = generalizedGravity(plant.model(), data, q0);
+  VectorX u = VectorX::Zero(plant.nu());
+  for (int k = 0; k < plant.ndrives(); ++k)
+    u[k] = driveVoltage(c.testbed.drives[static_cast<std::size_t>(k)].drive, g[plant.driveDof(k)], 0.0, 0.01);
+  plant.setInput(u);
+  VectorX qdd(plant.model().nv());
+  plant.acceleration(0.0, q0, zero, qdd);
+  // Round-off of O(1e2) N m torques through O(1e-3) kg m² of the lightest bodies.
+  EXPECT_LT(qdd.lpNorm<Eigen::Infinity>(), 1e-9);
+  const double tilt = q0[plant.model().joint(*plant.model().jointId("ft_ry")).idx_q];
+  EXPECT_GT(std::abs(tilt), 1e-3);  // the CoM's moment tilts the SR on the 1700 N m/rad spring
+}
+
+// III.72-74 from masses and first moments only equals what the full model's sensor reads at
+// rest: exactly at the true deflections, and to the second order in them when the lab takes
+// the deflections from the reading (deflect). The rigid sensor of III.70 misses the SR's tilt.
+TEST(ExpectedWrench, EqualsTheSensorReadingAtStaticEquilibrium) {
+  const SpatialCampaign& c = campaign();
+  const VectorX q0 = spatialStart(c);
+  Plant plant(c.testbed);
+  const Wrench6 reading = plant.sensorWrench(q0, VectorX::Zero(plant.model().nv()));
+  const Wrench6 measured = inertial(reading, plant.sensorFrame(q0));
+  SpaceRobotGravity lab(c.testbed);
+  lab.update(q0);
+  const double scale = measured.norm();
+  EXPECT_LT((lab.expectedWrench() - measured).norm(), 1e-12 * scale);
+  // III.73's form: F = Σm g down, τ the moment of that weight at the CoM, no τ_z. It counts the
+  // sensor's own links past e (10 g each) that only some of its springs carry: they bound the gap.
+  const Vector3 weight = lab.mass() * plant.model().gravity();
+  const Vector3 moment = (lab.centerOfMass() - lab.sensorFrame().translation).cross(weight);
+  double links = 0.0;
+  for (const std::string& j : c.testbed.sensor_joints)
+    links += plant.model().inertia(*plant.model().jointId(j)).mass;
+  const double g = plant.model().gravity().norm();
+  EXPECT_LT((lab.expectedWrench().head<3>() - weight).norm(), links * g);
+  EXPECT_LT((lab.expectedWrench().tail<3>() - moment).norm(), links * g * 0.01);  // within 1 cm of e
+  EXPECT_LT(std::abs(lab.expectedWrench()[5]), 1e-12 * scale);
+  // From the reading: the deflections' small-angle estimate is off by O(θ²), θ ≈ 1e-2 rad.
+  VectorX q = q0;
+  for (int d : lab.sensorDofs()) q[d] = 0.0;  // encoders only: the lab does not see them
+  lab.update(q);
+  const double rigid = (lab.expectedWrench() - measured).norm();
+  lab.deflect(reading, q);
+  lab.update(q);
+  const double deflected = (lab.expectedWrench() - measured).norm();
+  std::printf("expected vs reading: rigid sensor %.3g N(m), deflected from the reading %.3g\n", rigid,
+              deflected);
+  EXPECT_GT(rigid, 0.1);  // m g h θ ≈ 184 N × 0.5 m × 0.011 rad
+  const double theta = 0.011;
+  EXPECT_LT(deflected, rigid * theta * 10.0);
+}
+
+// The lab's model never reads the SR's inertia tensors: changing them changes nothing.
+TEST(ExpectedWrench, UsesNoInertiaTensorOfTheSpaceRobot) {
+  const SpatialCampaign& c = campaign();
+  PlantDescription other = c.testbed;
+  const Model& m = other.model;
+  for (const char* body : {"sr_base", "sr_link2", "sr_link5"}) {
+    const int id = *m.bodyId(body);
+    const Inertia& I = m.inertia(id);
+    other.model = other.model.withInertia(
+        id, Inertia::fromCenterOfMass(I.mass, I.centerOfMass(), 3.0 * I.rotationalAboutCenterOfMass()));
+  }
+  const VectorX q0 = spatialStart(c);
+  SpaceRobotGravity a(c.testbed), b(other);
+  a.update(q0);
+  b.update(q0);
+  EXPECT_EQ(a.expectedWrench(), b.expectedWrench());
+  EXPECT_EQ(a.gravityTorques(), b.gravityTorques());
+}
+
+ExcitationSet comparedSet() { return campaign().sets.front(); }
+
+// Over the thesis's 5 s, with the set docs/campaign.md compares (the arm's six joints driven
+// by sines): both laws within the thesis's RMS numbers; the SR joints' compensation on.
+TEST(SpatialEmulation, BothLawsMatchTheThesisOverFiveSeconds) {
+  const SpatialCampaign& c = campaign();
+  ASSERT_EQ(c.duration, 5.0);
+  const SpatialTrajectory free = runSpatial(c, comparedSet(), SpatialRun::Free);
+  for (SpatialRun run : {SpatialRun::FfTj, SpatialRun::FfOs}) {
+    const SpatialTrajectory t = runSpatial(c, comparedSet(), run);
+    const SpatialMetrics m = compare(t, free);
+    std::printf(
+        "%s: pos %.4g m, euler %.4g rad, joints %.4g rad, dp %.4g, dh %.4g; peak speed %.3g, torque %.3g of "
+        "limits\n",
+        runKey(run), m.pos_rms, m.euler_rms, m.joint_rms, m.dp_rms, m.dh_rms, t.peak_speed_ratio,
+        t.peak_torque_ratio);
+    EXPECT_LE(m.pos_rms, 0.027) << runKey(run);
+    EXPECT_LE(m.euler_rms, 0.136) << runKey(run);
+    EXPECT_LE(m.joint_rms, 0.051) << runKey(run);
+    EXPECT_LE(t.peak_speed_ratio, 1.0) << runKey(run);
+    EXPECT_LE(t.peak_torque_ratio, 1.0) << runKey(run);
+  }
+}
+
+// III.75-81 matters: without the SR joints' gravity torques the arm sags under its weight
+// (≈ 20 N m on joint 2 against the drive's 33 N m s/rad of back-EMF) and its joint angles
+// leave the free-floating ones far past the thesis's 0.051 rad.
+TEST(SpatialEmulation, WithoutJointGravityCompensationTheJointsDoNotTrack) {
+  const SpatialCampaign& c = campaign();
+  const SpatialTrajectory free = runSpatial(c, comparedSet(), SpatialRun::Free);
+  const SpatialMetrics on = compare(runSpatial(c, comparedSet(), SpatialRun::FfTj, true), free);
+  const SpatialMetrics off = compare(runSpatial(c, comparedSet(), SpatialRun::FfTj, false), free);
+  std::printf("joint RMS error norm: compensation on %.4g rad, off %.4g rad\n", on.joint_rms, off.joint_rms);
+  EXPECT_LE(on.joint_rms, 0.051);
+  EXPECT_GT(off.joint_rms, 0.051);
+  EXPECT_GT(off.joint_rms, 5.0 * on.joint_rms);
+}
+
+TEST(SpatialCampaignFile, ABadLawNamesItsKey) {
+  const std::vector<std::string> bad{"ff_os.law=transpose_jacobian"};
+  try {
+    (void)loadSpatialCampaign(experiment("spatial_campaign.yaml"), bad);
+    FAIL() << "no error";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("ff_os.law"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace freefloat
