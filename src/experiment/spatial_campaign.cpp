@@ -220,6 +220,7 @@ SpatialOutcome runSpatialCampaign(const SpatialCampaign& campaign, int jobs,
     const ExcitationSet& set = campaign.sets[static_cast<std::size_t>(i)];
     SpatialSetOutcome& o = outcome.sets[static_cast<std::size_t>(i)];
     std::vector<SpatialTrajectory> runs;
+    runs.reserve(kSpatialRuns.size());
     for (SpatialRun r : kSpatialRuns) runs.push_back(runSpatial(campaign, set, r));
     for (std::size_t k = 0; k < 2; ++k) {
       o.metrics[k] = compare(runs[k + 1], runs[0]);
