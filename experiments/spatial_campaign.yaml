@@ -16,21 +16,22 @@ start:
 joint_gravity_compensation: true   # III.75-81 on the SR's joints
 ff_tj:                  # (a) the thesis's: PID → task wrench W → τ = ĝ + Jᵀ W (III.84-85)
   law: transpose_jacobian
-  # N per N and N m per N m. The sensor (8.2e6 N/m, 1.1e7 N/m in z) against the platform's
-  # few kg at e puts the interface mode at 300-500 Hz: unfiltered, kp ≳ 1 goes unstable at
-  # 1 kHz; through 30 ms, kp 3 holds and 10 does not; kp 2 tracks best (docs/campaign.md).
-  force:  {kp: 2, ki: 0, kd: 0}
-  torque: {kp: 3, ki: 0, kd: 0}
+  # N per N and N m per N m; input_filter: s. The sensor (8.2e6 N/m, 1.1e7 in z) against the
+  # platform's few kg at e puts the translational interface mode at 300-500 Hz: unfiltered,
+  # force kp ≳ 1 goes unstable at 1 kHz. The torsional mode (≈ 3 Hz: the SR, ≈ 6 kg m² about e,
+  # on 1700 N m/rad) must not be filtered: through 30 ms the torque loop rings (docs/campaign.md).
+  force:  {kp: 1, ki: 0, kd: 0, input_filter: 0.03}
+  torque: {kp: 3, ki: 0, kd: 0, input_filter: 0}
   posture: {kp: 1, kd: 1}           # N m/rad, N m s/rad, in the null space
-  input_filter: 0.03                # s
   velocity_filter: 0.002            # s
   sensor_deflection: true           # the expected wrench with the sensor's tilt (ours; III.70 ignores it)
 ff_os:                  # (b) ours: PID → e's desired acceleration, realised by the platform model
   law: operational_space
-  force:  {kp: 0.1, ki: 0, kd: 0}   # m/s² per N: 1/kp = 10 kg is the quasi-static added mass
-  torque: {kp: 1, ki: 0, kd: 0}     # rad/s² per N m
+  # m/s² per N (1/kp ≈ 8 kg is the quasi-static added mass; kp 0.2 goes unstable) and rad/s²
+  # per N m, rad/s³ per N m.
+  force:  {kp: 0.12, ki: 0, kd: 0, input_filter: 0.01}
+  torque: {kp: 10, ki: 50, kd: 0, input_filter: 0}
   posture: {kp: 4, kd: 4}           # 1/s², 1/s, in the null space
-  input_filter: 0.03
   velocity_filter: 0.002
   sensor_deflection: true
 servo: {kp: 12, kd: 0.5}   # the SR's joint servo (tracking sets), V/rad and V s/rad

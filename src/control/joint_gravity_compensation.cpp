@@ -25,7 +25,10 @@ JointGravityCompensation::JointGravityCompensation(const ControlContext& context
 }
 
 void JointGravityCompensation::update(const Measurement& m, std::span<double> command) {
-  gravity_.update(configuration_.update(m));
+  // The SR's tilt on the sensor, from the reading, as in the force loop (deflect()).
+  VectorX& q = configuration_.update(m);
+  gravity_.deflect(m.wrench, q);
+  gravity_.update(q);
   const VectorX& g = gravity_.gravityTorques();
   for (std::size_t k = 0; k < dofs_.size(); ++k)  // III.81: R_m τ_g, the voltage of the torque alone
     command[k] = driveVoltage(drives_[k], g[dofs_[k]], 0.0, widths_[k]) -

@@ -77,6 +77,8 @@ void SpaceRobotGravity::update(ConstVectorRef q) {
   gravity_ = generalizedGravity(m, data, q);  // III.75; runs the kinematics
   sensor_frame_ = plant_.sensorFrame(q);
   com_ = freefloat::centerOfMass(m, data, q, tool_);
+  const Vector3 weight = mass_ * m.gravity();
+  weight_ << weight, (com_ - sensor_frame_.translation).cross(weight);
   // III.72-74: at rest each sensor spring carries the weight of what lies past it, sᵢᵀ w = −gᵢ(q).
   // Solved for w over the joints' axes in e, this is Σm g at the SR's CoM as III.73 has it, and
   // also counts the sensor's own tool-side links exactly as the reading does.

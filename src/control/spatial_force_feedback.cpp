@@ -49,8 +49,9 @@ SpatialForceFeedback::SpatialForceFeedback(const ControlContext& context, const 
       period_(context.period) {
   if (config_.platform_joints.empty())
     throw std::invalid_argument("spatial force feedback: no platform joints");
-  if (!(config_.input_filter >= 0.0) || !(config_.velocity_filter >= 0.0) || !(config_.damping >= 0.0) ||
-      !(config_.posture_kp >= 0.0) || !(config_.posture_kd >= 0.0))
+  if (!(config_.force_filter >= 0.0) || !(config_.torque_filter >= 0.0) ||
+      !(config_.velocity_filter >= 0.0) || !(config_.damping >= 0.0) || !(config_.posture_kp >= 0.0) ||
+      !(config_.posture_kd >= 0.0))
     throw std::invalid_argument("spatial force feedback: filters, damping and posture gains must be >= 0");
   const Model& m = testbed.model;
   for (const std::string& j : config_.platform_joints) {
@@ -101,8 +102,10 @@ void SpatialForceFeedback::update(const Measurement& m, std::span<double> comman
     v_[dofs_[k]] = vp_[i];
   }
   if (first_) posture_ = qp_;  // the null space holds the starting posture
-  const double alpha = first_ ? 0.0 : config_.input_filter / (config_.input_filter + period_);
-  filtered_ = alpha * filtered_ + (1.0 - alpha) * m.wrench;
+  const auto lowPass = [&](double tau) { return first_ ? 0.0 : tau / (tau + period_); };
+  const double af = lowPass(config_.force_filter), at = lowPass(config_.torque_filter);
+  filtered_.head<3>() = af * filtered_.head<3>() + (1.0 - af) * m.wrench.head<3>();
+  filtered_.tail<3>() = at * filtered_.tail<3>() + (1.0 - at) * m.wrench.tail<3>();
   first_ = false;
 
   if (config_.sensor_deflection) gravity_.deflect(filtered_, q);
@@ -189,8 +192,11 @@ void SpatialForceFeedback::operationalSpace(const Vector6& pid, const Vector6& m
   // τ = M q̈ + n − τ_passive − Jᵀ w: the SR's measured wrench on e is the platform's load.
   const VectorX& inverse = rnea(m, data, configuration_.q(), v_, a_);
   passiveJointForces(m, configuration_.q(), v_, passive_, platform_.coulombWidths());
+  // The load on e: the tool side's weight (III.73) and what the SR does beyond it (the error);
+  // not the reading itself, whose axes each miss a few of the sensor's own links.
+  const Vector6 carried = gravity_.weightWrench() + (measured - gravity_.expectedWrench());
   Vector6 load;
-  load << measured.tail<3>(), measured.head<3>();
+  load << carried.tail<3>(), carried.head<3>();
   for (std::size_t k = 0; k < dofs_.size(); ++k) {
     const auto i = static_cast<Eigen::Index>(k);
     const double tau = inverse[dofs_[k]] - passive_[dofs_[k]] - J_.col(i).dot(load);

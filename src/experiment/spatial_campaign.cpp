@@ -186,23 +186,26 @@ SpatialTrajectory runSpatial(const SpatialCampaign& c, const ExcitationSet& set,
                                                              run == SpatialRun::FfTj ? c.ff_tj : c.ff_os));
   const long ticks = std::lround(c.duration / c.control_period) + 1;
   SpatialRecorder recorder(c, description.model, ticks);
-  std::vector<int> rp_dofs, rp_drives;
-  for (const std::string& j : free ? std::vector<std::string>{} : c.platform_joints) {
-    const Model& m = description.model;
-    rp_dofs.push_back(m.joint(*m.jointId(j)).idx_v);
-    for (int k = 0; k < sim.plant().ndrives(); ++k)
-      if (description.drives[static_cast<std::size_t>(k)].joint == j) rp_drives.push_back(k);
-  }
+  // The platform's joints against their limits (testbed runs): velocity index, drive, limits.
+  struct Watched {
+    int dof, drive;
+    JointLimits limits;
+  };
+  std::vector<Watched> watched;
+  if (!free)
+    for (const std::string& j : c.platform_joints) {
+      const Joint& joint = description.model.joint(*description.model.jointId(j));
+      for (int k = 0; k < sim.plant().ndrives(); ++k)
+        if (description.drives[static_cast<std::size_t>(k)].joint == j)
+          watched.push_back({joint.idx_v, k, joint.limits});
+    }
   double speed = 0.0, torque = 0.0;
   sim.run([&](double t) {
     recorder.record(t, sim.q(), sim.v());
-    const Model& m = description.model;
-    for (std::size_t k = 0; k < rp_dofs.size(); ++k) {
-      const Joint& j = m.joint(*m.jointId(c.platform_joints[k]));
-      speed = std::max(speed, std::abs(sim.v()[rp_dofs[k]]) / j.limits.velocity);
-      torque = std::max(
-          torque, std::abs(sim.plant().driveOutputs()[static_cast<std::size_t>(rp_drives[k])].joint_force) /
-                      j.limits.effort);
+    for (const Watched& w : watched) {
+      speed = std::max(speed, std::abs(sim.v()[w.dof]) / w.limits.velocity);
+      const DriveOutput& out = sim.plant().driveOutputs()[static_cast<std::size_t>(w.drive)];
+      torque = std::max(torque, std::abs(out.joint_force) / w.limits.effort);
     }
   });
   SpatialTrajectory out = recorder.finish();

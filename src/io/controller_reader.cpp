@@ -68,22 +68,24 @@ ForceFeedbackConfig readForceFeedback(const ConfigReader& r, double gravity) {
 }
 
 SpatialForceFeedbackConfig readSpatialForceFeedback(const ConfigReader& r) {
-  r.expectKeys({"law", "platform_joints", "force", "torque", "posture", "input_filter", "velocity_filter",
-                "damping", "sensor_deflection"});
+  r.expectKeys({"law", "platform_joints", "force", "torque", "posture", "velocity_filter", "damping",
+                "sensor_deflection"});
   SpatialForceFeedbackConfig c;
   c.law = r.at("law").choice({"transpose_jacobian", "operational_space"}) == "operational_space"
               ? SpatialForceFeedbackConfig::Law::OperationalSpace
               : SpatialForceFeedbackConfig::Law::TransposeJacobian;
   if (auto p = r.optional("platform_joints"))
     for (const ConfigReader& j : p->items()) c.platform_joints.push_back(j.string());
-  c.force = readPid(r.at("force"), {"kp", "ki", "kd", "derivative_filter"});
-  c.torque = readPid(r.at("torque"), {"kp", "ki", "kd", "derivative_filter"});
+  const ConfigReader force = r.at("force"), torque = r.at("torque");
+  c.force = readPid(force, {"kp", "ki", "kd", "derivative_filter", "input_filter"});
+  c.torque = readPid(torque, {"kp", "ki", "kd", "derivative_filter", "input_filter"});
+  if (auto v = force.optional("input_filter")) c.force_filter = v->nonNegative("s");
+  if (auto v = torque.optional("input_filter")) c.torque_filter = v->nonNegative("s");
   if (auto p = r.optional("posture")) {
     p->expectKeys({"kp", "kd"});
     if (auto v = p->optional("kp")) c.posture_kp = v->nonNegative("");
     if (auto v = p->optional("kd")) c.posture_kd = v->nonNegative("");
   }
-  if (auto v = r.optional("input_filter")) c.input_filter = v->nonNegative("s");
   if (auto v = r.optional("velocity_filter")) c.velocity_filter = v->nonNegative("s");
   if (auto v = r.optional("damping")) c.damping = v->nonNegative("");
   if (auto v = r.optional("sensor_deflection")) c.sensor_deflection = v->choice({"true", "false"}) == "true";

@@ -3,6 +3,7 @@
 // matters; both force-feedback laws stay within the thesis's 5 s numbers.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdlib>
 
 #include "freefloat/control/space_robot_gravity.hpp"
@@ -110,15 +111,34 @@ TEST(ExpectedWrench, UsesNoInertiaTensorOfTheSpaceRobot) {
 
 ExcitationSet comparedSet() { return campaign().sets.front(); }
 
+// A resting SR on the testbed stays where it is under both laws: the expected wrench, the load
+// the platform carries, the SR joints' compensation and the sensor's tilt all agree at rest, so
+// nothing moves but round-off.
+TEST(SpatialEmulation, ARestingSpaceRobotStaysStill) {
+  SpatialCampaign c = campaign();
+  c.duration = 1.0;
+  ExcitationSet rest;
+  rest.name = "rest";
+  const SpatialTrajectory free = runSpatial(c, rest, SpatialRun::Free);
+  for (SpatialRun run : {SpatialRun::FfTj, SpatialRun::FfOs}) {
+    const SpatialMetrics m = compare(runSpatial(c, rest, run), free);
+    EXPECT_LT(m.pos_rms, 1e-12) << runKey(run);
+    EXPECT_LT(m.euler_rms, 1e-12) << runKey(run);
+    EXPECT_LT(m.joint_rms, 1e-12) << runKey(run);
+  }
+}
+
 // Over the thesis's 5 s, with the set docs/campaign.md compares (the arm's six joints driven
 // by sines): both laws within the thesis's RMS numbers; the SR joints' compensation on.
 TEST(SpatialEmulation, BothLawsMatchTheThesisOverFiveSeconds) {
   const SpatialCampaign& c = campaign();
   ASSERT_EQ(c.duration, 5.0);
   const SpatialTrajectory free = runSpatial(c, comparedSet(), SpatialRun::Free);
+  std::array<SpatialMetrics, 2> metrics;
   for (SpatialRun run : {SpatialRun::FfTj, SpatialRun::FfOs}) {
     const SpatialTrajectory t = runSpatial(c, comparedSet(), run);
     const SpatialMetrics m = compare(t, free);
+    metrics[run == SpatialRun::FfTj ? 0 : 1] = m;
     std::printf(
         "%s: pos %.4g m, euler %.4g rad, joints %.4g rad, dp %.4g, dh %.4g; peak speed %.3g, torque %.3g of "
         "limits\n",
@@ -130,6 +150,10 @@ TEST(SpatialEmulation, BothLawsMatchTheThesisOverFiveSeconds) {
     EXPECT_LE(t.peak_speed_ratio, 1.0) << runKey(run);
     EXPECT_LE(t.peak_torque_ratio, 1.0) << runKey(run);
   }
+  // The operational-space law, which cancels the platform's own inertia, does better on each.
+  EXPECT_LT(metrics[1].pos_rms, metrics[0].pos_rms);
+  EXPECT_LT(metrics[1].euler_rms, metrics[0].euler_rms);
+  EXPECT_LT(metrics[1].joint_rms, metrics[0].joint_rms);
 }
 
 // III.75-81 matters: without the SR joints' gravity torques the arm sags under its weight

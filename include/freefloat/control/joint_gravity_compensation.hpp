@@ -2,7 +2,9 @@
 // III.75-III.81: the SR's joints moved as in zero g on Earth. The gravity torque of each SR
 // joint, from the lab's point-mass model of the SR (space_robot_gravity.hpp) at the encoders'
 // angles, is added to whatever drives that joint (its excitation or its own servo, u₀), as
-// the voltage that makes it: u = u₀ + R_m τ_g (III.81).
+// the voltage that makes it: u = u₀ + R_m τ_g (III.81). The sensor's deflections are taken
+// from its reading (SpaceRobotGravity::deflect): the SR tilts ≈ 11 mrad on the torsion springs,
+// and a rigid sensor would leave its joints ≈ m g l θ short.
 #include <string>
 #include <vector>
 

@@ -27,6 +27,10 @@ class SpaceRobotGravity {
   /// sensor, in the inertial frame about e's origin, ATI order [F; τ]: F = Σm g, τ = (r_cm − r_e)
   /// × Σm g, so τ_z = 0; exactly what the sensor reads at rest, its own tool-side links included.
   [[nodiscard]] const Wrench6& expectedWrench() const { return expected_; }
+  /// The load the platform carries at rest through e: Σm g of everything past the sensor's
+  /// first joint at its centre of mass, inertial frame about e's origin ([F; τ], III.73's form).
+  /// It differs from expectedWrench() by the sensor's own links that only some springs carry.
+  [[nodiscard]] const Wrench6& weightWrench() const { return weight_; }
   /// III.75: g(q) = ∂U/∂q on every coordinate (nv), the SR's weight on the platform's joints
   /// included; the SR joints' entries are the torques III.78 adds to their inputs.
   [[nodiscard]] const VectorX& gravityTorques() const { return gravity_; }
@@ -51,7 +55,7 @@ class SpaceRobotGravity {
   std::vector<int> sensor_dofs_, sensor_q_, sensor_bodies_;
   std::vector<Vector6> sensor_axes_;  // sᵢ in e, [F; τ] pairing, at zero deflection
   std::vector<double> sensor_stiffness_, sensor_rest_;
-  Wrench6 expected_ = Wrench6::Zero();
+  Wrench6 expected_ = Wrench6::Zero(), weight_ = Wrench6::Zero();
   VectorX gravity_;
   Transform sensor_frame_;
   Vector3 com_ = Vector3::Zero();

@@ -8,7 +8,8 @@
 //      The platform's inertia stays in the loop: it adds Λ(q)/(1 + k_p) to the SR.
 //  (b) OperationalSpace, ours: the PID gives the end effector's desired acceleration a_d, and
 //      the platform's own model (which a lab knows well, unlike the SR's) realises it:
-//      q̈ = J⁺(a_d − J̇q̇) + N q̈₀, τ = M q̈ + n(q, q̇) − τ_passive − Jᵀ w_measured.
+//      q̈ = J⁺(a_d − J̇q̇) + N q̈₀, τ = M q̈ + n(q, q̇) − τ_passive − Jᵀ w, w the load on e: the
+//      tool side's weight and the measured error beyond it.
 // Both hold the redundant 7th degree of freedom at the starting posture through the null
 // space N = I − J⁺J, and clamp each joint's torque to its effort limit before the voltage.
 #include <string>
@@ -28,7 +29,9 @@ struct SpatialForceFeedbackConfig {
   PidGains force, torque;
   /// The null-space posture servo, per joint. (a): N m/rad, N m s/rad. (b): 1/s², 1/s.
   double posture_kp = 0.0, posture_kd = 0.0;
-  double input_filter = 0.0;     ///< s, first-order low-pass of the measured wrench (0: none)
+  /// s, first-order low-passes of the measured forces and torques (0: none). The translational
+  /// interface mode (300-500 Hz) needs the force filter; the torsional one (≈ 3 Hz) does not.
+  double force_filter = 0.0, torque_filter = 0.0;
   double velocity_filter = 0.0;  ///< s, on the encoders' backward differences (0: none)
   double damping = 1e-3;         ///< λ of the damped least-squares J⁺ = Jᵀ(JJᵀ + λ²I)⁻¹
   /// Evaluate the expected wrench with the sensor deflected as the measured wrench holds it
