@@ -10,9 +10,11 @@ integrator: {kind: dopri5, rtol: 1.0e-6, atol: 1.0e-8}
 space_robot_frame: {base: sr_base, joints: [sr_joint1, sr_joint2, sr_joint3, sr_joint4, sr_joint5, sr_joint6]}
 platform_joints: [rp_joint1, rp_joint2, rp_joint3, rp_joint4, rp_joint5, rp_joint6, rp_joint7]
 start:
-  # rad. The flange points up (q2 − q4 + q6 = 0), the elbow bent, every joint far from its limits.
+  # rad. The flange points up (q2 − q4 + q6 = 0), the elbow bent, every joint far from its limits;
+  # the SR's arm bent so that its CoM is within 6 mm of the sensor's axis: the weight's moment
+  # (≈ 1 N m) leaves the iiwa's 40 N m wrist its range for the motion (docs/campaign.md).
   platform: [0, 0.5, 0, 1.4, 0, 0.9, 0]
-  space_robot: [0, 0.5, 1.0, 0, 0.5, 0]
+  space_robot: [0, 0.4, -0.9, 0, 0.5, 0]
 joint_gravity_compensation: true   # III.75-81 on the SR's joints
 ff_tj:                  # (a) the thesis's: PID → task wrench W → τ = ĝ + Jᵀ W (III.84-85)
   law: transpose_jacobian
@@ -32,6 +34,7 @@ ff_os:                  # (b) ours: PID → e's desired acceleration, realised b
   force:  {kp: 0.12, ki: 0, kd: 0, input_filter: 0.01}
   torque: {kp: 10, ki: 50, kd: 0, input_filter: 0}
   posture: {kp: 4, kd: 4}           # 1/s², 1/s, in the null space
+  com: {kp: 1, kd: 2}               # 1/s², 1/s: the SR's CoM held where it started (no thrusters here)
   velocity_filter: 0.002
   sensor_deflection: true
 servo: {kp: 12, kd: 0.5}   # the SR's joint servo (tracking sets), V/rad and V s/rad

@@ -74,19 +74,21 @@ SpatialForceFeedback::SpatialForceFeedback(const ControlContext& context, const 
   J_pinv_ = MatrixX::Zero(n, 6);
   qp_ = posture_ = previous_ = vp_ = tau_ = qdd_ = VectorX::Zero(n);
   v_ = a_ = passive_ = VectorX::Zero(m.nv());
-  values_.assign(9, 0.0);
+  values_.assign(12, 0.0);
 }
 
 std::vector<ControllerSignal> SpatialForceFeedback::signals() const {
   return {{"ff/error/fx", "N"},    {"ff/error/fy", "N"},      {"ff/error/fz", "N"},
           {"ff/error/tx", "N m"},  {"ff/error/ty", "N m"},    {"ff/error/tz", "N m"},
-          {"ff/expected/fz", "N"}, {"ff/expected/tx", "N m"}, {"ff/expected/ty", "N m"}};
+          {"ff/expected/fz", "N"}, {"ff/expected/tx", "N m"}, {"ff/expected/ty", "N m"},
+          {"ff/com_error/x", "m"}, {"ff/com_error/y", "m"},   {"ff/com_error/z", "m"}};
 }
 
 void SpatialForceFeedback::reset() {
   for (Pid& p : pids_) p.reset();
   filtered_.setZero();
   vp_.setZero();
+  com_rate_.setZero();
   first_ = true;
 }
 
@@ -101,6 +103,7 @@ void SpatialForceFeedback::update(const Measurement& m, std::span<double> comman
     vp_[i] = beta * vp_[i] + (1.0 - beta) * raw;
     v_[dofs_[k]] = vp_[i];
   }
+  const bool first_tick = first_;
   if (first_) posture_ = qp_;  // the null space holds the starting posture
   const auto lowPass = [&](double tau) { return first_ ? 0.0 : tau / (tau + period_); };
   const double af = lowPass(config_.force_filter), at = lowPass(config_.torque_filter);
@@ -116,6 +119,11 @@ void SpatialForceFeedback::update(const Measurement& m, std::span<double> comman
   const Vector6 error = measured - gravity_.expectedWrench();  // III.83's goal: error → 0
   Vector6 pid;
   for (int k = 0; k < 6; ++k) pid[k] = pids_[static_cast<std::size_t>(k)].update(error[k]);
+  const Vector3& com = gravity_.centerOfMass();
+  if (first_tick) com_start_ = com_previous_ = com;
+  com_rate_ = beta * com_rate_ + (1.0 - beta) * (com - com_previous_) / period_;
+  com_previous_ = com;
+  pid.head<3>() += config_.com_kp * (com_start_ - com) - config_.com_kd * com_rate_;
 
   jacobian(q);
   if (config_.law == SpatialForceFeedbackConfig::Law::TransposeJacobian)
@@ -127,6 +135,7 @@ void SpatialForceFeedback::update(const Measurement& m, std::span<double> comman
   values_[6] = gravity_.expectedWrench()[2];
   values_[7] = gravity_.expectedWrench()[3];
   values_[8] = gravity_.expectedWrench()[4];
+  for (int k = 0; k < 3; ++k) values_[static_cast<std::size_t>(9 + k)] = com_start_[k] - com[k];
 }
 
 // III.84-85: the columns of the RP's joints at e's origin, world axes; and the damped J⁺.

@@ -188,7 +188,7 @@ SpatialTrajectory runSpatial(const SpatialCampaign& c, const ExcitationSet& set,
   SpatialRecorder recorder(c, description.model, ticks);
   // The platform's joints against their limits (testbed runs): velocity index, drive, limits.
   struct Watched {
-    int dof, drive;
+    int q, dof, drive;
     JointLimits limits;
   };
   std::vector<Watched> watched;
@@ -197,12 +197,15 @@ SpatialTrajectory runSpatial(const SpatialCampaign& c, const ExcitationSet& set,
       const Joint& joint = description.model.joint(*description.model.jointId(j));
       for (int k = 0; k < sim.plant().ndrives(); ++k)
         if (description.drives[static_cast<std::size_t>(k)].joint == j)
-          watched.push_back({joint.idx_v, k, joint.limits});
+          watched.push_back({joint.idx_q, joint.idx_v, k, joint.limits});
     }
-  double speed = 0.0, torque = 0.0;
+  double speed = 0.0, torque = 0.0, position = 0.0;
   sim.run([&](double t) {
     recorder.record(t, sim.q(), sim.v());
     for (const Watched& w : watched) {
+      const double middle = 0.5 * (w.limits.upper + w.limits.lower),
+                   half = 0.5 * (w.limits.upper - w.limits.lower);
+      position = std::max(position, std::abs(sim.q()[w.q] - middle) / half);
       speed = std::max(speed, std::abs(sim.v()[w.dof]) / w.limits.velocity);
       const DriveOutput& out = sim.plant().driveOutputs()[static_cast<std::size_t>(w.drive)];
       torque = std::max(torque, std::abs(out.joint_force) / w.limits.effort);
@@ -211,6 +214,7 @@ SpatialTrajectory runSpatial(const SpatialCampaign& c, const ExcitationSet& set,
   SpatialTrajectory out = recorder.finish();
   out.peak_speed_ratio = speed;
   out.peak_torque_ratio = torque;
+  out.peak_position_ratio = position;
   return out;
 }
 
@@ -229,6 +233,7 @@ SpatialOutcome runSpatialCampaign(const SpatialCampaign& campaign, int jobs,
       o.metrics[k] = compare(runs[k + 1], runs[0]);
       o.peak_speed_ratio[k] = runs[k + 1].peak_speed_ratio;
       o.peak_torque_ratio[k] = runs[k + 1].peak_torque_ratio;
+      o.peak_position_ratio[k] = runs[k + 1].peak_position_ratio;
     }
     o.simulated = static_cast<double>(runs.size()) * campaign.duration;
     if (set.number == campaign.figure_set) o.runs = std::move(runs);

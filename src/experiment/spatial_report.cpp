@@ -32,12 +32,13 @@ void writeSets(const SpatialCampaign& c, const SpatialOutcome& o, const fs::path
   TextFile f(dir / "sets.csv");
   f << "set,name,run";
   for (const char* k : kSpatialMetricKeys) f << "," << k;
-  f << ",peak_speed_ratio,peak_torque_ratio\n";
+  f << ",peak_speed_ratio,peak_torque_ratio,peak_position_ratio\n";
   for (std::size_t s = 0; s < o.sets.size(); ++s)
     for (std::size_t r = 0; r < kEmulations.size(); ++r) {
       f << c.sets[s].number << "," << c.sets[s].name << "," << runKey(kEmulations[r]);
       for (double v : values(o.sets[s].metrics[r])) f << "," << sci(v);
-      f << "," << sci(o.sets[s].peak_speed_ratio[r]) << "," << sci(o.sets[s].peak_torque_ratio[r]) << "\n";
+      f << "," << sci(o.sets[s].peak_speed_ratio[r]) << "," << sci(o.sets[s].peak_torque_ratio[r]) << ","
+        << sci(o.sets[s].peak_position_ratio[r]) << "\n";
     }
   f.close();
 }
@@ -55,9 +56,21 @@ void writeSummary(const SpatialCampaign& c, const SpatialOutcome& o, const fs::p
     for (std::size_t r = 0; r < kEmulations.size(); ++r) md << " | " << sci(values(fig.metrics[r])[k]);
     md << " |\n";
   }
-  md << "| peak RP speed / limit | – | " << sci(fig.peak_speed_ratio[0]) << " | "
-     << sci(fig.peak_speed_ratio[1]) << " |\n| peak RP torque / limit | – | " << sci(fig.peak_torque_ratio[0])
-     << " | " << sci(fig.peak_torque_ratio[1]) << " |\n";
+  const std::array<std::pair<const char*, std::array<double, 2> SpatialSetOutcome::*>, 3> peaks{
+      {{"speed", &SpatialSetOutcome::peak_speed_ratio},
+       {"torque", &SpatialSetOutcome::peak_torque_ratio},
+       {"position", &SpatialSetOutcome::peak_position_ratio}}};
+  for (const auto& [name, peak] : peaks)
+    md << "| peak RP " << name << " / limit | – | " << sci((fig.*peak)[0]) << " | " << sci((fig.*peak)[1])
+       << " |\n";
+  // A platform at a limit no longer does what the law asks: say so, for every set.
+  for (std::size_t s = 0; s < o.sets.size(); ++s)
+    for (const auto& [name, peak] : peaks)
+      for (std::size_t r = 0; r < kEmulations.size(); ++r)
+        if ((o.sets[s].*peak)[r] >= 1.0)
+          md << "\nWARNING: set " << c.sets[s].number << " (" << c.sets[s].name << "), "
+             << runKey(kEmulations[r]) << ": the platform reached its " << name << " limit ("
+             << sci((o.sets[s].*peak)[r]) << " of it); the emulation is not valid there.\n";
   if (o.sets.size() > 1) {
     md << "\nMean over all " << o.sets.size() << " sets:\n\n| metric | FF-TJ | FF-OS |\n|---|---|---|\n";
     for (std::size_t k = 0; k < kSpatialMetricKeys.size(); ++k) {
@@ -85,6 +98,7 @@ void writeSummary(const SpatialCampaign& c, const SpatialOutcome& o, const fs::p
     e["duration_s"] = c.duration;
     e["peak_speed_ratio"] = fig.peak_speed_ratio[r];
     e["peak_torque_ratio"] = fig.peak_torque_ratio[r];
+    e["peak_position_ratio"] = fig.peak_position_ratio[r];
     nlohmann::ordered_json per_set = nlohmann::ordered_json::array();
     for (std::size_t s = 0; s < o.sets.size(); ++s) {
       nlohmann::ordered_json row{{"set", c.sets[s].name}};

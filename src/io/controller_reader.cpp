@@ -68,7 +68,7 @@ ForceFeedbackConfig readForceFeedback(const ConfigReader& r, double gravity) {
 }
 
 SpatialForceFeedbackConfig readSpatialForceFeedback(const ConfigReader& r) {
-  r.expectKeys({"law", "platform_joints", "force", "torque", "posture", "velocity_filter", "damping",
+  r.expectKeys({"law", "platform_joints", "force", "torque", "posture", "com", "velocity_filter", "damping",
                 "sensor_deflection"});
   SpatialForceFeedbackConfig c;
   c.law = r.at("law").choice({"transpose_jacobian", "operational_space"}) == "operational_space"
@@ -85,6 +85,11 @@ SpatialForceFeedbackConfig readSpatialForceFeedback(const ConfigReader& r) {
     p->expectKeys({"kp", "kd"});
     if (auto v = p->optional("kp")) c.posture_kp = v->nonNegative("");
     if (auto v = p->optional("kd")) c.posture_kd = v->nonNegative("");
+  }
+  if (auto p = r.optional("com")) {
+    p->expectKeys({"kp", "kd"});
+    if (auto v = p->optional("kp")) c.com_kp = v->nonNegative("");
+    if (auto v = p->optional("kd")) c.com_kd = v->nonNegative("");
   }
   if (auto v = r.optional("velocity_filter")) c.velocity_filter = v->nonNegative("s");
   if (auto v = r.optional("damping")) c.damping = v->nonNegative("");

@@ -3,6 +3,7 @@
 // matters; both force-feedback laws stay within the thesis's 5 s numbers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdlib>
 
@@ -23,6 +24,17 @@ const SpatialCampaign& campaign() {
   return c;
 }
 
+// The testbed with the SR's arm reaching out: its CoM ≈ 0.1 m off the sensor's axis, a weight
+// moment of ≈ 18 N m that tilts the SR ≈ 11 mrad on the 1700 N m/rad springs.
+const SpatialCampaign& reaching() {
+  static const SpatialCampaign c = [] {
+    SpatialCampaign r = campaign();
+    r.sr_start = {0, 0.5, 1.0, 0, 0.5, 0};
+    return r;
+  }();
+  return c;
+}
+
 // The sensor's reading in the inertial frame, as the lab turns it (III.82).
 Wrench6 inertial(const Wrench6& w, const Transform& e) {
   Wrench6 out;
@@ -33,7 +45,7 @@ Wrench6 inertial(const Wrench6& w, const Transform& e) {
 // The drives holding the full model's gravity at q0 leave every coordinate at rest: the
 // springs carry the SR's weight at their deflections (the fixed point of spatialStart).
 TEST(SpatialStart, IsAStaticEquilibrium) {
-  const SpatialCampaign& c = campaign();
+  const SpatialCampaign& c = reaching();
   const VectorX q0 = spatialStart(c);
   Plant plant(c.testbed);
   const VectorX zero = VectorX::Zero(plant.model().nv());
@@ -55,7 +67,7 @@ TEST(SpatialStart, IsAStaticEquilibrium) {
 // rest: exactly at the true deflections, and to the second order in them when the lab takes
 // the deflections from the reading (deflect). The rigid sensor of III.70 misses the SR's tilt.
 TEST(ExpectedWrench, EqualsTheSensorReadingAtStaticEquilibrium) {
-  const SpatialCampaign& c = campaign();
+  const SpatialCampaign& c = reaching();
   const VectorX q0 = spatialStart(c);
   Plant plant(c.testbed);
   const Wrench6 reading = plant.sensorWrench(q0, VectorX::Zero(plant.model().nv()));
@@ -115,7 +127,7 @@ ExcitationSet comparedSet() { return campaign().sets.front(); }
 // the platform carries, the SR joints' compensation and the sensor's tilt all agree at rest, so
 // nothing moves but round-off.
 TEST(SpatialEmulation, ARestingSpaceRobotStaysStill) {
-  SpatialCampaign c = campaign();
+  SpatialCampaign c = reaching();
   c.duration = 1.0;
   ExcitationSet rest;
   rest.name = "rest";
@@ -168,6 +180,27 @@ TEST(SpatialEmulation, WithoutJointGravityCompensationTheJointsDoNotTrack) {
   EXPECT_LE(on.joint_rms, 0.051);
   EXPECT_GT(off.joint_rms, 0.051);
   EXPECT_GT(off.joint_rms, 5.0 * on.joint_rms);
+}
+
+// A minute of FF-OS: the force loop's errors integrate into drift, which walks the platform out
+// of its joints' ranges and speeds; the CoM regulator (the free SR's CoM does not move) holds it.
+TEST(SpatialEmulation, TheComRegulatorKeepsALongRunWithinThePlatformsLimits) {
+  SpatialCampaign c = campaign();
+  c.duration = 60.0;
+  const SpatialTrajectory free = runSpatial(c, comparedSet(), SpatialRun::Free);
+  const SpatialTrajectory held = runSpatial(c, comparedSet(), SpatialRun::FfOs);
+  c.ff_os.com_kp = c.ff_os.com_kd = 0.0;
+  const SpatialTrajectory loose = runSpatial(c, comparedSet(), SpatialRun::FfOs);
+  const SpatialMetrics h = compare(held, free), l = compare(loose, free);
+  std::printf("60 s FF-OS: with the CoM regulator pos %.3g m, euler %.3g rad, peaks speed %.3g torque %.3g "
+              "position %.3g; without pos %.3g m, peaks %.3g %.3g %.3g\n",
+              h.pos_rms, h.euler_rms, held.peak_speed_ratio, held.peak_torque_ratio, held.peak_position_ratio,
+              l.pos_rms, loose.peak_speed_ratio, loose.peak_torque_ratio, loose.peak_position_ratio);
+  EXPECT_LT(held.peak_speed_ratio, 1.0);
+  EXPECT_LT(held.peak_torque_ratio, 1.0);
+  EXPECT_LT(held.peak_position_ratio, 1.0);
+  EXPECT_LT(h.pos_rms, 0.25 * l.pos_rms);
+  EXPECT_GT(std::max({loose.peak_speed_ratio, loose.peak_torque_ratio, loose.peak_position_ratio}), 1.0);
 }
 
 TEST(SpatialCampaignFile, ABadLawNamesItsKey) {

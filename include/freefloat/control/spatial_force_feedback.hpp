@@ -32,6 +32,11 @@ struct SpatialForceFeedbackConfig {
   /// s, first-order low-passes of the measured forces and torques (0: none). The translational
   /// interface mode (300-500 Hz) needs the force filter; the torsional one (≈ 3 Hz) does not.
   double force_filter = 0.0, torque_filter = 0.0;
+  /// The centre-of-mass regulator (ours, after III.43-47): the SR's CoM from the lab's point-mass
+  /// model held where it started, added to the force loop's output: (a) N/m, N s/m; (b) 1/s²,
+  /// 1/s. With no external force on the SR (an arm, a wheel: no thrusters) its free-floating CoM
+  /// does not move, so this takes out the drift the force loop's errors integrate. 0: off.
+  double com_kp = 0.0, com_kd = 0.0;
   double velocity_filter = 0.0;  ///< s, on the encoders' backward differences (0: none)
   double damping = 1e-3;         ///< λ of the damped least-squares J⁺ = Jᵀ(JJᵀ + λ²I)⁻¹
   /// Evaluate the expected wrench with the sensor deflected as the measured wrench holds it
@@ -75,8 +80,9 @@ class SpatialForceFeedback final : public Controller {
   MatrixX J_pinv_;  // n × 6
   VectorX qp_, vp_, posture_, previous_, tau_, qdd_, v_, a_, passive_;
   Wrench6 filtered_ = Wrench6::Zero();
+  Vector3 com_start_ = Vector3::Zero(), com_previous_ = Vector3::Zero(), com_rate_ = Vector3::Zero();
   bool first_ = true;
-  std::vector<double> values_;  // error F τ (6), expected F_z τ_x τ_y (3)
+  std::vector<double> values_;  // error F τ (6), expected F_z τ_x τ_y (3), CoM error (3)
 };
 
 }  // namespace freefloat

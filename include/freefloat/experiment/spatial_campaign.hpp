@@ -54,8 +54,9 @@ struct SpatialTrajectory {
   MatrixX euler;     ///< φ θ ψ of ᴵT_b = R_z(ψ) R_y(θ) R_x(φ) (III.64), rad, unwrapped
   MatrixX joints;    ///< the sr_joints' angles, rad
   MatrixX momentum;  ///< p (kg m/s) and h about the world origin (kg m²/s) of the SR
-  /// Testbed runs: the largest |q̇|/velocity limit and |τ|/effort limit over the RP's joints.
-  double peak_speed_ratio = 0.0, peak_torque_ratio = 0.0;
+  /// Testbed runs, over the RP's joints: the largest |q̇|/velocity limit, |τ|/effort limit, and
+  /// distance from the middle of the range / half the range (1: at a position limit).
+  double peak_speed_ratio = 0.0, peak_torque_ratio = 0.0, peak_position_ratio = 0.0;
 };
 
 /// RMS error norms against the reference: √Σ RMS² over the axes (Section IV's spatial numbers).
@@ -78,7 +79,7 @@ SpatialTrajectory runSpatial(const SpatialCampaign& campaign, const ExcitationSe
 
 struct SpatialSetOutcome {
   std::array<SpatialMetrics, 2> metrics;  ///< FF-TJ, FF-OS
-  std::array<double, 2> peak_speed_ratio{}, peak_torque_ratio{};
+  std::array<double, 2> peak_speed_ratio{}, peak_torque_ratio{}, peak_position_ratio{};
   std::vector<SpatialTrajectory> runs;  ///< FREE, FF-TJ, FF-OS, for the figure set
   double simulated = 0.0;
 };
