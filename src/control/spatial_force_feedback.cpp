@@ -4,6 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "freefloat/multibody/crba.hpp"
 #include "freefloat/multibody/jacobian.hpp"
 #include "freefloat/multibody/model_error.hpp"
 #include "freefloat/multibody/passive_forces.hpp"
@@ -66,6 +67,7 @@ SpatialForceFeedback::SpatialForceFeedback(const ControlContext& context, const 
     drives_.push_back(drive->drive);
     widths_.push_back(platform_.coulombWidth(joint.idx_v));
     effort_.push_back(joint.limits.effort);
+    speed_limit_.push_back(joint.limits.velocity);
   }
   constexpr double inf = std::numeric_limits<double>::infinity();
   for (int k = 0; k < 6; ++k) pids_.emplace_back(k < 3 ? config_.force : config_.torque, period_, -inf, inf);
@@ -75,6 +77,9 @@ SpatialForceFeedback::SpatialForceFeedback(const ControlContext& context, const 
   qp_ = posture_ = previous_ = vp_ = tau_ = qdd_ = VectorX::Zero(n);
   v_ = a_ = passive_ = VectorX::Zero(m.nv());
   values_.assign(12, 0.0);
+  inertia_.assign(dofs_.size(), 0.0);
+  if (!(config_.speed_margin >= 0.0) || !(config_.speed_brake_time > 0.0))
+    throw std::invalid_argument("spatial force feedback: speed_margin must be >= 0 and the brake time > 0");
 }
 
 std::vector<ControllerSignal> SpatialForceFeedback::signals() const {
@@ -104,7 +109,12 @@ void SpatialForceFeedback::update(const Measurement& m, std::span<double> comman
     v_[dofs_[k]] = vp_[i];
   }
   const bool first_tick = first_;
-  if (first_) posture_ = qp_;  // the null space holds the starting posture
+  if (first_) {
+    posture_ = qp_;  // the null space holds the starting posture
+    // Each joint's own inertia (rotor included) at the start: the speed brake's scale.
+    const MatrixX& M = crba(platform_.model(), platform_.data(), q);
+    for (std::size_t k = 0; k < dofs_.size(); ++k) inertia_[k] = M(dofs_[k], dofs_[k]);
+  }
   const auto lowPass = [&](double tau) { return first_ ? 0.0 : tau / (tau + period_); };
   const double af = lowPass(config_.force_filter), at = lowPass(config_.torque_filter);
   filtered_.head<3>() = af * filtered_.head<3>() + (1.0 - af) * m.wrench.head<3>();
@@ -171,10 +181,19 @@ void SpatialForceFeedback::transposeJacobian(const Vector6& pid, std::span<doubl
   tau_.noalias() += J_.transpose() * W;
   const VectorX& g = gravity_.gravityTorques();
   for (std::size_t k = 0; k < dofs_.size(); ++k) tau_[static_cast<Eigen::Index>(k)] += g[dofs_[k]];
+  drive(command);
+}
+
+// The platform's limits, then volts: past `speed_margin` of a joint's velocity limit a brake
+// M_jj (|q̇| − margin v_max) / T takes the excess out in T; every torque within its effort.
+void SpatialForceFeedback::drive(std::span<double> command) {
   for (std::size_t k = 0; k < dofs_.size(); ++k) {
     const auto i = static_cast<Eigen::Index>(k);
-    const double tau = std::clamp(tau_[i], -effort_[k], effort_[k]);
-    command[k] = driveVoltage(drives_[k], tau, vp_[i], widths_[k]);
+    const double allowed = config_.speed_margin * speed_limit_[k];
+    const double excess = std::abs(vp_[i]) - allowed;
+    if (config_.speed_margin > 0.0 && excess > 0.0)
+      tau_[i] -= std::copysign(inertia_[k] * excess / config_.speed_brake_time, vp_[i]);
+    command[k] = driveVoltage(drives_[k], std::clamp(tau_[i], -effort_[k], effort_[k]), vp_[i], widths_[k]);
   }
 }
 
@@ -208,9 +227,9 @@ void SpatialForceFeedback::operationalSpace(const Vector6& pid, const Vector6& m
   load << carried.tail<3>(), carried.head<3>();
   for (std::size_t k = 0; k < dofs_.size(); ++k) {
     const auto i = static_cast<Eigen::Index>(k);
-    const double tau = inverse[dofs_[k]] - passive_[dofs_[k]] - J_.col(i).dot(load);
-    command[k] = driveVoltage(drives_[k], std::clamp(tau, -effort_[k], effort_[k]), vp_[i], widths_[k]);
+    tau_[i] = inverse[dofs_[k]] - passive_[dofs_[k]] - J_.col(i).dot(load);
   }
+  drive(command);
 }
 
 }  // namespace freefloat

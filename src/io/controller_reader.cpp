@@ -69,7 +69,7 @@ ForceFeedbackConfig readForceFeedback(const ConfigReader& r, double gravity) {
 
 SpatialForceFeedbackConfig readSpatialForceFeedback(const ConfigReader& r) {
   r.expectKeys({"law", "platform_joints", "force", "torque", "posture", "com", "velocity_filter", "damping",
-                "sensor_deflection"});
+                "sensor_deflection", "speed_guard"});
   SpatialForceFeedbackConfig c;
   c.law = r.at("law").choice({"transpose_jacobian", "operational_space"}) == "operational_space"
               ? SpatialForceFeedbackConfig::Law::OperationalSpace
@@ -90,6 +90,11 @@ SpatialForceFeedbackConfig readSpatialForceFeedback(const ConfigReader& r) {
     p->expectKeys({"kp", "kd"});
     if (auto v = p->optional("kp")) c.com_kp = v->nonNegative("");
     if (auto v = p->optional("kd")) c.com_kd = v->nonNegative("");
+  }
+  if (auto g = r.optional("speed_guard")) {
+    g->expectKeys({"margin", "brake_time"});
+    if (auto v = g->optional("margin")) c.speed_margin = v->number(0.0, 1.0, "of the velocity limit");
+    if (auto v = g->optional("brake_time")) c.speed_brake_time = v->positive("s");
   }
   if (auto v = r.optional("velocity_filter")) c.velocity_filter = v->nonNegative("s");
   if (auto v = r.optional("damping")) c.damping = v->nonNegative("");

@@ -8,6 +8,7 @@
 #include <cstdlib>
 
 #include "freefloat/control/space_robot_gravity.hpp"
+#include "freefloat/control/spatial_force_feedback.hpp"
 #include "freefloat/experiment/spatial_campaign.hpp"
 #include "freefloat/multibody/rnea.hpp"
 
@@ -192,15 +193,59 @@ TEST(SpatialEmulation, TheComRegulatorKeepsALongRunWithinThePlatformsLimits) {
   c.ff_os.com_kp = c.ff_os.com_kd = 0.0;
   const SpatialTrajectory loose = runSpatial(c, comparedSet(), SpatialRun::FfOs);
   const SpatialMetrics h = compare(held, free), l = compare(loose, free);
-  std::printf("60 s FF-OS: with the CoM regulator pos %.3g m, euler %.3g rad, peaks speed %.3g torque %.3g "
-              "position %.3g; without pos %.3g m, peaks %.3g %.3g %.3g\n",
-              h.pos_rms, h.euler_rms, held.peak_speed_ratio, held.peak_torque_ratio, held.peak_position_ratio,
-              l.pos_rms, loose.peak_speed_ratio, loose.peak_torque_ratio, loose.peak_position_ratio);
+  std::printf(
+      "60 s FF-OS: with the CoM regulator pos %.3g m, euler %.3g rad, peaks speed %.3g torque %.3g "
+      "position %.3g; without pos %.3g m, peaks %.3g %.3g %.3g\n",
+      h.pos_rms, h.euler_rms, held.peak_speed_ratio, held.peak_torque_ratio, held.peak_position_ratio,
+      l.pos_rms, loose.peak_speed_ratio, loose.peak_torque_ratio, loose.peak_position_ratio);
   EXPECT_LT(held.peak_speed_ratio, 1.0);
   EXPECT_LT(held.peak_torque_ratio, 1.0);
   EXPECT_LT(held.peak_position_ratio, 1.0);
   EXPECT_LT(h.pos_rms, 0.25 * l.pos_rms);
   EXPECT_GT(std::max({loose.peak_speed_ratio, loose.peak_torque_ratio, loose.peak_position_ratio}), 1.0);
+}
+
+// The speed guard: a platform joint moving past 90 % of its velocity limit gets a torque against
+// its motion, M_jj (|q̇| − 0.9 v_max)/T; below the margin the commands are the law's alone.
+TEST(SpatialForceFeedback, BrakesAJointPastItsSpeedMargin) {
+  const SpatialCampaign& c = campaign();
+  const VectorX q0 = spatialStart(c);
+  Plant plant(c.testbed);
+  ControlContext context;
+  context.period = c.control_period;
+  context.inputs = plant.inputNames();
+  context.input_min.assign(context.inputs.size(), -48.0);
+  context.input_max.assign(context.inputs.size(), 48.0);
+  for (const DriveSpec& d : c.testbed.drives) context.encoders.push_back(d.joint);
+  Measurement m;
+  m.wrench = plant.sensorWrench(q0, VectorX::Zero(plant.model().nv()));
+  m.joint_positions.resize(static_cast<Eigen::Index>(context.encoders.size()));
+  const auto encoderOf = [&](const std::string& joint) {
+    return static_cast<Eigen::Index>(std::find(context.encoders.begin(), context.encoders.end(), joint) -
+                                     context.encoders.begin());
+  };
+  for (const std::string& j : context.encoders)
+    m.joint_positions[encoderOf(j)] = q0[plant.model().joint(*plant.model().jointId(j)).idx_q];
+  const int joint = 3;  // rp_joint4: 1.309 rad/s
+  const double limit = plant.model().joint(*plant.model().jointId("rp_joint4")).limits.velocity;
+  const auto command = [&](double rate, double margin) {
+    SpatialForceFeedbackConfig config = c.ff_os;
+    config.force = config.torque = PidGains{};
+    config.posture_kp = config.posture_kd = config.com_kp = config.com_kd = 0.0;
+    config.velocity_filter = 0.0;
+    config.speed_margin = margin;
+    SpatialForceFeedback ff(context, c.testbed, config);
+    std::vector<double> out(7);
+    Measurement later = m;
+    ff.update(m, out);
+    later.t = context.period;
+    later.joint_positions[encoderOf("rp_joint4")] += rate * context.period;
+    ff.update(later, out);
+    return out[static_cast<std::size_t>(joint)];
+  };
+  const double fast = 1.2 * limit, slow = 0.5 * limit;
+  EXPECT_LT(command(fast, 0.9), command(fast, 0.0) - 1e-3);  // braked: less voltage in the motion's sense
+  EXPECT_DOUBLE_EQ(command(slow, 0.9), command(slow, 0.0));  // within the margin: untouched
 }
 
 TEST(SpatialCampaignFile, ABadLawNamesItsKey) {

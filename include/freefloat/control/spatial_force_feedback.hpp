@@ -11,7 +11,8 @@
 //      q̈ = J⁺(a_d − J̇q̇) + N q̈₀, τ = M q̈ + n(q, q̇) − τ_passive − Jᵀ w, w the load on e: the
 //      tool side's weight and the measured error beyond it.
 // Both hold the redundant 7th degree of freedom at the starting posture through the null
-// space N = I − J⁺J, and clamp each joint's torque to its effort limit before the voltage.
+// space N = I − J⁺J, brake a joint nearing its velocity limit, and clamp each joint's torque
+// to its effort limit before the voltage.
 #include <string>
 #include <vector>
 
@@ -39,6 +40,10 @@ struct SpatialForceFeedbackConfig {
   double com_kp = 0.0, com_kd = 0.0;
   double velocity_filter = 0.0;  ///< s, on the encoders' backward differences (0: none)
   double damping = 1e-3;         ///< λ of the damped least-squares J⁺ = Jᵀ(JJᵀ + λ²I)⁻¹
+  /// The platform's speed guard: past this fraction of a joint's velocity limit (URDF) a brake
+  /// torque takes the excess out within `speed_brake_time`. 0: off.
+  double speed_margin = 0.9;
+  double speed_brake_time = 0.02;  ///< s
   /// Evaluate the expected wrench with the sensor deflected as the measured wrench holds it
   /// (SpaceRobotGravity::deflect), not rigid as III.70 has it: the SR's tilt on the sensor
   /// otherwise leaves a torque error m g h θ that the loops integrate into drift.
@@ -64,6 +69,7 @@ class SpatialForceFeedback final : public Controller {
   void transposeJacobian(const Vector6& pid, std::span<double> command);
   void operationalSpace(const Vector6& pid, const Vector6& measured, std::span<double> command);
   void nullSpace(Eigen::Ref<VectorX> out) const;
+  void drive(std::span<double> command);
 
   SpatialForceFeedbackConfig config_;
   SpaceRobotGravity gravity_;
@@ -72,7 +78,7 @@ class SpatialForceFeedback final : public Controller {
   std::vector<Pid> pids_;  // F_x F_y F_z τ_x τ_y τ_z
   std::vector<int> outputs_, encoders_, dofs_;
   std::vector<DcDrive> drives_;
-  std::vector<double> widths_, effort_;
+  std::vector<double> widths_, effort_, speed_limit_, inertia_;
   int flange_ = 0;  // the body carrying e
   double period_;
   // Workspace (n = platform joints): no allocation per tick.
