@@ -16,6 +16,8 @@ start:
   platform: [0, 0.5, 0, 1.4, 0, 0.9, 0]
   space_robot: [0, 0.4, -0.9, 0, 0.5, 0]
 joint_gravity_compensation: true   # III.75-81 on the SR's joints
+calibrate_at_rest: true            # weigh the SR on the sensor before each run (bias of the laws' model)
+# lab_model_error: {bodies: [sr_link2, sr_link3], scale: 1.1}   # the lab's masses wrong (docs/campaign.md)
 ff_tj:                  # (a) the thesis's: PID → task wrench W → τ = ĝ + Jᵀ W (III.84-85)
   law: transpose_jacobian
   # N per N and N m per N m; input_filter: s. The sensor (8.2e6 N/m, 1.1e7 in z) against the
@@ -34,7 +36,11 @@ ff_os:                  # (b) ours: PID → e's desired acceleration, realised b
   force:  {kp: 0.12, ki: 0, kd: 0, input_filter: 0.01}
   torque: {kp: 10, ki: 50, kd: 0, input_filter: 0}
   posture: {kp: 4, kd: 4}           # 1/s², 1/s, in the null space
-  com: {kp: 1, kd: 2}               # 1/s², 1/s: the SR's CoM held where it started (no thrusters here)
+  # 1/s², 1/s: the SR's CoM held where it started (this SR has no thrusters). 1/2 takes out the
+  # drift only. 100/20 (≈ 1.6 Hz) makes the translation follow the CoM's kinematics, 10× closer
+  # over 5 s, but its interface forces act about the SR's CoM and a minute of set 2 then spins
+  # the SR (docs/campaign.md).
+  com: {kp: 1, kd: 2}
   velocity_filter: 0.002
   sensor_deflection: true
 servo: {kp: 12, kd: 0.5}   # the SR's joint servo (tracking sets), V/rad and V s/rad

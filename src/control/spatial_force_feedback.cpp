@@ -126,7 +126,8 @@ void SpatialForceFeedback::update(const Measurement& m, std::span<double> comman
   const Matrix3& R = gravity_.sensorFrame().rotation;
   Vector6 measured;  // III.82: [F; τ] in the inertial frame, about e's origin
   measured << R * filtered_.head<3>(), R * filtered_.tail<3>();
-  const Vector6 error = measured - gravity_.expectedWrench();  // III.83's goal: error → 0
+  const Vector6 raw = measured - gravity_.expectedWrench();  // III.83's goal: error → 0
+  const Vector6 error = raw - config_.bias;
   Vector6 pid;
   for (int k = 0; k < 6; ++k) pid[k] = pids_[static_cast<std::size_t>(k)].update(error[k]);
   const Vector3& com = gravity_.centerOfMass();

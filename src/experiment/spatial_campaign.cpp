@@ -6,6 +6,8 @@
 
 #include "freefloat/control/joint_gravity_compensation.hpp"
 #include "freefloat/control/joint_pd.hpp"
+#include "freefloat/control/space_robot_gravity.hpp"
+#include "freefloat/multibody/model_error.hpp"
 #include "freefloat/multibody/momentum.hpp"
 #include "freefloat/multibody/rnea.hpp"
 #include "freefloat/sim/simulation.hpp"
@@ -45,6 +47,13 @@ SpatialMetrics compare(const SpatialTrajectory& run, const SpatialTrajectory& re
   m.dp_rms = norm(run.momentum, reference.momentum, 0, 3);
   m.dh_rms = norm(run.momentum, reference.momentum, 3, 3);
   return m;
+}
+
+SpatialMetrics motion(const SpatialTrajectory& run) {
+  SpatialTrajectory still = run;  // every row its first
+  for (MatrixX* m : {&still.position, &still.euler, &still.joints, &still.momentum})
+    if (m->rows() > 0) m->rowwise() = m->row(0).eval();
+  return compare(run, still);
 }
 
 namespace {
@@ -163,6 +172,20 @@ VectorX spatialStart(const SpatialCampaign& c) {
   return q;
 }
 
+Vector6 calibrationBias(const SpatialCampaign& c, const PlantDescription& lab) {
+  const VectorX q0 = spatialStart(c);
+  Plant plant(c.testbed);
+  const Wrench6 reading = plant.sensorWrench(q0, VectorX::Zero(plant.model().nv()));
+  const Transform e = plant.sensorFrame(q0);
+  Vector6 measured;
+  measured << e.rotation * reading.head<3>(), e.rotation * reading.tail<3>();
+  SpaceRobotGravity model(lab);
+  VectorX q = q0;  // the lab sees the encoders and the deflections the reading implies
+  model.deflect(reading, q);
+  model.update(q);
+  return measured - model.expectedWrench();
+}
+
 SpatialTrajectory runSpatial(const SpatialCampaign& c, const ExcitationSet& set, SpatialRun run,
                              bool joint_compensation) {
   const bool free = run == SpatialRun::Free;
@@ -179,11 +202,17 @@ SpatialTrajectory runSpatial(const SpatialCampaign& c, const ExcitationSet& set,
   const ControlContext context = sim.controlContext();
   if (!set.targets.empty())
     sim.addController(std::make_unique<JointPdController>(context, set.targets, c.servo_kp, c.servo_kd));
+  // The lab's model of the testbed: the plant's, or with the mass error the campaign sets.
+  PlantDescription lab = c.testbed;
+  if (!c.lab_error_bodies.empty())
+    lab.model = withScaledBodies(lab.model, c.lab_error_bodies, c.lab_error_scale);
   if (!free && joint_compensation && c.joint_gravity_compensation)
-    sim.addController(std::make_unique<JointGravityCompensation>(context, c.testbed, c.sr_joints));
-  if (!free)
-    sim.addController(std::make_unique<SpatialForceFeedback>(context, c.testbed,
-                                                             run == SpatialRun::FfTj ? c.ff_tj : c.ff_os));
+    sim.addController(std::make_unique<JointGravityCompensation>(context, lab, c.sr_joints));
+  if (!free) {
+    SpatialForceFeedbackConfig ff = run == SpatialRun::FfTj ? c.ff_tj : c.ff_os;
+    if (c.calibrate_at_rest) ff.bias = calibrationBias(c, lab);
+    sim.addController(std::make_unique<SpatialForceFeedback>(context, lab, std::move(ff)));
+  }
   const long ticks = std::lround(c.duration / c.control_period) + 1;
   SpatialRecorder recorder(c, description.model, ticks);
   // The platform's joints against their limits (testbed runs): velocity index, drive, limits.
@@ -235,6 +264,7 @@ SpatialOutcome runSpatialCampaign(const SpatialCampaign& campaign, int jobs,
       o.peak_torque_ratio[k] = runs[k + 1].peak_torque_ratio;
       o.peak_position_ratio[k] = runs[k + 1].peak_position_ratio;
     }
+    o.free_motion = motion(runs[0]);
     o.simulated = static_cast<double>(runs.size()) * campaign.duration;
     if (set.number == campaign.figure_set) o.runs = std::move(runs);
   };

@@ -47,7 +47,7 @@ SpatialCampaign loadSpatialCampaign(const std::filesystem::path& file,
   const ConfigReader r(root, "");
   r.expectKeys({"name", "testbed", "space_robot", "sets", "duration", "control_period", "integrator",
                 "space_robot_frame", "platform_joints", "start", "joint_gravity_compensation", "ff_tj",
-                "ff_os", "servo", "figures"});
+                "ff_os", "lab_model_error", "calibrate_at_rest", "servo", "figures"});
   SpatialCampaign c;
   c.file = file;
   c.testbed = readPlant(r.at("testbed"));
@@ -92,6 +92,14 @@ SpatialCampaign loadSpatialCampaign(const std::filesystem::path& file,
     c.joint_gravity_compensation = g->choice({"true", "false"}) == "true";
   c.ff_tj = readLaw(r.at("ff_tj"), SpatialForceFeedbackConfig::Law::TransposeJacobian, c.platform_joints);
   c.ff_os = readLaw(r.at("ff_os"), SpatialForceFeedbackConfig::Law::OperationalSpace, c.platform_joints);
+  if (auto e = r.optional("lab_model_error")) {
+    e->expectKeys({"bodies", "scale"});
+    c.lab_error_bodies = readNames(e->at("bodies"));
+    for (const std::string& b : c.lab_error_bodies)
+      if (!c.testbed.model.bodyId(b)) throw e->at("bodies").error("no body '" + b + "' in the testbed");
+    c.lab_error_scale = e->at("scale").positive("");
+  }
+  if (auto v = r.optional("calibrate_at_rest")) c.calibrate_at_rest = v->choice({"true", "false"}) == "true";
   const ConfigReader servo = r.at("servo");
   servo.expectKeys({"kp", "kd"});
   c.servo_kp = servo.at("kp").nonNegative("V/rad");

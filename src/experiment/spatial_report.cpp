@@ -49,10 +49,10 @@ void writeSummary(const SpatialCampaign& c, const SpatialOutcome& o, const fs::p
   TextFile md(dir / "summary.md");
   md << "# Spatial emulation: " << c.duration << " s, set " << set.number << " (" << set.name << ")\n\n"
      << "RMS error norms against the SR free-floating (FREE).\n\n"
-     << "| metric | thesis FF | FF-TJ | FF-OS |\n|---|---|---|---|\n";
+     << "| metric | FREE's own motion | thesis FF | FF-TJ | FF-OS |\n|---|---|---|---|---|\n";
   for (std::size_t k = 0; k < kSpatialMetricKeys.size(); ++k) {
-    md << "| " << kSpatialMetricKeys[k] << " " << kTitles[k] << " | "
-       << (k < 3 ? sci(kThesisSpatial[k]) : "–");
+    md << "| " << kSpatialMetricKeys[k] << " " << kTitles[k] << " | " << sci(values(fig.free_motion)[k])
+       << " | " << (k < 3 ? sci(kThesisSpatial[k]) : "–");
     for (std::size_t r = 0; r < kEmulations.size(); ++r) md << " | " << sci(values(fig.metrics[r])[k]);
     md << " |\n";
   }
@@ -61,7 +61,7 @@ void writeSummary(const SpatialCampaign& c, const SpatialOutcome& o, const fs::p
        {"torque", &SpatialSetOutcome::peak_torque_ratio},
        {"position", &SpatialSetOutcome::peak_position_ratio}}};
   for (const auto& [name, peak] : peaks)
-    md << "| peak RP " << name << " / limit | – | " << sci((fig.*peak)[0]) << " | " << sci((fig.*peak)[1])
+    md << "| peak RP " << name << " / limit | – | – | " << sci((fig.*peak)[0]) << " | " << sci((fig.*peak)[1])
        << " |\n";
   // A platform at a limit no longer does what the law asks: say so, for every set.
   for (std::size_t s = 0; s < o.sets.size(); ++s)
@@ -89,6 +89,10 @@ void writeSummary(const SpatialCampaign& c, const SpatialOutcome& o, const fs::p
   nlohmann::ordered_json j;
   j["set"] = set.name;
   j["duration_s"] = c.duration;
+  nlohmann::ordered_json free;  // FREE's own motion from its start: the scale of the errors
+  for (std::size_t k = 0; k < kSpatialMetricKeys.size(); ++k)
+    free[kSpatialMetricKeys[k]] = values(fig.free_motion)[k];
+  j["FREE"] = free;
   j["thesis"] = {
       {"pos_rms", kThesisSpatial[0]}, {"euler_rms", kThesisSpatial[1]}, {"joint_rms", kThesisSpatial[2]}};
   for (std::size_t r = 0; r < kEmulations.size(); ++r) {
@@ -151,7 +155,7 @@ void writeFigure(const SpatialCampaign& c, const SpatialOutcome& o, const fs::pa
                          Eigen::Index count, const std::vector<std::string>& labels) {
     TextFile gp(dir / (name + ".gp"));
     gp << head << "set output '" << name << ".svg'\nset multiplot layout " << count << ",1 title '" << title
-       << " (set " << c.figure_set << "): FREE blue, FF-TJ red, FF-OS green'\n";
+       << " (set " << c.figure_set << "): FREE blue, FF-TJ orange, FF-OS green dashed'\n";
     for (Eigen::Index k = 0; k < count; ++k) {
       gp << "set ylabel '" << labels[static_cast<std::size_t>(k)] << "'\n"
          << (k == 0 ? "" : "unset key\n") << "plot 'fig4_11_series.csv' using 1:" << column(0, first + k)

@@ -5,11 +5,13 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdlib>
 
 #include "freefloat/control/space_robot_gravity.hpp"
 #include "freefloat/control/spatial_force_feedback.hpp"
 #include "freefloat/experiment/spatial_campaign.hpp"
+#include "freefloat/multibody/model_error.hpp"
 #include "freefloat/multibody/rnea.hpp"
 
 namespace freefloat {
@@ -101,6 +103,24 @@ TEST(ExpectedWrench, EqualsTheSensorReadingAtStaticEquilibrium) {
   EXPECT_GT(rigid, 0.1);  // m g h θ ≈ 184 N × 0.5 m × 0.011 rad
   const double theta = 0.011;
   EXPECT_LT(deflected, rigid * theta * 10.0);
+}
+
+// Weighing at rest: with the right masses the laws' model misses nothing; with two links 10 %
+// too heavy in the lab's model the force it misses is their extra weight, Δm g, exactly.
+TEST(ExpectedWrench, CalibrationAtRestFindsTheLabsMassError) {
+  const SpatialCampaign& c = reaching();
+  EXPECT_LT(calibrationBias(c, c.testbed).norm(), 1e-9);
+  PlantDescription lab = c.testbed;
+  const std::vector<std::string> heavier{"sr_link2", "sr_link3"};
+  lab.model = withScaledBodies(lab.model, heavier, 1.1);
+  double extra = 0.0;
+  for (const std::string& b : heavier)
+    extra += 0.1 * c.testbed.model.inertia(*c.testbed.model.bodyId(b)).mass;
+  const Vector6 bias = calibrationBias(c, lab);
+  const double g = c.testbed.model.gravity().norm();
+  EXPECT_NEAR(bias[2], extra * g, 1e-9);  // measured − expected: the lab expects more weight down
+  EXPECT_LT(std::abs(bias[0]) + std::abs(bias[1]) + std::abs(bias[5]), 1e-9);
+  EXPECT_GT(std::hypot(bias[3], bias[4]), 1e-3);  // and a moment: the links sit off the axis
 }
 
 // The lab's model never reads the SR's inertia tensors: changing them changes nothing.

@@ -40,6 +40,10 @@ struct SpatialForceFeedbackConfig {
   double com_kp = 0.0, com_kd = 0.0;
   double velocity_filter = 0.0;  ///< s, on the encoders' backward differences (0: none)
   double damping = 1e-3;         ///< λ of the damped least-squares J⁺ = Jᵀ(JJᵀ + λ²I)⁻¹
+  /// Subtracted from the wrench error (inertial frame, [F; τ]): what weighing the SR on the
+  /// sensor at rest before the run shows the lab's masses and first moments to miss
+  /// (calibrationBias). Zero: the model is trusted.
+  Vector6 bias = Vector6::Zero();
   /// The platform's speed guard: past this fraction of a joint's velocity limit (URDF) a brake
   /// torque takes the excess out within `speed_brake_time`. 0: off.
   double speed_margin = 0.9;

@@ -33,6 +33,13 @@ struct SpatialCampaign {
   std::vector<double> sr_start;              ///< rad, the SR arm's starting angles
   bool joint_gravity_compensation = true;    ///< III.75-81 on the SR's joints
   SpatialForceFeedbackConfig ff_tj, ff_os;
+  /// What the lab believes of the SR (its controllers' model): the testbed with these bodies'
+  /// mass moments scaled (withScaledBodies), the plant unchanged. Empty: the lab knows them.
+  std::vector<std::string> lab_error_bodies;
+  double lab_error_scale = 1.0;
+  /// Weigh the SR on the sensor at rest before each run and give both laws the wrench their
+  /// model misses there (calibrationBias): what a lab does before it trusts its mass model.
+  bool calibrate_at_rest = false;
   double servo_kp = 0.0, servo_kd = 0.0;  ///< the SR's joint servo for tracking sets
   int figure_set = 1;                     ///< the set whose time series are plotted
 };
@@ -67,10 +74,16 @@ inline constexpr std::array<const char*, 5> kSpatialMetricKeys{"pos_rms", "euler
                                                                "dh_rms"};
 [[nodiscard]] std::array<double, 5> values(const SpatialMetrics& m);
 SpatialMetrics compare(const SpatialTrajectory& run, const SpatialTrajectory& reference);
+/// The same norms of a run's own motion from its first sample: the scale the errors are read on.
+SpatialMetrics motion(const SpatialTrajectory& run);
 
 /// The testbed's starting state: the campaign's postures, the sensor deflected to its static
 /// equilibrium under the SR's weight, at rest.
 VectorX spatialStart(const SpatialCampaign& campaign);
+
+/// The error a lab's model `lab` leaves at the testbed's starting state: the true sensor
+/// reading at rest (the plant's) less the wrench `lab` expects there, inertial frame [F; τ].
+Vector6 calibrationBias(const SpatialCampaign& campaign, const PlantDescription& lab);
 
 /// One run of one set. `joint_compensation` off drops III.81 on the SR's joints (the test
 /// that shows it matters); FREE ignores it.
@@ -79,6 +92,7 @@ SpatialTrajectory runSpatial(const SpatialCampaign& campaign, const ExcitationSe
 
 struct SpatialSetOutcome {
   std::array<SpatialMetrics, 2> metrics;  ///< FF-TJ, FF-OS
+  SpatialMetrics free_motion;             ///< FREE's own motion (motion())
   std::array<double, 2> peak_speed_ratio{}, peak_torque_ratio{}, peak_position_ratio{};
   std::vector<SpatialTrajectory> runs;  ///< FREE, FF-TJ, FF-OS, for the figure set
   double simulated = 0.0;
