@@ -52,8 +52,9 @@ SpatialForceFeedback::SpatialForceFeedback(const ControlContext& context, const 
     throw std::invalid_argument("spatial force feedback: no platform joints");
   if (!(config_.force_filter >= 0.0) || !(config_.torque_filter >= 0.0) ||
       !(config_.velocity_filter >= 0.0) || !(config_.damping >= 0.0) || !(config_.posture_kp >= 0.0) ||
-      !(config_.posture_kd >= 0.0))
-    throw std::invalid_argument("spatial force feedback: filters, damping and posture gains must be >= 0");
+      !(config_.posture_kd >= 0.0) || !(config_.com_kp >= 0.0) || !(config_.com_kd >= 0.0))
+    throw std::invalid_argument(
+        "spatial force feedback: filters, damping, posture and CoM gains must be >= 0");
   const Model& m = testbed.model;
   for (const std::string& j : config_.platform_joints) {
     const auto drive = std::find_if(testbed.drives.begin(), testbed.drives.end(),
@@ -218,7 +219,7 @@ void SpatialForceFeedback::operationalSpace(const Vector6& pid, const Vector6& m
   nullSpace(qdd_);  // q̈₀ projected
   qdd_.noalias() += J_pinv_ * (desired - drift);
   for (std::size_t k = 0; k < dofs_.size(); ++k) a_[dofs_[k]] = qdd_[static_cast<Eigen::Index>(k)];
-  // τ = M q̈ + n − τ_passive − Jᵀ w: the SR's measured wrench on e is the platform's load.
+  // τ = M q̈ + n − τ_passive − Jᵀ w, by RNEA of the platform alone.
   const VectorX& inverse = rnea(m, data, configuration_.q(), v_, a_);
   passiveJointForces(m, configuration_.q(), v_, passive_, platform_.coulombWidths());
   // The load on e: the tool side's weight (III.73) and what the SR does beyond it (the error);
