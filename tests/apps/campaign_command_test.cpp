@@ -155,7 +155,8 @@ TEST(CampaignCommand, SpatialWritesItsSummaryAndFigure) {
       runFreefloat("campaign spatial --campaign " + std::string(FREEFLOAT_SOURCE_DIR) +
                    "/experiments/spatial_campaign.yaml --set duration=0.5 --out " + dir.string());
   ASSERT_EQ(r.status, 0) << r.out;
-  EXPECT_THAT(r.out, HasSubstr("| pos_rms position (m) | 2.700e-02 |"));
+  EXPECT_THAT(r.out, HasSubstr("| pos_rms position (m) | "));
+  EXPECT_THAT(r.out, HasSubstr(" | 2.700e-02 | "));  // the thesis beside it
   for (const char* f :
        {"sets.csv", "summary.md", "summary.json", "figures/fig4_11_series.csv",
         "figures/fig4_11_position.svg", "figures/fig4_11_euler.svg", "figures/fig4_11_joints.svg"})
@@ -167,6 +168,8 @@ TEST(CampaignCommand, SpatialWritesItsSummaryAndFigure) {
       EXPECT_GT(j[run][k].get<double>(), 0.0) << run << " " << k;
     EXPECT_EQ(j[run]["duration_s"], 0.5);
   }
+  EXPECT_GT(j["FREE"]["pos_rms"].get<double>(), 0.0);  // the free SR's own motion, for scale
+  EXPECT_LT(j["FREE"]["dp_rms"].get<double>(), 1e-9);  // and its momentum, conserved
   // A bad law is reported before anything runs, naming the key.
   const CommandResult bad = runFreefloat(
       "campaign spatial --campaign " + std::string(FREEFLOAT_SOURCE_DIR) +
