@@ -46,6 +46,9 @@ PlantDescription pointMasses(const PlantDescription& testbed) {
 SpaceRobotGravity::SpaceRobotGravity(const PlantDescription& testbed)
     : plant_(pointMasses(testbed)), tool_(firstSensorBody(testbed)) {
   const Model& m = plant_.model();
+  if (testbed.sensor_joints.size() != 6)
+    throw PlantError("SR gravity model: the sensor has " + std::to_string(testbed.sensor_joints.size()) +
+                     " axes; the spatial testbed's has 6 (III.66-70)");
   mass_ = subtreeMass(m, tool_);
   // Each sensor joint's axis in e with the sensor undeflected: the joints' frames chain from e.
   Transform X_ej = Transform::Identity();

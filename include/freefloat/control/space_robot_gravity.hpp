@@ -16,7 +16,7 @@ class SpaceRobotGravity {
  public:
   /// From the testbed's description: the bodies past the sensor's first joint (its tool side
   /// and the SR) reduced to point masses (withMassMomentsOnly). Throws PlantError for a
-  /// testbed without a sensor.
+  /// testbed without a 6-axis sensor.
   explicit SpaceRobotGravity(const PlantDescription& testbed);
 
   /// Evaluates the model at the testbed configuration q (nq): the lab passes its encoders'
