@@ -147,7 +147,8 @@ void SpatialForceFeedback::update(const Measurement& m, std::span<double> comman
   values_[6] = gravity_.expectedWrench()[2];
   values_[7] = gravity_.expectedWrench()[3];
   values_[8] = gravity_.expectedWrench()[4];
-  for (int k = 0; k < 3; ++k) values_[static_cast<std::size_t>(9 + k)] = com_start_[k] - com[k];
+  for (std::size_t k = 0; k < 3; ++k)
+    values_[9 + k] = com_start_[static_cast<Eigen::Index>(k)] - com[static_cast<Eigen::Index>(k)];
 }
 
 // III.84-85: the columns of the RP's joints at e's origin, world axes; and the damped J⁺.
