@@ -22,8 +22,8 @@ ff_tj:                  # (a) the thesis's: PID → task wrench W → τ = ĝ + 
   law: transpose_jacobian
   # N per N and N m per N m; input_filter: s. The sensor (8.2e6 N/m, 1.1e7 in z) against the
   # platform's few kg at e puts the translational interface mode at 300-500 Hz: unfiltered,
-  # force kp ≳ 1 goes unstable at 1 kHz. The torsional mode (≈ 3 Hz: the SR, ≈ 6 kg m² about e,
-  # on 1700 N m/rad) must not be filtered: through 30 ms the torque loop rings (docs/campaign.md).
+  # force kp 1.5 goes unstable at 1 kHz. The torsional mode (≈ 3 Hz: the SR, ≈ 6 kg m² about e,
+  # on 1700 N m/rad) is not filtered: through 30 ms the torque loop can ring (docs/campaign.md).
   force:  {kp: 1, ki: 0, kd: 0, input_filter: 0.03}
   torque: {kp: 3, ki: 0, kd: 0, input_filter: 0}
   posture: {kp: 1, kd: 1}           # N m/rad, N m s/rad, in the null space
