@@ -1,4 +1,4 @@
-// The campaign and the lab run on several threads give the numbers one thread gives, bit for
+// The campaigns and the lab run on several threads give the numbers one thread gives, bit for
 // bit (each set or variant runs whole on one thread). Labelled `parallel`: CI runs it under
 // ThreadSanitizer.
 #include <gtest/gtest.h>
@@ -7,6 +7,7 @@
 
 #include "freefloat/experiment/planar_campaign.hpp"
 #include "freefloat/experiment/planar_lab.hpp"
+#include "freefloat/experiment/spatial_campaign.hpp"
 
 namespace freefloat {
 namespace {
@@ -42,6 +43,18 @@ TEST(ParallelLab, ThreadsDoNotChangeTheNumbers) {
     EXPECT_EQ(one[k].com_drift_final, three[k].com_drift_final) << one[k].name;
     EXPECT_EQ(one[k].series, three[k].series) << one[k].name;
   }
+}
+
+TEST(ParallelSpatialCampaign, ThreadsDoNotChangeTheNumbers) {
+  const std::vector<std::string> shorter{"duration=0.2"};
+  const SpatialCampaign c = loadSpatialCampaign(experiment("spatial_campaign.yaml"), shorter);
+  const SpatialOutcome one = runSpatialCampaign(c, 1), three = runSpatialCampaign(c, 3);
+  ASSERT_EQ(one.sets.size(), c.sets.size());
+  for (std::size_t s = 0; s < one.sets.size(); ++s)
+    for (std::size_t k = 0; k < 2; ++k)
+      EXPECT_EQ(values(one.sets[s].metrics[k]), values(three.sets[s].metrics[k]));
+  ASSERT_EQ(three.sets[0].runs.size(), kSpatialRuns.size());  // the figure set's trajectories
+  EXPECT_EQ(one.sets[0].runs[2].position, three.sets[0].runs[2].position);
 }
 
 }  // namespace
