@@ -18,6 +18,16 @@ function(freefloat_parallel_test name)
                        PROPERTIES ENVIRONMENT "FREEFLOAT_SOURCE_DIR=${PROJECT_SOURCE_DIR}" LABELS parallel)
 endfunction()
 
+# A long physics run (a simulated minute): labelled `long`, which the asan preset skips (its code
+# paths are the short tests'; under ASan + UBSan it would take minutes).
+function(freefloat_long_test name)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(${name} PRIVATE freefloat_io GTest::gtest GTest::gtest_main freefloat_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "FREEFLOAT_SOURCE_DIR=${PROJECT_SOURCE_DIR}" LABELS long)
+endfunction()
+
 freefloat_test(spatial_tests
   spatial/spatial_algebra_test.cpp)
 freefloat_test(multibody_tests

@@ -13,19 +13,14 @@
 #include "freefloat/experiment/spatial_campaign.hpp"
 #include "freefloat/multibody/model_error.hpp"
 #include "freefloat/multibody/rnea.hpp"
+#include "spatial_support.hpp"
 
 namespace freefloat {
 namespace {
 
-std::string experiment(const std::string& file) {
-  const char* dir = std::getenv("FREEFLOAT_SOURCE_DIR");
-  return std::string(dir ? dir : ".") + "/experiments/" + file;
-}
-
-const SpatialCampaign& campaign() {
-  static const SpatialCampaign c = loadSpatialCampaign(experiment("spatial_campaign.yaml"));
-  return c;
-}
+std::string experiment(const std::string& file) { return test::experimentPath(file); }
+const SpatialCampaign& campaign() { return test::spatialCampaign(); }
+using test::comparedSet;
 
 // The testbed with the SR's arm reaching out: its CoM ≈ 0.1 m off the sensor's axis, a weight
 // moment of ≈ 18 N m that tilts the SR ≈ 11 mrad on the 1700 N m/rad springs.
@@ -142,8 +137,6 @@ TEST(ExpectedWrench, UsesNoInertiaTensorOfTheSpaceRobot) {
   EXPECT_EQ(a.gravityTorques(), b.gravityTorques());
 }
 
-ExcitationSet comparedSet() { return campaign().sets.front(); }
-
 // A resting SR on the testbed stays where it is under both laws: the expected wrench, the load
 // the platform carries, the SR joints' compensation and the sensor's tilt all agree at rest, so
 // nothing moves but round-off.
@@ -201,28 +194,6 @@ TEST(SpatialEmulation, WithoutJointGravityCompensationTheJointsDoNotTrack) {
   EXPECT_LE(on.joint_rms, 0.051);
   EXPECT_GT(off.joint_rms, 0.051);
   EXPECT_GT(off.joint_rms, 5.0 * on.joint_rms);
-}
-
-// A minute of FF-OS: the force loop's errors integrate into drift, which walks the platform out
-// of its joints' ranges and speeds; the CoM regulator (the free SR's CoM does not move) holds it.
-TEST(SpatialEmulation, TheComRegulatorKeepsALongRunWithinThePlatformsLimits) {
-  SpatialCampaign c = campaign();
-  c.duration = 60.0;
-  const SpatialTrajectory free = runSpatial(c, comparedSet(), SpatialRun::Free);
-  const SpatialTrajectory held = runSpatial(c, comparedSet(), SpatialRun::FfOs);
-  c.ff_os.com_kp = c.ff_os.com_kd = 0.0;
-  const SpatialTrajectory loose = runSpatial(c, comparedSet(), SpatialRun::FfOs);
-  const SpatialMetrics h = compare(held, free), l = compare(loose, free);
-  std::printf(
-      "60 s FF-OS: with the CoM regulator pos %.3g m, euler %.3g rad, peaks speed %.3g torque %.3g "
-      "position %.3g; without pos %.3g m, peaks %.3g %.3g %.3g\n",
-      h.pos_rms, h.euler_rms, held.peak_speed_ratio, held.peak_torque_ratio, held.peak_position_ratio,
-      l.pos_rms, loose.peak_speed_ratio, loose.peak_torque_ratio, loose.peak_position_ratio);
-  EXPECT_LT(held.peak_speed_ratio, 1.0);
-  EXPECT_LT(held.peak_torque_ratio, 1.0);
-  EXPECT_LT(held.peak_position_ratio, 1.0);
-  EXPECT_LT(h.pos_rms, 0.25 * l.pos_rms);
-  EXPECT_GT(std::max({loose.peak_speed_ratio, loose.peak_torque_ratio, loose.peak_position_ratio}), 1.0);
 }
 
 // The speed guard: a platform joint moving past 90 % of its velocity limit gets a torque against
