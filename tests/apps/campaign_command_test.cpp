@@ -28,10 +28,8 @@ nlohmann::json summary(const fs::path& dir) {
 }
 
 TEST(CampaignCommand, ReducedCampaignWritesEveryFileAndPointsTheRightWay) {
-  const fs::path a = fs::temp_directory_path() / "freefloat_campaign_a",
-                 b = fs::temp_directory_path() / "freefloat_campaign_b";
+  const fs::path a = fs::temp_directory_path() / "freefloat_campaign_a";
   fs::remove_all(a);
-  fs::remove_all(b);
   // A low-frequency arm set, a thruster set, a servo test.
   const std::string common = "campaign planar --campaign " + campaign() + " --only 1,33,49 --set duration=2 ";
   const CommandResult r = runFreefloat(common + "--jobs 2 --out " + a.string());
@@ -85,14 +83,8 @@ TEST(CampaignCommand, ReducedCampaignWritesEveryFileAndPointsTheRightWay) {
   EXPECT_LT(j["FF-ASR"]["dpsi"]["mean"].get<double>(), 5e-2);
   for (const char* key : {"dpx", "dpy", "dhz", "dr", "dpsi", "dtheta"})
     EXPECT_LT(j["FF2-ASR"][key]["mean"].get<double>(), j["FF-ASR"][key]["mean"].get<double>()) << key;
-  // The same numbers on one thread.
-  const CommandResult one = runFreefloat(common + "--jobs 1 --no-figures --out " + b.string());
-  ASSERT_EQ(one.status, 0) << one.out;
-  const nlohmann::json k = summary(b);
-  for (const char* s : {"HIL-ASR-AT", "HIL-ASR-MT", "FF-ASR", "FF-COM-ASR", "FF2-ASR"})
-    EXPECT_EQ(j[s], k[s]) << s;
+  // That the numbers do not depend on --jobs is ParallelCampaign's (tests/experiment).
   fs::remove_all(a);
-  fs::remove_all(b);
 }
 
 TEST(CampaignCommand, ABadSetsFileIsAnErrorBeforeAnythingRuns) {
