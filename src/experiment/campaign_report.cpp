@@ -328,6 +328,14 @@ bool runGnuplot(const std::string& program, const std::string& script, const fs:
   return spawn(program, {script}, dir, false) == 0;
 }
 
+void runFigureScripts(const fs::path& dir, const ReportOptions& options) {
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() != ".gp") continue;
+    if (!runGnuplot(options.gnuplot, entry.path().filename().string(), dir))
+      throw std::runtime_error("report: " + options.gnuplot + " failed on " + entry.path().string());
+  }
+}
+
 void writePlanarReport(const PlanarCampaign& c, const CampaignOutcome& o, const fs::path& dir,
                        const ReportOptions& options) {
   if (o.sets.size() != c.sets.size())
@@ -342,13 +350,7 @@ void writePlanarReport(const PlanarCampaign& c, const CampaignOutcome& o, const 
       writeSeries(o, c, number, partial / "figures");
   writeHistograms(o, partial / "figures");
   writeGnuplot(c, partial / "figures");
-  if (options.figures) {
-    for (const auto& entry : fs::directory_iterator(partial / "figures")) {
-      if (entry.path().extension() != ".gp") continue;
-      if (!runGnuplot(options.gnuplot, entry.path().filename().string(), partial / "figures"))
-        throw std::runtime_error("report: " + options.gnuplot + " failed on " + entry.path().string());
-    }
-  }
+  if (options.figures) runFigureScripts(partial / "figures", options);
   replaceDirectory(partial, dir);
 }
 

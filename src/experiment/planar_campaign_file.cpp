@@ -1,4 +1,5 @@
 // The campaign file (docs/campaign.md): plants, model error, sets, timing and every gain.
+#include "campaign_file.hpp"
 #include "freefloat/experiment/planar_campaign.hpp"
 #include "freefloat/io/config_reader.hpp"
 #include "freefloat/io/controller_reader.hpp"
@@ -6,26 +7,9 @@
 
 namespace freefloat {
 
-namespace {
-
-std::vector<std::string> readNames(const ConfigReader& r) {
-  std::vector<std::string> names;
-  for (const ConfigReader& item : r.items()) names.push_back(item.string());
-  return names;
-}
-
-PlantDescription readPlant(const ConfigReader& r) {
-  const std::filesystem::path file = r.filePath();
-  try {
-    return loadPlantFile(file);
-  } catch (const ConfigError&) {
-    throw;  // already names its own file and line
-  } catch (const std::exception& e) {
-    throw r.error(e.what());
-  }
-}
-
-}  // namespace
+using experiment_detail::readIntegrator;
+using experiment_detail::readNames;
+using experiment_detail::readPlant;
 
 PlanarCampaign loadPlanarCampaign(const std::filesystem::path& file, std::span<const std::string> overrides) {
   ConfigNode root = loadConfigFile(file);
@@ -67,13 +51,7 @@ PlanarCampaign loadPlanarCampaign(const std::filesystem::path& file, std::span<c
   c.msr_scale = error.at("scale").positive("");
   c.duration = r.at("duration").positive("s");
   c.control_period = r.at("control_period").positive("s");
-  if (auto i = r.optional("integrator")) {
-    i->expectKeys({"kind", "step", "rtol", "atol"});
-    c.integrator.kind = parseIntegratorKind(i->at("kind").choice({"rk4", "dopri5", "ros2"}));
-    if (auto v = i->optional("step")) c.integrator.step = v->positive("s");
-    if (auto v = i->optional("rtol")) c.integrator.rtol = v->positive("");
-    if (auto v = i->optional("atol")) c.integrator.atol = v->positive("");
-  }
+  if (auto i = r.optional("integrator")) readIntegrator(*i, c.integrator);
   const ConfigReader hil = r.at("hil");
   hil.expectKeys({"kp", "kd", "velocity_filter"});
   c.hil.kp = hil.at("kp").nonNegative("1/s^2");

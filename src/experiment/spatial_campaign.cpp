@@ -118,8 +118,6 @@ class SpatialRecorder {
     return std::move(out_);
   }
 
-  SpatialTrajectory& trajectory() { return out_; }
-
  private:
   Model model_;
   Data data_;

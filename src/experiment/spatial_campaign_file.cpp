@@ -1,4 +1,5 @@
 // The spatial campaign file (docs/campaign.md): plants, postures, sets and every gain.
+#include "campaign_file.hpp"
 #include "freefloat/experiment/spatial_campaign.hpp"
 #include "freefloat/io/config_reader.hpp"
 #include "freefloat/io/controller_reader.hpp"
@@ -6,24 +7,11 @@
 
 namespace freefloat {
 
+using experiment_detail::readIntegrator;
+using experiment_detail::readNames;
+using experiment_detail::readPlant;
+
 namespace {
-
-std::vector<std::string> readNames(const ConfigReader& r) {
-  std::vector<std::string> names;
-  for (const ConfigReader& item : r.items()) names.push_back(item.string());
-  return names;
-}
-
-PlantDescription readPlant(const ConfigReader& r) {
-  const std::filesystem::path file = r.filePath();
-  try {
-    return loadPlantFile(file);
-  } catch (const ConfigError&) {
-    throw;  // already names its own file and line
-  } catch (const std::exception& e) {
-    throw r.error(e.what());
-  }
-}
 
 SpatialForceFeedbackConfig readLaw(const ConfigReader& r, SpatialForceFeedbackConfig::Law law,
                                    const std::vector<std::string>& platform_joints) {
@@ -81,13 +69,7 @@ SpatialCampaign loadSpatialCampaign(const std::filesystem::path& file,
   }
   c.duration = r.at("duration").positive("s");
   c.control_period = r.at("control_period").positive("s");
-  if (auto i = r.optional("integrator")) {
-    i->expectKeys({"kind", "step", "rtol", "atol"});
-    c.integrator.kind = parseIntegratorKind(i->at("kind").choice({"rk4", "dopri5", "ros2"}));
-    if (auto v = i->optional("step")) c.integrator.step = v->positive("s");
-    if (auto v = i->optional("rtol")) c.integrator.rtol = v->positive("");
-    if (auto v = i->optional("atol")) c.integrator.atol = v->positive("");
-  }
+  if (auto i = r.optional("integrator")) readIntegrator(*i, c.integrator);
   if (auto g = r.optional("joint_gravity_compensation"))
     c.joint_gravity_compensation = g->choice({"true", "false"}) == "true";
   c.ff_tj = readLaw(r.at("ff_tj"), SpatialForceFeedbackConfig::Law::TransposeJacobian, c.platform_joints);

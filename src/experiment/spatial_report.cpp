@@ -185,12 +185,7 @@ void writeSpatialReport(const SpatialCampaign& c, const SpatialOutcome& o, const
   writeSets(c, o, partial);
   writeSummary(c, o, partial);
   writeFigure(c, o, partial / "figures");
-  if (options.figures)
-    for (const auto& entry : fs::directory_iterator(partial / "figures")) {
-      if (entry.path().extension() != ".gp") continue;
-      if (!runGnuplot(options.gnuplot, entry.path().filename().string(), partial / "figures"))
-        throw std::runtime_error("report: " + options.gnuplot + " failed on " + entry.path().string());
-    }
+  if (options.figures) runFigureScripts(partial / "figures", options);
   replaceDirectory(partial, dir);
 }
 

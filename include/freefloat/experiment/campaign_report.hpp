@@ -28,4 +28,7 @@ bool programAvailable(const std::string& program);
 /// Runs `program script` in `dir`; true when it exits 0.
 bool runGnuplot(const std::string& program, const std::string& script, const std::filesystem::path& dir);
 
+/// Runs every gnuplot script (*.gp) in `dir`, there; throws std::runtime_error naming the one that failed.
+void runFigureScripts(const std::filesystem::path& dir, const ReportOptions& options);
+
 }  // namespace freefloat
