@@ -1,5 +1,7 @@
 #include "freefloat/control/space_robot_gravity.hpp"
 
+#include <utility>
+
 #include "freefloat/multibody/center_of_mass.hpp"
 #include "freefloat/multibody/model_error.hpp"
 #include "freefloat/multibody/rnea.hpp"
@@ -77,9 +79,9 @@ void SpaceRobotGravity::deflect(const Wrench6& wrench, Eigen::Ref<VectorX> q) co
 void SpaceRobotGravity::update(ConstVectorRef q) {
   const Model& m = plant_.model();
   Data& data = plant_.data();
-  gravity_ = generalizedGravity(m, data, q);  // III.75; runs the kinematics
-  sensor_frame_ = plant_.sensorFrame(q);
-  com_ = freefloat::centerOfMass(m, data, q, tool_);
+  gravity_ = generalizedGravity(m, data, q);  // III.75
+  sensor_frame_ = plant_.sensorFrame(q);      // runs the kinematics, once for all below
+  com_ = freefloat::centerOfMass(m, std::as_const(data), tool_);
   const Vector3 weight = mass_ * m.gravity();
   weight_ << weight, (com_ - sensor_frame_.translation).cross(weight);
   // III.72-74: at rest each sensor spring carries the weight of what lies past it, sᵢᵀ w = −gᵢ(q).

@@ -1,5 +1,7 @@
 #include "freefloat/multibody/center_of_mass.hpp"
 
+#include <utility>
+
 #include "freefloat/multibody/jacobian.hpp"
 
 namespace freefloat {
@@ -12,6 +14,12 @@ double subtreeMass(const Model& model, int root) {
 
 Vector3 centerOfMass(const Model& model, Data& data, ConstVectorRef q, int root) {
   forwardKinematics(model, data, q);
+  const Vector3 com = centerOfMass(model, std::as_const(data), root);
+  if (root == 0) data.com = com;
+  return com;
+}
+
+Vector3 centerOfMass(const Model& model, const Data& data, int root) {
   double m = 0.0;
   Vector3 h = Vector3::Zero();
   for (int i = std::max(root, 1); i <= model.subtreeEnd(root); ++i) {
@@ -19,9 +27,7 @@ Vector3 centerOfMass(const Model& model, Data& data, ConstVectorRef q, int root)
     m += I.mass;
     h += I.mass * data.X_world[i].point(I.centerOfMass());
   }
-  Vector3 com = m > 0.0 ? Vector3(h / m) : Vector3::Zero();
-  if (root == 0) data.com = com;
-  return com;
+  return m > 0.0 ? Vector3(h / m) : Vector3::Zero();
 }
 
 const Eigen::Matrix<double, 3, Eigen::Dynamic>& centerOfMassJacobian(const Model& model, Data& data,

@@ -7,6 +7,8 @@ namespace freefloat {
 /// Centre of mass (world) of the subtree rooted at `root` (1 = the whole tree for a single
 /// root; 0 = every body), after forwardKinematics. Also data.com for root 0.
 Vector3 centerOfMass(const Model& model, Data& data, ConstVectorRef q, int root = 0);
+/// The same from the placements data.X_world a forwardKinematics at q left (no kinematics run).
+Vector3 centerOfMass(const Model& model, const Data& data, int root);
 
 /// Mass of the subtree rooted at `root` (0 = every body).
 double subtreeMass(const Model& model, int root = 0);
