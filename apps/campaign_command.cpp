@@ -75,80 +75,90 @@ std::vector<int> parseSetList(const std::string& text) {
   return out;
 }
 
-int labCommand(ArgumentCursor& cursor) {
-  std::string lab_file = std::string(FREEFLOAT_EXPERIMENTS_DIR) + "/planar_lab.yaml";
+// What every campaign's command line says. `file_flag` names its file option; the planar
+// campaign also takes --sets and --only.
+struct CampaignOptions {
+  std::string file;
   std::vector<std::string> overrides;
-  std::string out = "campaign-planar-lab";
+  std::vector<int> only;
+  std::string out;
   int jobs = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
-  bool figures = true;
+  ReportOptions report;
+  bool help = false;
+};
+
+CampaignOptions parseOptions(ArgumentCursor& cursor, const std::string& file_flag, std::string file,
+                             std::string out, bool planar) {
+  CampaignOptions o{.file = std::move(file), .out = std::move(out)};
   while (cursor.next()) {
     const std::string& n = cursor.name();
     if (n == "-h" || n == "--help") {
-      std::cout << kHelp;
-      return static_cast<int>(kOk);
+      o.help = true;
+      return o;
     }
-    if (n == "--lab")
-      lab_file = cursor.value();
+    if (n == file_flag)
+      o.file = cursor.value();
     else if (n == "--set")
-      overrides.push_back(cursor.value());
+      o.overrides.push_back(cursor.value());
+    else if (planar && n == "--sets")
+      o.overrides.push_back("sets=" + std::filesystem::absolute(cursor.value()).string());
+    else if (planar && n == "--only")
+      o.only = parseSetList(cursor.value());
     else if (n == "--jobs")
-      jobs = static_cast<int>(parseNumber("--jobs", cursor.value()));
+      o.jobs = static_cast<int>(parseNumber("--jobs", cursor.value()));
     else if (n == "--out")
-      out = cursor.value();
+      o.out = cursor.value();
     else if (n == "--no-figures")
-      figures = false;
+      o.report.figures = false;
     else
       throw UsageError("unknown option '" + n + "' (see freefloat campaign --help)");
   }
-  if (jobs < 1) throw UsageError("--jobs: expected a number >= 1");
-  const PlanarLab lab = loadPlanarLab(lab_file, overrides);
-  if (figures && !programAvailable("gnuplot"))
+  if (o.jobs < 1) throw UsageError("--jobs: expected a number >= 1");
+  return o;
+}
+
+// After the campaign file is read, so that a bad file is reported first.
+void requireGnuplot(const ReportOptions& report) {
+  if (report.figures && !programAvailable(report.gnuplot))
     throw std::runtime_error("gnuplot not found (scripts/setup.sh installs it); or use --no-figures");
+}
+
+int labCommand(ArgumentCursor& cursor) {
+  const CampaignOptions o =
+      parseOptions(cursor, "--lab", std::string(FREEFLOAT_EXPERIMENTS_DIR) + "/planar_lab.yaml",
+                   "campaign-planar-lab", false);
+  if (o.help) {
+    std::cout << kHelp;
+    return static_cast<int>(kOk);
+  }
+  const PlanarLab lab = loadPlanarLab(o.file, o.overrides);
+  requireGnuplot(o.report);
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<LabRun> runs = runPlanarLab(lab, jobs);
+  const std::vector<LabRun> runs = runPlanarLab(lab, o.jobs);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  writePlanarLabReport(lab, runs, out, figures);
-  std::ifstream table(std::filesystem::path(out) / "lab.md");
-  std::cout << table.rdbuf() << "\nwritten to " << out << "/ (" << runs.size() << " runs of " << lab.duration
-            << " s in " << std::setprecision(3) << wall << " s wall)\n";
+  writePlanarLabReport(lab, runs, o.out, o.report.figures);
+  std::ifstream table(std::filesystem::path(o.out) / "lab.md");
+  std::cout << table.rdbuf() << "\nwritten to " << o.out << "/ (" << runs.size() << " runs of "
+            << lab.duration << " s in " << std::setprecision(3) << wall << " s wall)\n";
   return static_cast<int>(kOk);
 }
 
 int spatialCommand(ArgumentCursor& cursor) {
-  std::string campaign_file = std::string(FREEFLOAT_EXPERIMENTS_DIR) + "/spatial_campaign.yaml";
-  std::vector<std::string> overrides;
-  std::string out = "campaign-spatial";
-  int jobs = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
-  ReportOptions report;
-  while (cursor.next()) {
-    const std::string& n = cursor.name();
-    if (n == "-h" || n == "--help") {
-      std::cout << kHelp;
-      return static_cast<int>(kOk);
-    }
-    if (n == "--campaign")
-      campaign_file = cursor.value();
-    else if (n == "--set")
-      overrides.push_back(cursor.value());
-    else if (n == "--jobs")
-      jobs = static_cast<int>(parseNumber("--jobs", cursor.value()));
-    else if (n == "--out")
-      out = cursor.value();
-    else if (n == "--no-figures")
-      report.figures = false;
-    else
-      throw UsageError("unknown option '" + n + "' (see freefloat campaign --help)");
+  const CampaignOptions o =
+      parseOptions(cursor, "--campaign", std::string(FREEFLOAT_EXPERIMENTS_DIR) + "/spatial_campaign.yaml",
+                   "campaign-spatial", false);
+  if (o.help) {
+    std::cout << kHelp;
+    return static_cast<int>(kOk);
   }
-  if (jobs < 1) throw UsageError("--jobs: expected a number >= 1");
-  const SpatialCampaign campaign = loadSpatialCampaign(campaign_file, overrides);
-  if (report.figures && !programAvailable(report.gnuplot))
-    throw std::runtime_error("gnuplot not found (scripts/setup.sh installs it); or use --no-figures");
-  const SpatialOutcome outcome = runSpatialCampaign(campaign, jobs);
-  writeSpatialReport(campaign, outcome, out, report);
-  std::ifstream summary(std::filesystem::path(out) / "summary.md");
-  std::cout << summary.rdbuf() << "\nwritten to " << out << "/ (" << std::setprecision(4) << outcome.simulated
-            << " simulated s in " << outcome.wall << " s wall, " << outcome.simulated / outcome.wall
-            << " simulated s per wall s, " << jobs << " jobs)\n";
+  const SpatialCampaign campaign = loadSpatialCampaign(o.file, o.overrides);
+  requireGnuplot(o.report);
+  const SpatialOutcome outcome = runSpatialCampaign(campaign, o.jobs);
+  writeSpatialReport(campaign, outcome, o.out, o.report);
+  std::ifstream summary(std::filesystem::path(o.out) / "summary.md");
+  std::cout << summary.rdbuf() << "\nwritten to " << o.out << "/ (" << std::setprecision(4)
+            << outcome.simulated << " simulated s in " << outcome.wall << " s wall, "
+            << outcome.simulated / outcome.wall << " simulated s per wall s, " << o.jobs << " jobs)\n";
   return static_cast<int>(kOk);
 }
 
@@ -166,37 +176,15 @@ int campaignCommand(std::span<const std::string> args) {
     if (cursor.name() != "planar")
       throw UsageError("unknown campaign '" + cursor.name() +
                        "'; expected planar, planar-lab or spatial (see --help)");
-    std::string campaign_file = std::string(FREEFLOAT_EXPERIMENTS_DIR) + "/planar_campaign.yaml";
-    std::vector<std::string> overrides;
-    std::vector<int> only;
-    std::string out = "campaign-planar";
-    int jobs = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
-    ReportOptions report;
-    while (cursor.next()) {
-      const std::string& n = cursor.name();
-      if (n == "-h" || n == "--help") {
-        std::cout << kHelp;
-        return static_cast<int>(kOk);
-      }
-      if (n == "--campaign")
-        campaign_file = cursor.value();
-      else if (n == "--sets")
-        overrides.push_back("sets=" + std::filesystem::absolute(cursor.value()).string());
-      else if (n == "--set")
-        overrides.push_back(cursor.value());
-      else if (n == "--only")
-        only = parseSetList(cursor.value());
-      else if (n == "--jobs")
-        jobs = static_cast<int>(parseNumber("--jobs", cursor.value()));
-      else if (n == "--out")
-        out = cursor.value();
-      else if (n == "--no-figures")
-        report.figures = false;
-      else
-        throw UsageError("unknown option '" + n + "' (see freefloat campaign --help)");
+    const CampaignOptions o =
+        parseOptions(cursor, "--campaign", std::string(FREEFLOAT_EXPERIMENTS_DIR) + "/planar_campaign.yaml",
+                     "campaign-planar", true);
+    if (o.help) {
+      std::cout << kHelp;
+      return static_cast<int>(kOk);
     }
-    if (jobs < 1) throw UsageError("--jobs: expected a number >= 1");
-    PlanarCampaign campaign = loadPlanarCampaign(campaign_file, overrides);
+    PlanarCampaign campaign = loadPlanarCampaign(o.file, o.overrides);
+    const std::vector<int>& only = o.only;
     if (!only.empty()) {
       std::vector<ExcitationSet> chosen;
       for (int k : only) {
@@ -210,8 +198,7 @@ int campaignCommand(std::span<const std::string> args) {
       campaign.figure_low = 1;
       campaign.figure_high = static_cast<int>(campaign.sets.size());
     }
-    if (report.figures && !programAvailable(report.gnuplot))
-      throw std::runtime_error("gnuplot not found (scripts/setup.sh installs it); or use --no-figures");
+    requireGnuplot(o.report);
     const bool tty = isatty(STDERR_FILENO) != 0;
     const auto start = std::chrono::steady_clock::now();
     const auto progress = [&](int done, int total) {
@@ -226,12 +213,12 @@ int campaignCommand(std::span<const std::string> args) {
       if (done == total) std::cerr << "\n";
     };
     const std::array<int, 2> keep{campaign.figure_low, campaign.figure_high};
-    const CampaignOutcome outcome = runPlanarCampaign(campaign, jobs, keep, progress);
-    writePlanarReport(campaign, outcome, out, report);
-    std::ifstream summary(std::filesystem::path(out) / "summary.md");
-    std::cout << summary.rdbuf() << "\nwritten to " << out << "/ (" << std::setprecision(4)
+    const CampaignOutcome outcome = runPlanarCampaign(campaign, o.jobs, keep, progress);
+    writePlanarReport(campaign, outcome, o.out, o.report);
+    std::ifstream summary(std::filesystem::path(o.out) / "summary.md");
+    std::cout << summary.rdbuf() << "\nwritten to " << o.out << "/ (" << std::setprecision(4)
               << outcome.simulated << " simulated s in " << outcome.wall << " s wall, "
-              << outcome.simulated / outcome.wall << " simulated s per wall s, " << jobs << " jobs)\n";
+              << outcome.simulated / outcome.wall << " simulated s per wall s, " << o.jobs << " jobs)\n";
     return static_cast<int>(kOk);
   });
 }

@@ -14,7 +14,7 @@ double subtreeMass(const Model& model, int root) {
 
 Vector3 centerOfMass(const Model& model, Data& data, ConstVectorRef q, int root) {
   forwardKinematics(model, data, q);
-  const Vector3 com = centerOfMass(model, std::as_const(data), root);
+  Vector3 com = centerOfMass(model, std::as_const(data), root);
   if (root == 0) data.com = com;
   return com;
 }
