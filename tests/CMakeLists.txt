@@ -1,31 +1,28 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One executable per layer keeps link times short on two cores.
+# One executable per layer keeps link times short on two cores. A label (optional) marks its
+# tests for the presets: `parallel` (threaded code, which the tsan preset builds and runs) and
+# `long` (a simulated minute, which the asan preset skips: its code paths are the short tests';
+# under ASan + UBSan it would take minutes).
+function(freefloat_labelled_test name label)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(${name} PRIVATE freefloat_io GTest::gtest GTest::gtest_main freefloat_warnings)
+  set(_properties ENVIRONMENT "FREEFLOAT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  if(label)
+    list(APPEND _properties LABELS ${label})
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${_properties})
+endfunction()
 function(freefloat_test name)
-  add_executable(${name} ${ARGN})
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-  target_link_libraries(${name} PRIVATE freefloat_io GTest::gtest GTest::gtest_main freefloat_warnings)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "FREEFLOAT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  freefloat_labelled_test(${name} "" ${ARGN})
 endfunction()
-
-# A test of threaded code: labelled `parallel`, which the tsan preset builds and runs.
 function(freefloat_parallel_test name)
-  add_executable(${name} ${ARGN})
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-  target_link_libraries(${name} PRIVATE freefloat_io GTest::gtest GTest::gtest_main freefloat_warnings)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-                       PROPERTIES ENVIRONMENT "FREEFLOAT_SOURCE_DIR=${PROJECT_SOURCE_DIR}" LABELS parallel)
+  freefloat_labelled_test(${name} parallel ${ARGN})
 endfunction()
-
-# A long physics run (a simulated minute): labelled `long`, which the asan preset skips (its code
-# paths are the short tests'; under ASan + UBSan it would take minutes).
 function(freefloat_long_test name)
-  add_executable(${name} ${ARGN})
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-  target_link_libraries(${name} PRIVATE freefloat_io GTest::gtest GTest::gtest_main freefloat_warnings)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-                       PROPERTIES ENVIRONMENT "FREEFLOAT_SOURCE_DIR=${PROJECT_SOURCE_DIR}" LABELS long)
+  freefloat_labelled_test(${name} long ${ARGN})
 endfunction()
 
 freefloat_test(spatial_tests
