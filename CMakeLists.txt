@@ -15,6 +15,7 @@ option(FREEFLOAT_BUILD_BENCH "Build the Google Benchmark programs (needs libmujo
 option(FREEFLOAT_WERROR "Treat warnings in the project's own code as errors" ON)
 option(FREEFLOAT_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang; the `fuzz` preset)" OFF)
 set(FREEFLOAT_SANITIZE "" CACHE STRING "Sanitizers for every target: 'address,undefined' or 'thread'")
+include(GNUInstallDirs)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
@@ -22,12 +23,13 @@ find_package(tinyxml2 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
-# Warnings for the project's own code only: dependencies come in as SYSTEM includes.
+# Warnings for the project's own code only: dependencies come in as SYSTEM includes. In the
+# installed package too (a static library's PRIVATE links are named there), but empty.
 add_library(freefloat_warnings INTERFACE)
-target_compile_options(freefloat_warnings INTERFACE
-  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wnon-virtual-dtor
-  -Wold-style-cast -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion
-  $<$<BOOL:${FREEFLOAT_WERROR}>:-Werror>)
+target_compile_options(freefloat_warnings INTERFACE "$<BUILD_INTERFACE:\
+-Wall;-Wextra;-Wpedantic;-Wshadow;-Wconversion;-Wno-sign-conversion;-Wnon-virtual-dtor;\
+-Wold-style-cast;-Woverloaded-virtual;-Wnull-dereference;-Wdouble-promotion;\
+$<$<BOOL:${FREEFLOAT_WERROR}>:-Werror>>")
 
 if(FREEFLOAT_SANITIZE)
   # Applied to everything we build, so no report is lost at a library boundary; any report
@@ -36,6 +38,8 @@ if(FREEFLOAT_SANITIZE)
   add_link_options(-fsanitize=${FREEFLOAT_SANITIZE})
 endif()
 
+# Speed for everything built here (freefloat_multibody passes it on inside the build tree
+# only): an installed package's consumer is not made -march=native (docs/install.md).
 add_library(freefloat_tuning INTERFACE)
 target_compile_options(freefloat_tuning INTERFACE
   $<$<CONFIG:Release>:-O3>
@@ -43,6 +47,8 @@ target_compile_options(freefloat_tuning INTERFACE
 
 add_subdirectory(src)
 add_subdirectory(apps)
+# `cmake --install`: libraries, headers, the binary, its data and freefloatConfig.cmake.
+include(cmake/package.cmake)
 
 if(FREEFLOAT_BUILD_TESTS)
   enable_testing()

@@ -13,20 +13,17 @@
 
 #include "arguments.hpp"
 #include "commands.hpp"
+#include "data_directory.hpp"
 #include "freefloat/experiment/campaign_report.hpp"
 #include "freefloat/experiment/planar_campaign.hpp"
 #include "freefloat/experiment/planar_lab.hpp"
 #include "freefloat/experiment/spatial_report.hpp"
 
-#ifndef FREEFLOAT_EXPERIMENTS_DIR
-#define FREEFLOAT_EXPERIMENTS_DIR "experiments"
-#endif
-
 namespace freefloat::apps {
 
 namespace {
 
-constexpr const char* kHelp = R"(Usage: freefloat campaign planar [OPTIONS]
+constexpr const char* kCampaignHelp = R"(Usage: freefloat campaign planar [OPTIONS]
        freefloat campaign planar-lab [OPTIONS]
        freefloat campaign spatial [OPTIONS]
 
@@ -64,6 +61,11 @@ by the transpose Jacobian (FF-TJ, the thesis's) and in operational space (FF-OS,
 writes sets.csv, summary.md, summary.json (pos_rms, euler_rms, joint_rms, dp_rms, dh_rms per
 emulation) and figures/ (Figure 4.11) to DIR (default campaign-spatial). Options:
 --campaign FILE, --set, --jobs, --out, --no-figures.
+
+The shipped files are PREFIX/share/freefloat/experiments/ of an installed freefloat, or the
+experiments/ of the source tree the binary was built in; FREEFLOAT_DATA_DIR=DIR overrides
+(DIR holds models/, scenarios/, experiments/). Paths given on the command line are relative
+to the current directory.
 )";
 
 std::vector<int> parseSetList(const std::string& text) {
@@ -75,7 +77,8 @@ std::vector<int> parseSetList(const std::string& text) {
   return out;
 }
 
-// What every campaign's command line says. `file_flag` names its file option; the planar
+// What every campaign's command line says. `file_flag` names its file option, which defaults to
+// `shipped` in the shipped experiments/ (dataDirectory(), looked up only then); the planar
 // campaign also takes --sets and --only.
 struct CampaignOptions {
   std::string file;
@@ -87,9 +90,9 @@ struct CampaignOptions {
   bool help = false;
 };
 
-CampaignOptions parseOptions(ArgumentCursor& cursor, const std::string& file_flag, std::string file,
+CampaignOptions parseOptions(ArgumentCursor& cursor, const std::string& file_flag, const char* shipped,
                              std::string out, bool planar) {
-  CampaignOptions o{.file = std::move(file), .out = std::move(out)};
+  CampaignOptions o{.out = std::move(out)};
   while (cursor.next()) {
     const std::string& n = cursor.name();
     if (n == "-h" || n == "--help") {
@@ -114,6 +117,7 @@ CampaignOptions parseOptions(ArgumentCursor& cursor, const std::string& file_fla
       throw UsageError("unknown option '" + n + "' (see freefloat campaign --help)");
   }
   if (o.jobs < 1) throw UsageError("--jobs: expected a number >= 1");
+  if (o.file.empty()) o.file = (dataDirectory() / "experiments" / shipped).string();
   return o;
 }
 
@@ -124,11 +128,9 @@ void requireGnuplot(const ReportOptions& report) {
 }
 
 int labCommand(ArgumentCursor& cursor) {
-  const CampaignOptions o =
-      parseOptions(cursor, "--lab", std::string(FREEFLOAT_EXPERIMENTS_DIR) + "/planar_lab.yaml",
-                   "campaign-planar-lab", false);
+  const CampaignOptions o = parseOptions(cursor, "--lab", "planar_lab.yaml", "campaign-planar-lab", false);
   if (o.help) {
-    std::cout << kHelp;
+    std::cout << kCampaignHelp;
     return static_cast<int>(kOk);
   }
   const PlanarLab lab = loadPlanarLab(o.file, o.overrides);
@@ -145,10 +147,9 @@ int labCommand(ArgumentCursor& cursor) {
 
 int spatialCommand(ArgumentCursor& cursor) {
   const CampaignOptions o =
-      parseOptions(cursor, "--campaign", std::string(FREEFLOAT_EXPERIMENTS_DIR) + "/spatial_campaign.yaml",
-                   "campaign-spatial", false);
+      parseOptions(cursor, "--campaign", "spatial_campaign.yaml", "campaign-spatial", false);
   if (o.help) {
-    std::cout << kHelp;
+    std::cout << kCampaignHelp;
     return static_cast<int>(kOk);
   }
   const SpatialCampaign campaign = loadSpatialCampaign(o.file, o.overrides);
@@ -168,7 +169,7 @@ int campaignCommand(std::span<const std::string> args) {
   return runCommand("campaign", [&] {
     ArgumentCursor cursor(args);
     if (!cursor.next() || cursor.name() == "-h" || cursor.name() == "--help") {
-      std::cout << kHelp;
+      std::cout << kCampaignHelp;
       return args.empty() ? static_cast<int>(kUsage) : static_cast<int>(kOk);
     }
     if (cursor.name() == "planar-lab") return labCommand(cursor);
@@ -177,10 +178,9 @@ int campaignCommand(std::span<const std::string> args) {
       throw UsageError("unknown campaign '" + cursor.name() +
                        "'; expected planar, planar-lab or spatial (see --help)");
     const CampaignOptions o =
-        parseOptions(cursor, "--campaign", std::string(FREEFLOAT_EXPERIMENTS_DIR) + "/planar_campaign.yaml",
-                     "campaign-planar", true);
+        parseOptions(cursor, "--campaign", "planar_campaign.yaml", "campaign-planar", true);
     if (o.help) {
-      std::cout << kHelp;
+      std::cout << kCampaignHelp;
       return static_cast<int>(kOk);
     }
     PlanarCampaign campaign = loadPlanarCampaign(o.file, o.overrides);

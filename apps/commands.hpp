@@ -9,7 +9,6 @@ namespace freefloat::apps {
 enum ExitStatus : int { kOk = 0, kFailure = 1, kUsage = 2 };
 
 int evalCommand(std::span<const std::string> args);
-int simulateCommand(std::span<const std::string> args);
 int runScenarioCommand(std::span<const std::string> args);
 int validateCommand(std::span<const std::string> args);
 int exportUrdfCommand(std::span<const std::string> args);

@@ -28,7 +28,7 @@ namespace freefloat::apps {
 
 namespace {
 
-constexpr const char* kHelp = R"(Usage: freefloat eval MODEL.urdf [OPTIONS]
+constexpr const char* kEvalHelp = R"(Usage: freefloat eval MODEL.urdf [OPTIONS]
 
 Without a state, prints the model's summary: coordinates, joints, bodies, mass.
 With --q, --v or --tau (or --json), evaluates the dynamics at that state: mass matrix
@@ -222,7 +222,7 @@ void printVector(const char* name, const Eigen::Ref<const VectorX>& x) {
 int evalCommand(std::span<const std::string> args) {
   if (std::any_of(args.begin(), args.end(),
                   [](const std::string& a) { return a == "-h" || a == "--help"; })) {
-    std::cout << kHelp;
+    std::cout << kEvalHelp;
     return kOk;
   }
   return runCommand("eval", [&] {

@@ -13,15 +13,17 @@ constexpr const char* kHelp =
 Usage: freefloat COMMAND [ARGS...]
 
 Commands:
-  eval MODEL.urdf   Print a model's summary, or evaluate its dynamics at a state
-                    (mass matrix, forward dynamics, momentum, energy; --json, --bench)
-  run SCENARIO.yaml       Run a scenario file: progress, summary, CSV log (--set, --log)
+  run SCENARIO.yaml       Run a scenario (or a plant file, models/*.yaml): progress,
+                          summary, CSV log (--set, --input, --duration, --log, --json)
   validate SCENARIO.yaml  Check a scenario file without running it
   export-urdf SCENARIO.yaml  Write the scenario's assembled plant as one URDF
-  campaign planar   Run the 55-set planar campaign: HIL against force feedback, tables,
-                    summary.json and figures (--jobs, --out, --sets)
-  simulate SYSTEM   Integrate a shipped plant (planar-sr, planar-testbed,
-                    spatial-testbed) under constant inputs (--json, --csv)
+  eval MODEL.urdf         Print a model's summary, or evaluate its dynamics at a state
+                          (mass matrix, forward dynamics, momentum, energy; --json, --bench)
+  campaign planar         The 55-set planar campaign: HIL against force feedback, tables,
+                          summary.json and figures (--jobs, --out, --only, --set)
+  campaign planar-lab     The planar lab run: noise, bias, latency, a tilted platform; the
+                          centre of mass's drift with and without its regulators
+  campaign spatial        The spatial testbed: the free SR against FF-TJ and FF-OS (Fig. 4.11)
 
 Options:
   -h, --help        Show this help; `freefloat COMMAND --help` shows a command's
@@ -44,13 +46,11 @@ int main(int argc, char** argv) {
   }
   const std::span<const std::string> rest(args.begin() + 1, args.end());
   if (args[0] == "eval") return freefloat::apps::evalCommand(rest);
-  if (args[0] == "simulate") return freefloat::apps::simulateCommand(rest);
   if (args[0] == "run") return freefloat::apps::runScenarioCommand(rest);
   if (args[0] == "validate") return freefloat::apps::validateCommand(rest);
   if (args[0] == "export-urdf") return freefloat::apps::exportUrdfCommand(rest);
   if (args[0] == "campaign") return freefloat::apps::campaignCommand(rest);
-  std::cerr
-      << "freefloat: unknown command '" << args[0]
-      << "'; expected one of: eval, run, validate, export-urdf, campaign, simulate (see freefloat --help)\n";
+  std::cerr << "freefloat: unknown command '" << args[0]
+            << "'; expected one of: run, validate, export-urdf, eval, campaign (see freefloat --help)\n";
   return freefloat::apps::kUsage;
 }

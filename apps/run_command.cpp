@@ -29,6 +29,9 @@ log up to there is kept as LOG.partial.
 Options:
   --set KEY.PATH=VALUE   Override a value of the file (repeatable), e.g. --set simulation.duration=2
   --duration T           The same as --set simulation.duration=T
+  --input NAME=VALUE     Hold input NAME at VALUE (V or N) for the whole run, replacing its
+                         excitation (repeatable), e.g. --input V:sr_joint1=3 --input T3=1.
+                         A plant file (models/*.yaml) runs as a scenario: inputs 0, 1 s
   --log FILE             Log to FILE (instead of the file's log.file)
   --json                 Print the summary as one JSON object
   -h, --help             Show this help
@@ -75,6 +78,16 @@ ScenarioOptions parseArguments(std::span<const std::string> args, Command comman
       o.sets.push_back(cursor.value());
     } else if (run && arg == "--duration") {
       o.sets.push_back("simulation.duration=" + cursor.value());
+    } else if (run && arg == "--input") {
+      const std::string item = cursor.value();
+      const auto eq = item.find('=');
+      if (eq == std::string::npos || eq == 0 || eq + 1 == item.size())
+        throw UsageError("--input: '" + item + "': expected NAME=VALUE, e.g. V:sr_joint1=3 or T1=0.5");
+      const std::string name = item.substr(0, eq);
+      (void)parseNumber("--input " + name, item.substr(eq + 1));  // a usage error before the file is read
+      // Null first: the constant replaces whatever excitation the file gives the input.
+      o.sets.push_back("inputs." + name + ".excitation=~");
+      o.sets.push_back("inputs." + name + ".excitation.constant=" + item.substr(eq + 1));
     } else if (run && arg == "--log") {
       o.log = cursor.value();
     } else if (run && arg == "--json") {
@@ -84,7 +97,7 @@ ScenarioOptions parseArguments(std::span<const std::string> args, Command comman
     } else if (cursor.isOption()) {
       throw UsageError(
           "unknown option '" + arg + "'; expected one of " +
-          (run ? "--set, --duration, --log, --json, --help"
+          (run ? "--set, --duration, --input, --log, --json, --help"
                : (command == Command::ExportUrdf ? "--set, --output, --help" : "--set, --help")));
     } else if (o.file.empty()) {
       o.file = arg;

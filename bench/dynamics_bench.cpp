@@ -314,7 +314,7 @@ struct Target {
   const char* op;
   double max_ratio;
 };
-// Pinocchio's best (clang) against mj_forward / mj_crb+fullM / mj_inverse: peer-timings.md.
+// Pinocchio's best (clang) against mj_forward / mj_crb+fullM / mj_inverse (docs/benchmarks.md, peer timings).
 constexpr Target kTargets[] = {{"spatial19", "aba", 0.52},
                                {"spatial19", "crba", 0.39},
                                {"spatial19", "rnea", 0.22},

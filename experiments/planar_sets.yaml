@@ -2,7 +2,7 @@
 # Each set is what the SR does in one run, free-floating and on the testbed alike. Inputs use
 # the scenario files' excitation syntax (sine rates as omega, rad/s); `targets` are set points
 # of the SR's own joint servo (tracking tests, from zeroed initial conditions: links along x).
-# Made by hand following the thesis's description (thesis-results.md): arm sines from 0.5 to
+# Made by hand following the thesis's description (Chapter IV; docs/campaign.md): arm sines from 0.5 to
 # 4 rad/s in four groups of amplitude and phase (1-32); thruster sines (33-48: opposed groups
 # making F_x, F_y or τ_z of III.10 alone, cosine phase so that the momentum they give has zero
 # mean); servo tests (49-55).

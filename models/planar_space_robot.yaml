@@ -4,6 +4,7 @@
 plant:
   urdf: space_robot_planar.urdf
   root: planar
+  space_robot: sr_base          # the SR's root body: /sr/... signals are of its subtree
   coulomb_width: {rotary: 0.01, linear: 0.001}   # rad/s, m/s (docs/plant.md, Coulomb study)
   motors:
     wheel_24v:                  # EST: a Ø40 mm 24 V DC motor

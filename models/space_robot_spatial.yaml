@@ -5,6 +5,7 @@
 plant:
   urdf: space_robot_spatial.urdf
   root: floating
+  space_robot: sr_base          # the SR's root body: /sr/... signals are of its subtree
   gravity: [0, 0, 0]
   coulomb_width: {rotary: 0.01, linear: 0.001}
   drives:

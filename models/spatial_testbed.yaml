@@ -6,6 +6,7 @@
 plant:
   urdf: spatial_testbed.urdf
   root: fixed
+  space_robot: sr_base          # the SR's root body: /sr/... signals are of its subtree
   coulomb_width: {rotary: 0.01, linear: 0.001}
   sensor:
     joints: [ft_x, ft_y, ft_z, ft_rz, ft_ry, ft_rx]

@@ -16,8 +16,18 @@ add_library(freefloat_multibody
   multibody/passive_forces.cpp
   multibody/rnea.cpp
   multibody/sample_models.cpp)
+# Every layer's PUBLIC include/ is this tree's; cmake/package.cmake exports the installed one.
 target_include_directories(freefloat_multibody PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(freefloat_multibody PUBLIC Eigen3::Eigen freefloat_tuning PRIVATE freefloat_warnings)
+target_link_libraries(freefloat_multibody PUBLIC Eigen3::Eigen $<BUILD_INTERFACE:freefloat_tuning>
+                                          PRIVATE freefloat_warnings)
+target_compile_features(freefloat_multibody PUBLIC cxx_std_20)
+# Eigen's ABI: the alignment of fixed-size members and of heap blocks (Eigen frees with the
+# scheme it allocated with) follows the instruction set unless fixed. Fixed here, on the
+# libraries and on everything that uses them, in the tree and installed, to 64, what AVX-512
+# (-march=native here) gives and the most any target gives: then code built with or without
+# -march=native, on either side, agrees. 16 would not do: Eigen still aligns heap blocks to
+# what the instruction set wants when that is more (EIGEN_DEFAULT_ALIGN_BYTES). docs/install.md.
+target_compile_definitions(freefloat_multibody PUBLIC EIGEN_MAX_ALIGN_BYTES=64 EIGEN_MAX_STATIC_ALIGN_BYTES=64)
 add_library(freefloat::multibody ALIAS freefloat_multibody)
 
 # Layer io: URDF in (liburdfdom, with tinyxml2 for line numbers and extensions).
@@ -26,11 +36,11 @@ add_library(freefloat_io
   io/urdf_loader.cpp
   io/urdf_writer.cpp)
 target_include_directories(freefloat_io PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_include_directories(freefloat_io SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(freefloat_io PUBLIC freefloat_multibody PRIVATE ${urdfdom_LIBRARIES} tinyxml2::tinyxml2 freefloat_warnings)
+target_link_libraries(freefloat_io PUBLIC freefloat_multibody
+                                   PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 freefloat_warnings)
 add_library(freefloat::io ALIAS freefloat_io)
 
-# Layers actuation, sensing, plant, integrate (DESIGN.md), each with its own list.
+# Layers actuation, sensing, plant, integrate, control, sim (docs/architecture.md), each with its own list.
 add_subdirectory(actuation)
 add_subdirectory(sensing)
 add_subdirectory(plant)

@@ -45,7 +45,7 @@ freefloat_test(no_allocation_tests
 # The command line, run as a user runs it.
 freefloat_test(apps_tests
   apps/eval_command_test.cpp
-  apps/simulate_command_test.cpp
+  apps/run_inputs_test.cpp
   apps/run_command_test.cpp
   apps/campaign_command_test.cpp)
 target_link_libraries(apps_tests PRIVATE GTest::gmock nlohmann_json::nlohmann_json)

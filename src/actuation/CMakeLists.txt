@@ -1,4 +1,4 @@
-# Layer actuation: DC motors, transmissions, thrusters (DESIGN.md).
+# Layer actuation: DC motors, transmissions, thrusters (docs/architecture.md).
 add_library(freefloat_actuation
   dc_motor.cpp
   thrusters.cpp)

@@ -1,4 +1,4 @@
-# Layer control: the Controller interface and the emulation controllers (DESIGN.md).
+# Layer control: the Controller interface and the emulation controllers (docs/architecture.md).
 add_library(freefloat_control
   controller.cpp
   pid.cpp

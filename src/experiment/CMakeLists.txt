@@ -1,4 +1,4 @@
-# Layer experiment: excitation sets, the planar campaign, metrics and reports (DESIGN.md).
+# Layer experiment: excitation sets, the campaigns, metrics and reports (docs/architecture.md).
 add_library(freefloat_experiment
   excitation_sets.cpp
   planar_campaign.cpp
@@ -9,6 +9,7 @@ add_library(freefloat_experiment
   spatial_campaign_file.cpp
   spatial_report.cpp)
 target_include_directories(freefloat_experiment PUBLIC ${PROJECT_SOURCE_DIR}/include)
+# nlohmann_json is header-only: nothing of it to link, so not named in the installed package.
 target_link_libraries(freefloat_experiment PUBLIC freefloat_scenario freefloat_control
-                                           PRIVATE nlohmann_json::nlohmann_json freefloat_warnings)
+                                           PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> freefloat_warnings)
 add_library(freefloat::experiment ALIAS freefloat_experiment)

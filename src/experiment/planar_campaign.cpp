@@ -178,7 +178,7 @@ SrTrajectory simulate(const PlanarCampaign& c, const ExcitationSet& set, PlanarR
     sim.addController(std::make_unique<JointPdController>(context, set.targets, c.servo_kp, c.servo_kd));
   if (hil) {
     if (!hil_reference) throw std::invalid_argument("campaign: a HIL run needs its reference");
-    // The lab's model of the testbed: the ASR, or the MSR it believes in (DESIGN.md).
+    // The lab's model of the testbed: the ASR, or the MSR it believes in (docs/glossary.md).
     PlantDescription lab = run == PlanarRun::HilMt ? withMsr(c, c.testbed) : c.testbed;
     sim.addController(std::make_unique<ComputedTorqueTracker>(context, std::move(lab), hil_reference, c.hil));
   }

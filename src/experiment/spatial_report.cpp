@@ -18,7 +18,7 @@ constexpr std::array<SpatialRun, 2> kEmulations{SpatialRun::FfTj, SpatialRun::Ff
 constexpr std::array<const char*, 5> kTitles{"position (m)", "Euler angles (rad)", "joint angles (rad)",
                                              "linear momentum (kg m/s)", "angular momentum (kg m²/s)"};
 
-std::string sci(double x) {
+std::string scientific3(double x) {
   std::ostringstream out;
   out << std::scientific << std::setprecision(3) << x;
   return out.str();
@@ -36,9 +36,10 @@ void writeSets(const SpatialCampaign& c, const SpatialOutcome& o, const fs::path
   for (std::size_t s = 0; s < o.sets.size(); ++s)
     for (std::size_t r = 0; r < kEmulations.size(); ++r) {
       f << c.sets[s].number << "," << c.sets[s].name << "," << runKey(kEmulations[r]);
-      for (double v : values(o.sets[s].metrics[r])) f << "," << sci(v);
-      f << "," << sci(o.sets[s].peak_speed_ratio[r]) << "," << sci(o.sets[s].peak_torque_ratio[r]) << ","
-        << sci(o.sets[s].peak_position_ratio[r]) << "\n";
+      for (double v : values(o.sets[s].metrics[r])) f << "," << scientific3(v);
+      f << "," << scientific3(o.sets[s].peak_speed_ratio[r]) << ","
+        << scientific3(o.sets[s].peak_torque_ratio[r]) << "," << scientific3(o.sets[s].peak_position_ratio[r])
+        << "\n";
     }
   f.close();
 }
@@ -51,9 +52,10 @@ void writeSummary(const SpatialCampaign& c, const SpatialOutcome& o, const fs::p
      << "RMS error norms against the SR free-floating (FREE).\n\n"
      << "| metric | FREE's own motion | thesis FF | FF-TJ | FF-OS |\n|---|---|---|---|---|\n";
   for (std::size_t k = 0; k < kSpatialMetricKeys.size(); ++k) {
-    md << "| " << kSpatialMetricKeys[k] << " " << kTitles[k] << " | " << sci(values(fig.free_motion)[k])
-       << " | " << (k < 3 ? sci(kThesisSpatial[k]) : "–");
-    for (std::size_t r = 0; r < kEmulations.size(); ++r) md << " | " << sci(values(fig.metrics[r])[k]);
+    md << "| " << kSpatialMetricKeys[k] << " " << kTitles[k] << " | "
+       << scientific3(values(fig.free_motion)[k]) << " | " << (k < 3 ? scientific3(kThesisSpatial[k]) : "–");
+    for (std::size_t r = 0; r < kEmulations.size(); ++r)
+      md << " | " << scientific3(values(fig.metrics[r])[k]);
     md << " |\n";
   }
   const std::array<std::pair<const char*, std::array<double, 2> SpatialSetOutcome::*>, 3> peaks{
@@ -61,8 +63,8 @@ void writeSummary(const SpatialCampaign& c, const SpatialOutcome& o, const fs::p
        {"torque", &SpatialSetOutcome::peak_torque_ratio},
        {"position", &SpatialSetOutcome::peak_position_ratio}}};
   for (const auto& [name, peak] : peaks)
-    md << "| peak RP " << name << " / limit | – | – | " << sci((fig.*peak)[0]) << " | " << sci((fig.*peak)[1])
-       << " |\n";
+    md << "| peak RP " << name << " / limit | – | – | " << scientific3((fig.*peak)[0]) << " | "
+       << scientific3((fig.*peak)[1]) << " |\n";
   // A platform at a limit no longer does what the law asks: say so, for every set.
   for (std::size_t s = 0; s < o.sets.size(); ++s)
     for (const auto& [name, peak] : peaks)
@@ -70,7 +72,7 @@ void writeSummary(const SpatialCampaign& c, const SpatialOutcome& o, const fs::p
         if ((o.sets[s].*peak)[r] >= 1.0)
           md << "\nWARNING: set " << c.sets[s].number << " (" << c.sets[s].name << "), "
              << runKey(kEmulations[r]) << ": the platform reached its " << name << " limit ("
-             << sci((o.sets[s].*peak)[r]) << " of it); the emulation is not valid there.\n";
+             << scientific3((o.sets[s].*peak)[r]) << " of it); the emulation is not valid there.\n";
   if (o.sets.size() > 1) {
     md << "\nMean over all " << o.sets.size() << " sets:\n\n| metric | FF-TJ | FF-OS |\n|---|---|---|\n";
     for (std::size_t k = 0; k < kSpatialMetricKeys.size(); ++k) {
@@ -79,7 +81,7 @@ void writeSummary(const SpatialCampaign& c, const SpatialOutcome& o, const fs::p
         double mean = 0.0;
         for (const SpatialSetOutcome& s : o.sets)
           mean += values(s.metrics[r])[k] / static_cast<double>(o.sets.size());
-        md << " | " << sci(mean);
+        md << " | " << scientific3(mean);
       }
       md << " |\n";
     }

@@ -81,6 +81,19 @@ std::filesystem::path ConfigReader::filePath() const {
   return std::filesystem::path(from).parent_path() / named;
 }
 
+std::filesystem::path ConfigReader::existingFilePath() const {
+  std::filesystem::path path = filePath();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    const std::filesystem::path resolved = std::filesystem::absolute(path, ec).lexically_normal();
+    const bool is_directory = std::filesystem::is_directory(path, ec);
+    throw error(std::string(is_directory ? "is a directory, not a file: '" : "cannot open '") + string() +
+                    "' (resolved to " + resolved.string() + ")",
+                "an existing file, relative to the file that names it");
+  }
+  return path;
+}
+
 std::vector<std::string> ConfigReader::keys() const {
   if (!node_->isMap()) throw error("is " + kindName(*node_), "a map");
   std::vector<std::string> out;

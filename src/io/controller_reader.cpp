@@ -51,7 +51,7 @@ ForceFeedbackConfig readForceFeedback(const ConfigReader& r, double gravity) {
       // III.47 instead of the torques: the lab's static model of the SR and its joints' encoders.
       m->expectKeys({"plant", "joints"});
       const ConfigReader file = m->at("plant");
-      const std::filesystem::path path = file.filePath();
+      const std::filesystem::path path = file.existingFilePath();
       try {
         g.static_model = loadPlantFile(path).model;
       } catch (const ConfigError&) {

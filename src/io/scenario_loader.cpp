@@ -12,7 +12,7 @@ namespace freefloat {
 
 namespace {
 
-std::filesystem::path besideItsFile(const ConfigReader& r) { return r.filePath(); }
+std::filesystem::path besideItsFile(const ConfigReader& r) { return r.existingFilePath(); }
 
 std::vector<std::string> jointNames(const Model& m) {
   std::vector<std::string> names;
@@ -217,7 +217,7 @@ ComposedUrdf readParts(const ConfigReader& r, const std::string& robot_name, Sce
 // Returns the plant's input names, from the Plant built to check the description.
 std::vector<std::string> readPlant(const ConfigReader& r, Scenario& s) {
   r.expectKeys({"urdf", "parts", "name", "root", "gravity", "coulomb_width", "platform_tilt", "motors",
-                "drives", "thrusters", "sensor", "bodies"});
+                "drives", "thrusters", "sensor", "bodies", "space_robot"});
   if (auto root = r.optional("root")) s.root = parseRootJoint(root->choice({"fixed", "planar", "floating"}));
   // `urdf: ~` drops an included single URDF, so that a file can compose its plant instead.
   if (r.has("urdf") && r.has("parts"))
@@ -266,6 +266,11 @@ std::vector<std::string> readPlant(const ConfigReader& r, Scenario& s) {
     if (auto x = w->optional("linear")) d.coulomb_width_linear = x->nonNegative("m/s");
   }
   if (auto t = r.optional("platform_tilt")) d.platform_tilt = vector3(*t);
+  if (auto sr = r.optional("space_robot")) {
+    const auto id = model.bodyId(sr->string());
+    if (!id || *id == 0) throw unknownName(*sr, "moving body", sr->string(), bodyNames(model), urdf_name);
+    d.space_robot = sr->string();
+  }
 
   std::vector<std::pair<std::string, DcMotorParameters>> motors;
   if (auto m = r.optional("motors"))
@@ -323,9 +328,11 @@ void readInputs(const ConfigReader& r, const std::vector<std::string>& names, Sc
     const auto it = std::find(names.begin(), names.end(), name);
     if (it == names.end()) {
       const auto suggestion = didYouMean(name, names);
+      std::string valid;
+      for (const std::string& n : names) valid += (valid.empty() ? "" : ", ") + n;
       throw in.error("no input '" + name + "' on this plant" +
                          (suggestion ? " (did you mean '" + *suggestion + "'?)" : std::string()),
-                     "V:<joint> of a drive or T<k> of a thruster");
+                     names.empty() ? "no inputs: the plant has no drive or thruster" : "one of " + valid);
     }
     in.expectKeys({"min", "max", "excitation"});
     InputSpec& spec = s.run.inputs[static_cast<std::size_t>(it - names.begin())];

@@ -15,6 +15,7 @@
 #include <unordered_set>
 
 #include "diagnostics.hpp"
+#include "freefloat/io/xml_text.hpp"
 
 namespace freefloat {
 
@@ -37,17 +38,6 @@ using tinyxml2::XMLElement;
 
 /// The shortest decimal that reads back as exactly x, so that a generated number loads as the
 /// same double as the one the scenario wrote.
-std::string number(double x) {
-  if (x == 0.0) return "0";
-  std::array<char, 32> buffer{};
-  const auto [end, ec] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), x);
-  return ec == std::errc() ? std::string(buffer.data(), end) : "nan";
-}
-
-std::string numbers(const Vector3& v) { return number(v[0]) + " " + number(v[1]) + " " + number(v[2]); }
-
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
-
 struct AxisKind {
   const char* word;
   bool prismatic;
@@ -181,7 +171,7 @@ class Composer {
 
   void claimLink(std::size_t k, const std::string& name, const std::string& key) {
     if (const auto it = registry_.links.find(name); it != registry_.links.end())
-      fail(k, key, "link " + quoted(name) + " is also a link of " + owner(it->second),
+      fail(k, key, "link " + quotedName(name) + " is also a link of " + owner(it->second),
            "link names unique across the parts (a prefix for one of them)");
     registry_.links.emplace(name, k);
     registry_.link_order.push_back(name);
@@ -189,7 +179,7 @@ class Composer {
 
   void claimJoint(std::size_t k, const std::string& name, const std::string& key) {
     if (const auto it = registry_.joints.find(name); it != registry_.joints.end())
-      fail(k, key, "joint " + quoted(name) + " is also a joint of " + owner(it->second),
+      fail(k, key, "joint " + quotedName(name) + " is also a joint of " + owner(it->second),
            "joint names unique across the parts (a prefix for one of them)");
     registry_.joints.emplace(name, k);
   }
@@ -202,7 +192,7 @@ class Composer {
       fail(k, "attach.parent", "no parent link", "the link of an earlier part to join to");
     if (!registry_.links.contains(part.parent))
       fail(k, "attach.parent",
-           "no link " + quoted(part.parent) + " in the earlier parts" +
+           "no link " + quotedName(part.parent) + " in the earlier parts" +
                io_detail::didYouMean(part.parent, registry_.link_order),
            "a link of an earlier part");
     // A generated name must not collide with the part's own, which are claimed after the join.
@@ -214,7 +204,7 @@ class Composer {
     if (!part.sensor) {
       const std::string name = part.joint.empty() ? root + "_joint" : part.joint;
       if (taken_here(name))
-        fail(k, "attach.joint", "joint name " + quoted(name) + " is also in " + owner(k),
+        fail(k, "attach.joint", "joint name " + quotedName(name) + " is also in " + owner(k),
              "a name of its own");
       claimJoint(k, name, "attach.joint");
       robot_->InsertEndChild(jointElement(name, "fixed", part.parent, root, part.xyz, part.rpy));
@@ -231,10 +221,10 @@ class Composer {
            "3 axes (planar: x, y, rz) or 6 (x, y, z and rx, ry, rz in any order)");
     for (std::size_t a = 0; a < n; ++a) {
       if (axisKind(s.axes[a]) == nullptr)
-        fail(k, "attach.sensor.axes", "unknown axis " + quoted(s.axes[a]), "x, y, z, rx, ry or rz");
+        fail(k, "attach.sensor.axes", "unknown axis " + quotedName(s.axes[a]), "x, y, z, rx, ry or rz");
       if (std::find(s.axes.begin(), s.axes.begin() + static_cast<std::ptrdiff_t>(a), s.axes[a]) !=
           s.axes.begin() + static_cast<std::ptrdiff_t>(a))
-        fail(k, "attach.sensor.axes", "axis " + quoted(s.axes[a]) + " is listed twice", "each axis once");
+        fail(k, "attach.sensor.axes", "axis " + quotedName(s.axes[a]) + " is listed twice", "each axis once");
     }
     for (const auto& [key, values] : {std::pair{"stiffness", &s.stiffness}, std::pair{"damping", &s.damping},
                                       std::pair{"deflection", &s.deflection}, std::pair{"load", &s.load},
@@ -245,7 +235,7 @@ class Composer {
              "one value per axis, in the order of axes");
 
     if (!(s.body_mass > 0.0))
-      fail(k, "attach.sensor.body.mass", "is " + number(s.body_mass) + " kg",
+      fail(k, "attach.sensor.body.mass", "is " + xmlNumber(s.body_mass) + " kg",
            "a mass > 0 kg for each body between the joints");
 
     for (std::size_t a = 0; a < n; ++a) {
@@ -256,7 +246,8 @@ class Composer {
       for (const std::string* generated : {&name, &child}) {
         if (generated == &child && a + 1 == n) break;  // the part's own root link
         if (taken_here(*generated))
-          fail(k, "attach.sensor.name", "generated name " + quoted(*generated) + " is also in " + owner(k),
+          fail(k, "attach.sensor.name",
+               "generated name " + quotedName(*generated) + " is also in " + owner(k),
                "a sensor name whose joints and bodies are named apart from the parts'");
       }
       claimJoint(k, name, "attach.sensor.name");
@@ -265,13 +256,13 @@ class Composer {
                                    a == 0 ? part.xyz : Vector3::Zero(), a == 0 ? part.rpy : Vector3::Zero());
       j->InsertEndChild(out_.NewElement("axis"))->ToElement()->SetAttribute("xyz", axis.direction);
       XMLElement* limit = j->InsertEndChild(out_.NewElement("limit"))->ToElement();
-      limit->SetAttribute("lower", number(-s.deflection[a]).c_str());
-      limit->SetAttribute("upper", number(s.deflection[a]).c_str());
-      limit->SetAttribute("effort", number(s.load[a]).c_str());
-      limit->SetAttribute("velocity", number(s.velocity[a]).c_str());
+      limit->SetAttribute("lower", xmlNumber(-s.deflection[a]).c_str());
+      limit->SetAttribute("upper", xmlNumber(s.deflection[a]).c_str());
+      limit->SetAttribute("effort", xmlNumber(s.load[a]).c_str());
+      limit->SetAttribute("velocity", xmlNumber(s.velocity[a]).c_str());
       XMLElement* c = j->InsertEndChild(out_.NewElement("freefloat:compliance"))->ToElement();
-      c->SetAttribute("stiffness", number(s.stiffness[a]).c_str());
-      c->SetAttribute("damping", number(s.damping[a]).c_str());
+      c->SetAttribute("stiffness", xmlNumber(s.stiffness[a]).c_str());
+      c->SetAttribute("damping", xmlNumber(s.damping[a]).c_str());
       c->SetAttribute("rest", "0");
       robot_->InsertEndChild(j);
       sensor_joints_.push_back(name);
@@ -290,8 +281,8 @@ class Composer {
     j->InsertEndChild(out_.NewElement("parent"))->ToElement()->SetAttribute("link", parent.c_str());
     j->InsertEndChild(out_.NewElement("child"))->ToElement()->SetAttribute("link", child.c_str());
     XMLElement* origin = j->InsertEndChild(out_.NewElement("origin"))->ToElement();
-    origin->SetAttribute("xyz", numbers(xyz).c_str());
-    origin->SetAttribute("rpy", numbers(rpy).c_str());
+    origin->SetAttribute("xyz", xmlNumbers(xyz).c_str());
+    origin->SetAttribute("rpy", xmlNumbers(rpy).c_str());
     return j;
   }
 
@@ -300,19 +291,19 @@ class Composer {
     link->SetAttribute("name", name.c_str());
     XMLElement* inertial = link->InsertEndChild(out_.NewElement("inertial"))->ToElement();
     XMLElement* origin = inertial->InsertEndChild(out_.NewElement("origin"))->ToElement();
-    origin->SetAttribute("xyz", numbers(s.body_center_of_mass).c_str());
+    origin->SetAttribute("xyz", xmlNumbers(s.body_center_of_mass).c_str());
     origin->SetAttribute("rpy", "0 0 0");
     inertial->InsertEndChild(out_.NewElement("mass"))
         ->ToElement()
-        ->SetAttribute("value", number(s.body_mass).c_str());
+        ->SetAttribute("value", xmlNumber(s.body_mass).c_str());
     XMLElement* inertia = inertial->InsertEndChild(out_.NewElement("inertia"))->ToElement();
     const Matrix3& I = s.body_inertia;
-    inertia->SetAttribute("ixx", number(I(0, 0)).c_str());
-    inertia->SetAttribute("ixy", number(I(0, 1)).c_str());
-    inertia->SetAttribute("ixz", number(I(0, 2)).c_str());
-    inertia->SetAttribute("iyy", number(I(1, 1)).c_str());
-    inertia->SetAttribute("iyz", number(I(1, 2)).c_str());
-    inertia->SetAttribute("izz", number(I(2, 2)).c_str());
+    inertia->SetAttribute("ixx", xmlNumber(I(0, 0)).c_str());
+    inertia->SetAttribute("ixy", xmlNumber(I(0, 1)).c_str());
+    inertia->SetAttribute("ixz", xmlNumber(I(0, 2)).c_str());
+    inertia->SetAttribute("iyy", xmlNumber(I(1, 1)).c_str());
+    inertia->SetAttribute("iyz", xmlNumber(I(1, 2)).c_str());
+    inertia->SetAttribute("izz", xmlNumber(I(2, 2)).c_str());
     return link;
   }
 

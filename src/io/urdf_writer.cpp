@@ -24,22 +24,9 @@ constexpr double kLargest = std::numeric_limits<double>::max();
 
 [[noreturn]] void fail(const std::string& problem) { throw UrdfWriteError("URDF export: " + problem); }
 
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
-
-/// The shortest decimal that reads back as exactly x (std::to_chars' guarantee); −0 as 0.
-std::string number(double x) {
-  if (x == 0.0) return "0";
-  std::array<char, 32> buffer{};
-  const auto [end, ec] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), x);
-  if (ec != std::errc()) fail("cannot format a number");
-  return {buffer.data(), end};
-}
-
-std::string numbers(const Vector3& v) { return number(v[0]) + " " + number(v[1]) + " " + number(v[2]); }
-
 /// A value written to the file must be finite (the loader rejects inf and nan).
 double finite(double x, const std::string& what) {
-  if (!std::isfinite(x)) fail(what + " is " + number(x) + ", which a URDF number cannot be");
+  if (!std::isfinite(x)) fail(what + " is " + xmlNumber(x) + ", which a URDF number cannot be");
   return x;
 }
 
@@ -82,7 +69,7 @@ struct LoadedBack {
 LoadedBack loadBack(const Values<3>& rpy, const Values<3>& axis, double mass, const Values<9>& x) {
   const auto list = [](const double* v, int n) {
     std::string out;
-    for (int i = 0; i < n; ++i) out += (i == 0 ? "" : " ") + number(v[i]);
+    for (int i = 0; i < n; ++i) out += (i == 0 ? "" : " ") + xmlNumber(v[i]);
     return out;
   };
   const std::string xml =
@@ -90,9 +77,9 @@ LoadedBack loadBack(const Values<3>& rpy, const Values<3>& axis, double mass, co
       "<child link=\"b\"/><origin xyz=\"0 0 0\" rpy=\"" +
       list(rpy.data(), 3) + "\"/><axis xyz=\"" + list(axis.data(), 3) +
       "\"/></joint><link name=\"b\"><inertial><origin xyz=\"" + list(x.data(), 3) +
-      "\" rpy=\"0 0 0\"/><mass value=\"" + number(mass) + "\"/><inertia ixx=\"" + number(x[3]) + "\" ixy=\"" +
-      number(x[6]) + "\" ixz=\"" + number(x[7]) + "\" iyy=\"" + number(x[4]) + "\" iyz=\"" + number(x[8]) +
-      "\" izz=\"" + number(x[5]) + "\"/></inertial></link></robot>";
+      "\" rpy=\"0 0 0\"/><mass value=\"" + xmlNumber(mass) + "\"/><inertia ixx=\"" + xmlNumber(x[3]) +
+      "\" ixy=\"" + xmlNumber(x[6]) + "\" ixz=\"" + xmlNumber(x[7]) + "\" iyy=\"" + xmlNumber(x[4]) +
+      "\" iyz=\"" + xmlNumber(x[8]) + "\" izz=\"" + xmlNumber(x[5]) + "\"/></inertial></link></robot>";
   try {
     const Model m = loadUrdfString(xml, {}, "<URDF export check>");
     return {m.joint(1).placement.rotation, m.joint(1).axis, m.inertia(1)};
@@ -166,8 +153,8 @@ std::string originElement(const Transform& X, const std::string& what) {
   for (int i = 0; i < 3; ++i) finite(X.translation[i], what + " translation");
   for (int i = 0; i < 9; ++i) finite(X.rotation.data()[i], what + " rotation");
   const Values<3> rpy = exportedRpy(X.rotation);
-  return "<origin xyz=\"" + numbers(X.translation) + "\" rpy=\"" + numbers(Vector3(rpy[0], rpy[1], rpy[2])) +
-         "\"/>";
+  return "<origin xyz=\"" + xmlNumbers(X.translation) + "\" rpy=\"" +
+         xmlNumbers(Vector3(rpy[0], rpy[1], rpy[2])) + "\"/>";
 }
 
 class Writer {
@@ -199,21 +186,22 @@ class Writer {
   void checkTree() {
     if (root_ != RootJoint::Fixed && !isIdentity(model_.joint(1).placement))
       fail("the " + std::string(toString(model_.joint(1).type)) + " root joint " +
-           quoted(model_.joint(1).name) +
+           quotedName(model_.joint(1).name) +
            " has a placement other than the identity, which the loader's root joint always has");
     for (int b = 1; b < model_.nbodies(); ++b) {
       const Joint& j = model_.joint(b);
       const bool root_joint = b == 1 && root_ != RootJoint::Fixed;
       if (!root_joint && !j.isOneDof())
-        fail("joint " + quoted(j.name) + " is " + std::string(toString(j.type)) +
+        fail("joint " + quotedName(j.name) + " is " + std::string(toString(j.type)) +
              " below the root; a URDF tree can hold only revolute, continuous, prismatic and fixed "
              "joints (a planar or floating root joint is the loader's choice)");
       if (root_ != RootJoint::Fixed && b > 1 && model_.parent(b) == 0)
-        fail("body " + quoted(model_.bodyName(b)) + " hangs on the world beside the " +
+        fail("body " + quotedName(model_.bodyName(b)) + " hangs on the world beside the " +
              std::string(toString(model_.joint(1).type)) +
              " root; a URDF has one root link, which the root joint moves");
       if (root_ != RootJoint::Fixed && b > 1 && j.name == "root")
-        fail("joint " + quoted(j.name) + " below the root: the loader reserves that name for its root joint");
+        fail("joint " + quotedName(j.name) +
+             " below the root: the loader reserves that name for its root joint");
     }
   }
 
@@ -246,7 +234,7 @@ class Writer {
     for (std::size_t f = 0; f < frames.size(); ++f) {
       if (used[f]) continue;
       if (root_ != RootJoint::Fixed && frames[f].body == 0)
-        fail("frame " + quoted(frames[f].name) +
+        fail("frame " + quotedName(frames[f].name) +
              " is fixed to the world, which a URDF with a moving root cannot express");
       frames_on_[frames[f].body].push_back(static_cast<int>(f));
     }
@@ -255,7 +243,7 @@ class Writer {
     const auto addLink = [&](const std::string& name) {
       if (name.empty()) fail("a body or frame has no name; a URDF link needs one");
       if (!links.insert(name).second)
-        fail("two links would be named " + quoted(name) + "; URDF link names must be unique");
+        fail("two links would be named " + quotedName(name) + "; URDF link names must be unique");
     };
     for (int b = root_ == RootJoint::Fixed ? 0 : 1; b < n; ++b) addLink(link_names_[b]);
     for (int b = 0; b < n; ++b)
@@ -263,9 +251,9 @@ class Writer {
 
     for (int b = root_ == RootJoint::Fixed ? 1 : 2; b < n; ++b) {
       const std::string& name = model_.joint(b).name;
-      if (name.empty()) fail("the joint of body " + quoted(model_.bodyName(b)) + " has no name");
+      if (name.empty()) fail("the joint of body " + quotedName(model_.bodyName(b)) + " has no name");
       if (!joint_names_.insert(name).second)
-        fail("two joints are named " + quoted(name) + "; URDF joint names must be unique");
+        fail("two joints are named " + quotedName(name) + "; URDF joint names must be unique");
     }
     // The fixed joints of frames get names of their own, unique among all joints.
     frame_joint_names_.assign(frames.size(), "");
@@ -286,18 +274,19 @@ class Writer {
       return;
     }
     const Inertia& I = model_.inertia(b);
-    const std::string what = "body " + quoted(model_.bodyName(b));
+    const std::string what = "body " + quotedName(model_.bodyName(b));
     if (!(finite(I.mass, what + " mass") > 0.0))
-      fail(what + " has mass " + number(I.mass) + "; a link moved by a joint needs a mass > 0");
+      fail(what + " has mass " + xmlNumber(I.mass) + "; a link moved by a joint needs a mass > 0");
     for (int i = 0; i < 3; ++i) finite(I.first_moment[i], what + " first moment of mass");
     for (int i = 0; i < 9; ++i) finite(I.rotational.data()[i], what + " rotational inertia");
     const Values<9> x = stableInertia(I);
     out_ += "  <link name=\"" + xmlEscaped(name) + "\">\n";
     out_ += "    <inertial>\n";
-    out_ += "      <origin xyz=\"" + numbers(Vector3(x[0], x[1], x[2])) + "\" rpy=\"0 0 0\"/>\n";
-    out_ += "      <mass value=\"" + number(I.mass) + "\"/>\n";
-    out_ += "      <inertia ixx=\"" + number(x[3]) + "\" ixy=\"" + number(x[6]) + "\" ixz=\"" + number(x[7]) +
-            "\" iyy=\"" + number(x[4]) + "\" iyz=\"" + number(x[8]) + "\" izz=\"" + number(x[5]) + "\"/>\n";
+    out_ += "      <origin xyz=\"" + xmlNumbers(Vector3(x[0], x[1], x[2])) + "\" rpy=\"0 0 0\"/>\n";
+    out_ += "      <mass value=\"" + xmlNumber(I.mass) + "\"/>\n";
+    out_ += "      <inertia ixx=\"" + xmlNumber(x[3]) + "\" ixy=\"" + xmlNumber(x[6]) + "\" ixz=\"" +
+            xmlNumber(x[7]) + "\" iyy=\"" + xmlNumber(x[4]) + "\" iyz=\"" + xmlNumber(x[8]) + "\" izz=\"" +
+            xmlNumber(x[5]) + "\"/>\n";
     out_ += "    </inertial>\n";
     out_ += "  </link>\n";
   }
@@ -307,20 +296,20 @@ class Writer {
     out_ += "  <joint name=\"" + xmlEscaped(frame_joint_names_[f]) + "\" type=\"fixed\">\n";
     out_ += "    <parent link=\"" + xmlEscaped(link_names_[frame.body]) + "\"/>\n";
     out_ += "    <child link=\"" + xmlEscaped(frame.name) + "\"/>\n";
-    out_ += "    " + originElement(frame.placement, "frame " + quoted(frame.name)) + "\n";
+    out_ += "    " + originElement(frame.placement, "frame " + quotedName(frame.name)) + "\n";
     out_ += "  </joint>\n";
     out_ += "  <link name=\"" + xmlEscaped(frame.name) + "\"/>\n";
   }
 
   /// A limit the model leaves infinite is written as the largest double (URDF has no infinity).
   static std::string limitNumber(double x, const std::string& what) {
-    if (std::isinf(x)) return number(x > 0.0 ? kLargest : -kLargest);
-    return number(finite(x, what));
+    if (std::isinf(x)) return xmlNumber(x > 0.0 ? kLargest : -kLargest);
+    return xmlNumber(finite(x, what));
   }
 
   void jointElement(int b) {
     const Joint& j = model_.joint(b);
-    const std::string what = "joint " + quoted(j.name);
+    const std::string what = "joint " + quotedName(j.name);
     const bool revolute = j.type == JointType::Revolute;
     const JointLimits& l = j.limits;
     const bool bounded = !(l.lower == -std::numeric_limits<double>::infinity() &&
@@ -332,10 +321,11 @@ class Writer {
     out_ += "    " + originElement(j.placement, what + " placement") + "\n";
     for (int i = 0; i < 3; ++i) finite(j.axis[i], what + " axis");
     const Values<3> axis = stableAxis(j.axis);
-    out_ += "    <axis xyz=\"" + numbers(Vector3(axis[0], axis[1], axis[2])) + "\"/>\n";
+    out_ += "    <axis xyz=\"" + xmlNumbers(Vector3(axis[0], axis[1], axis[2])) + "\"/>\n";
 
     if (std::isnan(l.lower) || std::isnan(l.upper) || l.lower > l.upper)
-      fail(what + " has limits [" + number(l.lower) + ", " + number(l.upper) + "]; expected lower <= upper");
+      fail(what + " has limits [" + xmlNumber(l.lower) + ", " + xmlNumber(l.upper) +
+           "]; expected lower <= upper");
     if (!(l.effort >= 0.0) || !(l.velocity >= 0.0))
       fail(what + " has a negative or undefined effort or velocity limit");
     const bool rated = std::isfinite(l.effort) || std::isfinite(l.velocity);
@@ -352,30 +342,31 @@ class Writer {
     nonNegative(j.viscous_friction, what + " viscous friction");
     nonNegative(j.coulomb_friction, what + " Coulomb friction");
     if (j.viscous_friction != 0.0 || j.coulomb_friction != 0.0)
-      out_ += "    <dynamics damping=\"" + number(j.viscous_friction) + "\" friction=\"" +
-              number(j.coulomb_friction) + "\"/>\n";
+      out_ += "    <dynamics damping=\"" + xmlNumber(j.viscous_friction) + "\" friction=\"" +
+              xmlNumber(j.coulomb_friction) + "\"/>\n";
     nonNegative(j.rotor_inertia, what + " rotor inertia");
     if (j.rotor_inertia != 0.0 || j.gear_ratio != 1.0) {
       if (!(finite(j.gear_ratio, what + " gear ratio") != 0.0))
         fail(what + " has gear ratio 0; expected a non-zero gear ratio");
-      out_ += "    <freefloat:rotor inertia=\"" + number(j.rotor_inertia) + "\" gear_ratio=\"" +
-              number(j.gear_ratio) + "\"/>\n";
+      out_ += "    <freefloat:rotor inertia=\"" + xmlNumber(j.rotor_inertia) + "\" gear_ratio=\"" +
+              xmlNumber(j.gear_ratio) + "\"/>\n";
     }
     nonNegative(j.armature, what + " armature");
-    if (j.armature != 0.0) out_ += "    <freefloat:armature value=\"" + number(j.armature) + "\"/>\n";
+    if (j.armature != 0.0) out_ += "    <freefloat:armature value=\"" + xmlNumber(j.armature) + "\"/>\n";
     if (j.compliance) {
       const JointCompliance& c = *j.compliance;
       if (!(finite(c.stiffness, what + " stiffness") > 0.0))
-        fail(what + " has compliance stiffness " + number(c.stiffness) + "; expected a stiffness > 0");
+        fail(what + " has compliance stiffness " + xmlNumber(c.stiffness) + "; expected a stiffness > 0");
       nonNegative(c.damping, what + " compliance damping");
-      out_ += "    <freefloat:compliance stiffness=\"" + number(c.stiffness) + "\" damping=\"" +
-              number(c.damping) + "\" rest=\"" + number(finite(c.rest, what + " compliance rest")) + "\"/>\n";
+      out_ += "    <freefloat:compliance stiffness=\"" + xmlNumber(c.stiffness) + "\" damping=\"" +
+              xmlNumber(c.damping) + "\" rest=\"" + xmlNumber(finite(c.rest, what + " compliance rest")) +
+              "\"/>\n";
     }
     out_ += "  </joint>\n";
   }
 
   static void nonNegative(double x, const std::string& what) {
-    if (!(finite(x, what) >= 0.0)) fail(what + " is " + number(x) + "; expected a value >= 0");
+    if (!(finite(x, what) >= 0.0)) fail(what + " is " + xmlNumber(x) + "; expected a value >= 0");
   }
 
   const Model& model_;

@@ -1,4 +1,4 @@
-# Layer plant: a Model with its drives, thrusters and sensor as dynamics(x, u) (DESIGN.md).
+# Layer plant: a Model with its drives, thrusters and sensor as dynamics(x, u) (docs/architecture.md).
 add_library(freefloat_plant
   plant.cpp
   instruments.cpp)

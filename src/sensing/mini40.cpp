@@ -10,7 +10,7 @@ Vector6 toVector6(const std::array<double, 6>& a) {
 
 WrenchImperfections typicalWrenchImperfections(const ForceTorqueRating& rating) {
   WrenchImperfections imp;
-  imp.channels.noise_sigma = toVector6(rating.resolution);  // σ ≈ 1 count (hardware.md §1.2, EST)
+  imp.channels.noise_sigma = toVector6(rating.resolution);  // σ ≈ 1 count (EST, docs/sensing.md)
   imp.channels.resolution = toVector6(rating.resolution);
   imp.channels.saturation = toVector6(rating.range);
   return imp;

@@ -1,4 +1,4 @@
-# Layer sim: the property tree and the CSV logger (DESIGN.md); the run loop joins them later.
+# Layer sim: the property tree, the CSV logger and the run loop (docs/architecture.md).
 add_library(freefloat_sim
   property_tree.cpp
   csv_logger.cpp

@@ -74,7 +74,13 @@ Simulation::Simulation(PlantDescription plant, RunSpec spec,
   qdd_ = VectorX::Zero(m.nv());
   integrator_ = makeIntegrator(spec_.simulation.integrator);
   for (const std::string& name : spec_.wrapped) wrap_q_.push_back(m.joint(*m.jointId(name)).idx_q);
-  sr_body_ = m.bodyId("sr_base").value_or(0);
+  if (!plant_.description().space_robot.empty()) {
+    const auto sr = m.bodyId(plant_.description().space_robot);
+    if (!sr)
+      throw std::invalid_argument("run: no body '" + plant_.description().space_robot +
+                                  "' (plant.space_robot)");
+    sr_body_ = *sr;
+  }
 
   time_ = tree_.add("/time", "s", "simulated time");
   const auto qn = coordinateNames(m, false), vn = coordinateNames(m, true);

@@ -10,7 +10,7 @@
 namespace freefloat {
 namespace {
 
-constexpr double kOmega = 5.0;  // rad/s: a 2 kg mass on a 50 N/m spring
+constexpr double kSpringMassOmega = 5.0;  // rad/s: a 2 kg mass on a 50 N/m spring
 
 test::MultibodySystem oscillator() { return test::MultibodySystem(test::springMass(2.0, 50.0, 0.0)); }
 
@@ -26,7 +26,7 @@ TEST(DormandPrince, RejectsAndCountsATooLongFirstStep) {
   // Cost: 6 evaluations per try (stages 2-7), k1 once per call, FSAL inside the call.
   const IntegratorStats& s = dopri.stats();
   EXPECT_EQ(s.function_evaluations, 6 * (s.steps + s.rejected_steps) + 1);
-  const auto [x, xd] = test::dampedOscillator(kOmega, 0.0, 0.3, 0.0, 2.0);
+  const auto [x, xd] = test::dampedOscillator(kSpringMassOmega, 0.0, 0.3, 0.0, 2.0);
   EXPECT_LT(std::abs(q[0] - x), 10 * 1e-8 * 0.3);  // rejections do not spoil the accuracy
 }
 
@@ -74,7 +74,7 @@ TEST(DormandPrince, KeepsItsStepBetweenControlPeriods) {
   EXPECT_EQ(dopri.stats().steps, 1000);
   EXPECT_EQ(dopri.stats().rejected_steps, 0);
   EXPECT_EQ(dopri.stats().function_evaluations, 7000);
-  const auto [x, xd] = test::dampedOscillator(kOmega, 0.0, 0.3, 0.0, 1.1);
+  const auto [x, xd] = test::dampedOscillator(kSpringMassOmega, 0.0, 0.3, 0.0, 1.1);
   EXPECT_NEAR(q[0], x, 10 * 1e-6 * 0.3);
   EXPECT_GT(dopri.stepSize(), period);
   dopri.reset();

@@ -189,13 +189,13 @@ void expectRoundTrip(const Model& model, unsigned seed, bool exact_text = false)
 
 using test::shippedModel;
 
-struct ShippedModel {
+struct ExportedModel {
   const char* file;
   RootJoint root;
 };
-void PrintTo(const ShippedModel& m, std::ostream* os) { *os << m.file; }
+void PrintTo(const ExportedModel& m, std::ostream* os) { *os << m.file; }
 
-class ExportedShippedModels : public ::testing::TestWithParam<ShippedModel> {};
+class ExportedShippedModels : public ::testing::TestWithParam<ExportedModel> {};
 
 TEST_P(ExportedShippedModels, ExportThenImportGivesTheSameDynamicsAndTheSameText) {
   const auto path = shippedModel(GetParam().file);
@@ -207,10 +207,10 @@ TEST_P(ExportedShippedModels, ExportThenImportGivesTheSameDynamicsAndTheSameText
 
 // The roots docs/models.md gives.
 INSTANTIATE_TEST_SUITE_P(Models, ExportedShippedModels,
-                         ::testing::Values(ShippedModel{"spatial_testbed.urdf", RootJoint::Fixed},
-                                           ShippedModel{"space_robot_spatial.urdf", RootJoint::FreeFlyer},
-                                           ShippedModel{"planar_testbed.urdf", RootJoint::Fixed},
-                                           ShippedModel{"space_robot_planar.urdf", RootJoint::Planar}),
+                         ::testing::Values(ExportedModel{"spatial_testbed.urdf", RootJoint::Fixed},
+                                           ExportedModel{"space_robot_spatial.urdf", RootJoint::FreeFlyer},
+                                           ExportedModel{"planar_testbed.urdf", RootJoint::Fixed},
+                                           ExportedModel{"space_robot_planar.urdf", RootJoint::Planar}),
                          [](const auto& info) {
                            const std::string name = info.param.file;
                            return name.substr(0, name.find('.'));

@@ -1,5 +1,5 @@
 #pragma once
-// The Controller interface (DESIGN.md, layer control). The loop ticks a controller at the
+// The Controller interface (layer control, docs/architecture.md). The loop ticks a controller at the
 // control rate with what the testbed's hardware gives (plant/instruments.hpp's Measurement:
 // the sensor wrench in e, encoder readings) and holds its commands until the next tick
 // (zero-order hold); the loop, not the controller, decides timing and applies saturation.

@@ -23,7 +23,7 @@ class SpaceRobotGravity {
   /// angles and zero sensor deflections.
   void update(ConstVectorRef q);
 
-  /// III.72-III.74 (restored in thesis-results.md): the wrench the SR's weight puts on the
+  /// III.72-III.74 (garbled in the thesis; docs/errata.md): the wrench the SR's weight puts on the
   /// sensor, in the inertial frame about e's origin, ATI order [F; τ]: F = Σm g, τ = (r_cm − r_e)
   /// × Σm g, so τ_z = 0; exactly what the sensor reads at rest, its own tool-side links included.
   [[nodiscard]] const Wrench6& expectedWrench() const { return expected_; }

@@ -19,7 +19,7 @@ struct ReportOptions {
 void writePlanarReport(const PlanarCampaign& campaign, const CampaignOutcome& outcome,
                        const std::filesystem::path& dir, const ReportOptions& options = {});
 
-/// The thesis's averages (thesis-results.md) of HIL-ASR-MT and FF-ASR, in kMetricKeys order.
+/// The thesis's averages (AVG rows of its Tables 4.1, 4.2) of HIL-ASR-MT and FF-ASR, in kMetricKeys order.
 extern const std::array<double, 6> kThesisHilMtMean, kThesisFfMean;
 
 /// Whether `program` runs (`program --version` exits 0).

@@ -9,7 +9,7 @@
 
 namespace freefloat {
 
-/// The thesis's spatial FF over 5 s (thesis-results.md): pos_rms, euler_rms, joint_rms.
+/// The thesis's spatial FF over 5 s (its Chapter IV, Figure 4.11): pos_rms, euler_rms, joint_rms.
 inline constexpr std::array<double, 3> kThesisSpatial{0.027, 0.136, 0.051};
 
 /// Writes into DIR.partial, then replaces DIR with it. Throws std::runtime_error naming the

@@ -35,6 +35,9 @@ class ConfigReader {
   /// A path value: as written when absolute; else relative to the file that wrote it, or to
   /// the working directory when a `--set` wrote it.
   [[nodiscard]] std::filesystem::path filePath() const;
+  /// filePath() of a file that must exist: a ConfigError at this key naming what it was
+  /// resolved to when it does not (a missing URDF is the scenario's error, not the loader's).
+  [[nodiscard]] std::filesystem::path existingFilePath() const;
   [[nodiscard]] double number() const;
   /// A number in [lo, hi] (inclusive unless told), naming the unit in the error.
   [[nodiscard]] double number(double lo, double hi, const char* unit, bool open_lo = false) const;

@@ -35,6 +35,9 @@ struct PlantDescription {
   /// The force-torque sensor's compliant joints, base to tip: 3 (planar: dx dy dψ, III.25-27)
   /// or 6 (dx dy dz dψ dθ dφ, III.66-70). Frame e is the first joint's frame. Empty: none.
   std::vector<std::string> sensor_joints;
+  /// The space robot's root body: the run loop's /sr/... signals (momentum, centre of mass)
+  /// are of its subtree. Empty: the whole tree (a plant that is the SR alone).
+  std::string space_robot;
   /// Misalignment of the platform: roll, pitch, yaw (rad) of its base frame in the lab. Gravity
   /// is rotated into it, so a tilt lets the weight into the planar axes (Chapter III's drift).
   Vector3 platform_tilt = Vector3::Zero();

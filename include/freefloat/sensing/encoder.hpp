@@ -30,7 +30,7 @@ class Encoder {
 };
 
 /// Counts per revolution of the ROBOTIS MX-28AT(2.0)'s AS5045 absolute encoder, on the
-/// output shaft (hardware.md §3.6).
+/// output shaft (12 bits, 0.088°: ROBOTIS e-Manual, MX-28AT(2.0); docs/sensing.md).
 inline constexpr double kMx28CountsPerRevolution = 4096.0;
 /// Lines per revolution of the quadrature encoder on the RE 65 axes' motors: EST.
 inline constexpr double kRe65EncoderLines = 500.0;
@@ -49,7 +49,7 @@ Encoder linearEncoder(double counts_per_metre, double offset_m = 0.0);
 Encoder leadScrewEncoder(double counts_per_revolution, double gear_ratio, double lead_m,
                          double offset_m = 0.0);
 
-/// The MX-28AT's 4096 counts per output revolution (hardware.md §3.6).
+/// The MX-28AT's 4096 counts per output revolution (docs/sensing.md).
 Encoder mx28Encoder(double offset_rad = 0.0);
 
 /// The RE 65 motor's quadrature encoder, kRe65EncoderLines × 4 = 2000 counts per motor

@@ -1,5 +1,5 @@
 #pragma once
-// Default parameters of an ATI Mini40-class six-axis sensor (reference/hardware.md §1).
+// Default parameters of an ATI Mini40-class six-axis sensor.
 // Sources are in docs/sensing.md; EST marks a value no citable source gave.
 #include <array>
 #include <string_view>
@@ -17,20 +17,20 @@ struct ForceTorqueRating {
   std::array<double, 6> resolution;
 };
 
-/// SI-40-2: ranges from FT7928.cal (hardware.md §1.1); resolution EST (§1.2).
+/// SI-40-2: ranges from ATI's calibration file FT7928.cal (its `max`); resolution EST.
 inline constexpr ForceTorqueRating kMini40SI40_2{
     "SI-40-2",
     {40.0, 40.0, 120.0, 2.0, 2.0, 2.0},
     {1.0 / 100, 1.0 / 100, 1.0 / 50, 1.0 / 4000, 1.0 / 4000, 1.0 / 4000}};
 
-/// SI-80-4: ranges from the FT12288 cal file (hardware.md §1.1; Tz = 4 N·m inferred there);
-/// resolution EST (§1.2).
+/// SI-80-4: ranges from the calibration file of Mini40 FT12288 (its quote gives no Tz: 4 N·m is
+/// inferred); resolution EST.
 inline constexpr ForceTorqueRating kMini40SI80_4{
     "SI-80-4",
     {80.0, 80.0, 240.0, 4.0, 4.0, 4.0},
     {1.0 / 50, 1.0 / 50, 1.0 / 25, 1.0 / 2000, 1.0 / 2000, 1.0 / 2000}};
 
-/// SI-20-1: EST throughout (hardware.md §1.1-1.2).
+/// SI-20-1: EST throughout (ranges from ATI's SI-<Fxy>-<Txyz> naming and the 3:1 Fz:Fxy of the others).
 inline constexpr ForceTorqueRating kMini40SI20_1{
     "SI-20-1",
     {20.0, 20.0, 60.0, 1.0, 1.0, 1.0},
@@ -46,7 +46,7 @@ inline constexpr double kDaqAdcStepVolts = 20.0 / 65536.0;
 Vector6 toVector6(const std::array<double, 6>& a);
 
 /// The wrench path of a sensor of this rating as it comes from the box: noise σ = 1 count
-/// (hardware.md §1.2 EST), quantisation to the resolution, saturation at the rated range.
+/// (EST), quantisation to the resolution, saturation at the rated range.
 /// Bias, drift, latency and misalignment stay off: they belong to a run, not to the sensor.
 WrenchImperfections typicalWrenchImperfections(const ForceTorqueRating& rating);
 

@@ -27,7 +27,7 @@ struct CsvLoggerOptions {
   /// nothing); more saves system calls, and a crash (not an exception) loses up to that many.
   int flush_rows = 1;
   /// Write FILE.partial and rename it to FILE only on close(): a run that fails leaves
-  /// FILE.partial, never a FILE that looks complete (as `freefloat simulate --csv` does).
+  /// FILE.partial, never a FILE that looks complete (as `freefloat run` does with its log).
   bool partial_until_close = false;
 };
 
