@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Builds the `fuzz` preset (libFuzzer + ASan + UBSan, clang) and runs every fuzz target for a
-# bounded time on a copy of its seed corpus. Fails on any crash, sanitizer report, leak,
+# Builds the `fuzz` preset (libFuzzer + ASan + UBSan, clang) and runs every fuzz target, all at
+# once, for a bounded time on a copy of its seed corpus. Fails on any crash, sanitizer report, leak,
 # timeout (a hang) or out-of-memory, and prints the reproducer.
 #
 #   FREEFLOAT_FUZZ_SECONDS   seconds per target (default 60)
@@ -36,7 +36,8 @@ fi
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 
-failed=()
+# Every target at once, one process each (the machine's cores share them), then their verdicts.
+pids=()
 for target in "${targets[@]}"; do
   name="${target%_fuzz}"
   seeds="fuzz/corpus/$name"
@@ -51,7 +52,7 @@ for target in "${targets[@]}"; do
   mkdir -p "$corpus" "$findings" "$(dirname "$log")"
   cp -r "$seeds"/. "$corpus"/   # the working corpus keeps what earlier runs found, on top of the seeds
 
-  printf '\n--- %s: %s s on %s (seeds %s)\n' "$target" "$seconds" "$corpus" "$seeds"
+  printf -- '--- %s: %s s on %s (seeds %s)\n' "$target" "$seconds" "$corpus" "$seeds"
   # -timeout: an input that takes 5 s is a hang; -rss_limit_mb: runaway memory is a finding.
   # -max_len: the largest seed (the spatial testbed, 13 kB) with room to grow.
   options=(-max_total_time="$seconds" -max_len=32768 -timeout=5 -rss_limit_mb=2048 -print_final_stats=1
@@ -59,8 +60,19 @@ for target in "${targets[@]}"; do
   if [ "$jobs" -gt 1 ]; then
     options+=(-fork="$jobs")  # each worker a process; a crash in one stops the run
   fi
+  "$build/fuzz/$target" "$corpus" "${options[@]}" >"$log" 2>&1 &
+  pids+=($!)
+done
+
+failed=()
+for i in "${!targets[@]}"; do
+  target="${targets[$i]}"
+  name="${target%_fuzz}"
+  findings="$build/findings/$name"
+  log="$build/logs/$name.log"
   status=0
-  "$build/fuzz/$target" "$corpus" "${options[@]}" >"$log" 2>&1 || status=$?
+  wait "${pids[$i]}" || status=$?
+  printf '\n--- %s\n' "$target"
   grep -E '^#[0-9]+.*DONE|^stat::|^Done [0-9]+ runs|INFO: fuzzed for' "$log" | tail -n 8 || true
 
   artifacts=("$findings"/*)

@@ -48,10 +48,16 @@ freefloat_test(apps_tests
   apps/run_inputs_test.cpp
   apps/run_command_test.cpp
   apps/campaign_command_test.cpp)
-target_link_libraries(apps_tests PRIVATE GTest::gmock nlohmann_json::nlohmann_json)
-target_compile_definitions(apps_tests PRIVATE FREEFLOAT_BINARY="$<TARGET_FILE:freefloat>"
-                                              FREEFLOAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(apps_tests freefloat)
+# The campaigns' physics, from their command line: minutes under ASan, where apps_tests runs
+# the same commands shorter.
+freefloat_long_test(apps_long_tests
+  apps/campaign_long_test.cpp)
+foreach(_cli apps_tests apps_long_tests)
+  target_link_libraries(${_cli} PRIVATE GTest::gmock nlohmann_json::nlohmann_json)
+  target_compile_definitions(${_cli} PRIVATE FREEFLOAT_BINARY="$<TARGET_FILE:freefloat>"
+                                             FREEFLOAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(${_cli} freefloat)
+endforeach()
 
 add_subdirectory(actuation)
 add_subdirectory(sensing)

@@ -13,16 +13,16 @@ namespace freefloat {
 namespace {
 
 // 1 kg on 10⁶ N/m, ζ = 0.05: ω = 1000 rad/s. At h = 10 ms, ω h = 10.
-constexpr double kMass = 1.0, kStiffness = 1e6, kOmega = 1000.0, kZeta = 0.05;
-constexpr double kDamping = 2.0 * kZeta * kOmega * kMass, kStep = 0.01;
+constexpr double kStiffMass = 1.0, kStiffSpring = 1e6, kStiffOmega = 1000.0, kStiffZeta = 0.05;
+constexpr double kStiffDamping = 2.0 * kStiffZeta * kStiffOmega * kStiffMass, kStep = 0.01;
 
 double springEnergy(const VectorX& q, const VectorX& v) {
-  return 0.5 * kMass * v[0] * v[0] + 0.5 * kStiffness * q[0] * q[0];
+  return 0.5 * kStiffMass * v[0] * v[0] + 0.5 * kStiffSpring * q[0] * q[0];
 }
 
 TEST(Stiff, RungeKutta4DivergesBeyondItsStabilityLimit) {
   // |R(hλ)| ≈ |hλ|⁴/24 ≈ 400 per step at hλ = 10 e^(±i 93°): the energy grows ~10⁵ per step.
-  test::MultibodySystem system(test::springMass(kMass, kStiffness, kDamping));
+  test::MultibodySystem system(test::springMass(kStiffMass, kStiffSpring, kStiffDamping));
   VectorX q(1), v(1);
   q << 1e-3;
   v << 0.0;
@@ -44,7 +44,7 @@ TEST(Stiff, RungeKutta4DivergesBeyondItsStabilityLimit) {
 }
 
 TEST(Stiff, Rosenbrock2StaysBoundedAndDecays) {
-  test::MultibodySystem system(test::springMass(kMass, kStiffness, kDamping));
+  test::MultibodySystem system(test::springMass(kStiffMass, kStiffSpring, kStiffDamping));
   VectorX q(1), v(1);
   q << 1e-3;
   v << 0.0;
@@ -61,7 +61,7 @@ TEST(Stiff, Rosenbrock2StaysBoundedAndDecays) {
   // fast as the true e^(−2ζωt).
   std::cout << "ros2: max energy / E0 " << worst / E0 << ", final " << springEnergy(q, v) / E0 << '\n';
   EXPECT_LE(worst, E0);
-  EXPECT_LE(springEnergy(q, v), E0 * std::exp(-2.0 * kZeta * kOmega * n * kStep));
+  EXPECT_LE(springEnergy(q, v), E0 * std::exp(-2.0 * kStiffZeta * kStiffOmega * n * kStep));
 }
 
 /// ẋ = f(x) for the system, as the integrators see it.

@@ -19,7 +19,7 @@
 namespace freefloat {
 namespace {
 
-constexpr double kEps = std::numeric_limits<double>::epsilon();
+constexpr double kGaugeEps = std::numeric_limits<double>::epsilon();
 
 Vector6 randomWrenchWithin(const Vector6& range, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -43,9 +43,9 @@ TEST(GaugeCalibration, Mini40AppliesTheBasicTransformToTorqueRowsOnly) {
   const Matrix6 C = GaugeCalibration::mini40().matrix();
   const double dz = 0.0053594;
   EXPECT_EQ(C.topRows<3>(), B.topRows<3>());
-  EXPECT_LE((C.row(kTx) - (B.row(kTx) + dz * B.row(kFy))).norm(), 4 * kEps * B.row(kTx).norm());
-  EXPECT_LE((C.row(kTy) - (B.row(kTy) - dz * B.row(kFx))).norm(), 4 * kEps * B.row(kTy).norm());
-  EXPECT_LE((C.row(kTz) - B.row(kTz)).norm(), 4 * kEps * B.row(kTz).norm());
+  EXPECT_LE((C.row(kTx) - (B.row(kTx) + dz * B.row(kFy))).norm(), 4 * kGaugeEps * B.row(kTx).norm());
+  EXPECT_LE((C.row(kTy) - (B.row(kTy) - dz * B.row(kFx))).norm(), 4 * kGaugeEps * B.row(kTy).norm());
+  EXPECT_LE((C.row(kTz) - B.row(kTz)).norm(), 4 * kGaugeEps * B.row(kTz).norm());
 }
 
 TEST(GaugeCalibration, RatedLoadsUseAMeaningfulPartOfTheOutputRange) {
@@ -76,7 +76,7 @@ TEST(GaugeCalibration, DefaultMatrixIsWellConditioned) {
 }
 
 TEST(GaugeCalibration, CheckRejectsNonFiniteAndSingularMatrices) {
-  EXPECT_NEAR(checkCalibrationMatrix(Matrix6::Identity()).condition_number, 1.0, 8 * kEps);
+  EXPECT_NEAR(checkCalibrationMatrix(Matrix6::Identity()).condition_number, 1.0, 8 * kGaugeEps);
 
   Matrix6 nan = Matrix6::Identity();
   nan(2, 3) = std::numeric_limits<double>::quiet_NaN();
@@ -109,7 +109,7 @@ TEST(GaugeCalibration, RoundTripThroughTaredDecoderReturnsTheWrench) {
   for (int k = 0; k < 100; ++k) unloaded.push_back(sensor.sample(1e-3 * k, Vector6::Zero()));
   station.tare(unloaded);
   EXPECT_LE((station.unloadedEstimate() - cal.unloadedVoltage()).norm(),
-            16 * kEps * cal.unloadedVoltage().norm());
+            16 * kGaugeEps * cal.unloadedVoltage().norm());
 
   std::mt19937_64 rng(42);
   double worst = 0.0;
@@ -118,7 +118,7 @@ TEST(GaugeCalibration, RoundTripThroughTaredDecoderReturnsTheWrench) {
     const Vector6 back = station.wrench(sensor.sample(0.1 + 1e-3 * k, w));
     const double err = (back - w).norm() / w.norm();
     worst = std::max(worst, err);
-    EXPECT_LE(err, 10 * cal.conditionNumber() * kEps) << "sample " << k;
+    EXPECT_LE(err, 10 * cal.conditionNumber() * kGaugeEps) << "sample " << k;
   }
   RecordProperty("worst_relative_error", testing::PrintToString(worst));
 }

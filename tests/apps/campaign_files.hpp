@@ -1,0 +1,49 @@
+#pragma once
+// What the campaign commands write, for the CLI tests: the shipped campaign file, its
+// summary.json, and the files each command must leave in its output folder.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace freefloat::test {
+
+inline std::string campaign() {
+  return std::string(FREEFLOAT_SOURCE_DIR) + "/experiments/planar_campaign.yaml";
+}
+
+inline nlohmann::json summary(const std::filesystem::path& dir) {
+  std::ifstream in(dir / "summary.json");
+  return nlohmann::json::parse(in);
+}
+
+/// `campaign planar --only 1,33,49`: tables, summary, figures and their data; no .partial.
+inline void expectCampaignFiles(const std::filesystem::path& dir) {
+  for (const char* f :
+       {"sets.csv", "table_hil.md", "table_ff.md", "table_ff2.md", "summary.md", "summary.json",
+        "figures/fig4_1_hil_errors_low.svg", "figures/fig4_2_ff_errors_low.svg",
+        "figures/fig4_3_ff_errors_high.svg", "figures/fig4_4_momentum_low.svg",
+        "figures/fig4_5_trajectory_histograms.svg", "figures/fig4_6_momentum_histograms.svg",
+        "figures/set1_series.csv", "figures/set3_series.csv", "figures/fig4_1_hil_errors_low.gp"})
+    EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  EXPECT_FALSE(std::filesystem::exists(dir.string() + ".partial"));
+  // sets.csv: a header and one row per set and compared scenario.
+  std::ifstream sets(dir / "sets.csv");
+  std::string header;
+  std::getline(sets, header);
+  EXPECT_EQ(header, "set,name,group,scenario,dpx,dpy,dhz,dr,dpsi,dtheta");
+  int rows = 0;
+  for (std::string line; std::getline(sets, line);) ++rows;
+  EXPECT_EQ(rows, 3 * 5);
+}
+
+/// `campaign planar-lab`: its table, summary, series per run and figure.
+inline void expectLabFiles(const std::filesystem::path& dir) {
+  for (const char* f : {"lab.md", "lab.json", "lab_figure.gp", "lab_figure.svg", "lab_series_1.csv",
+                        "lab_series_2.csv", "lab_series_3.csv"})
+    EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+}
+
+}  // namespace freefloat::test

@@ -1,0 +1,105 @@
+// `freefloat campaign planar` and `planar-lab` as a user runs them, long enough for their
+// physics: a reduced campaign (three sets, 2 s) whose results point the way the physics says,
+// and the 20 s lab run whose regulators hold the centre of mass. Labelled long: the asan
+// preset runs the same commands, shorter, in campaign_command_test.cpp.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "campaign_files.hpp"
+#include "command_runner.hpp"
+
+namespace freefloat {
+namespace {
+
+using test::campaign;
+using test::CommandResult;
+using test::expectCampaignFiles;
+using test::expectLabFiles;
+using test::runFreefloat;
+using test::summary;
+using ::testing::HasSubstr;
+
+namespace fs = std::filesystem;
+
+TEST(CampaignPhysics, AReducedCampaignPointsTheWayThePhysicsSays) {
+  const fs::path a = fs::temp_directory_path() / "freefloat_campaign_a";
+  fs::remove_all(a);
+  // A low-frequency arm set, a thruster set, a servo test.
+  const std::string common = "campaign planar --campaign " + campaign() + " --only 1,33,49 --set duration=2 ";
+  const CommandResult r = runFreefloat(common + "--jobs 2 --out " + a.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("HIL-ASR-MT, average"));
+  expectCampaignFiles(a);
+  std::ifstream sets(a / "sets.csv");
+  std::vector<std::string> rows;
+  for (std::string line; std::getline(sets, line);) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 1u + 3 * 5);
+  // Momentum: the MSR scaled whole moves as the ASR does under internal torques (scaling all
+  // masses keeps the momentum balance), so only an external force tells them apart. On the
+  // thruster set (rows 6-10; it pushes along x only), HIL tracking AT errs ten times less in
+  // p_x than tracking MT.
+  const auto metric = [&](std::size_t row, int column) {
+    std::stringstream in(rows[row]);
+    std::string cell;
+    for (int k = 0; k <= column; ++k) std::getline(in, cell, ',');
+    return std::stod(cell);
+  };
+  EXPECT_THAT(rows[6], HasSubstr(",HIL-ASR-AT,"));
+  EXPECT_THAT(rows[7], HasSubstr(",HIL-ASR-MT,"));
+  EXPECT_GT(metric(7, 4), 0.0);
+  EXPECT_LT(metric(6, 4), 0.1 * metric(7, 4));
+  const nlohmann::json j = summary(a);
+  EXPECT_EQ(j["sets"], 3);
+  for (const char* key : {"dpx", "dpy", "dhz", "dr", "dpsi", "dtheta"}) {
+    for (const char* s : {"HIL-ASR-AT", "HIL-ASR-MT", "FF-ASR", "FF-COM-ASR", "FF2-ASR"}) {
+      EXPECT_GE(j[s][key]["mean"].get<double>(), 0.0) << s << " " << key;
+      EXPECT_GE(j[s][key]["std"].get<double>(), 0.0) << s << " " << key;
+    }
+    EXPECT_TRUE(j["reduction_pct"][key].is_number()) << key;
+  }
+  // Tracking its own model's trajectory, HIL errs far less than tracking the wrong model's:
+  // its error is the model error, not the controller's.
+  for (const char* key : {"dr", "dpsi", "dtheta"})
+    EXPECT_LT(j["HIL-ASR-AT"][key]["mean"].get<double>(), 0.1 * j["HIL-ASR-MT"][key]["mean"].get<double>())
+        << key;
+  // FF errs, but within bounds: the SR stays within a centimetre and a few degrees of AT; the
+  // type-2 loops, without the added mass, err less than the PID in every metric.
+  EXPECT_LT(j["FF-ASR"]["dr"]["mean"].get<double>(), 1e-2);
+  EXPECT_LT(j["FF-ASR"]["dpsi"]["mean"].get<double>(), 5e-2);
+  for (const char* key : {"dpx", "dpy", "dhz", "dr", "dpsi", "dtheta"})
+    EXPECT_LT(j["FF2-ASR"][key]["mean"].get<double>(), j["FF-ASR"][key]["mean"].get<double>()) << key;
+  // That the numbers do not depend on --jobs is ParallelCampaign's (tests/experiment).
+  fs::remove_all(a);
+}
+
+// The lab run (misaligned platform, noisy, biased, late sensor): force feedback alone lets
+// the SR's centre of mass drift; both regulators hold it far closer.
+TEST(CampaignPhysics, TheLabRunsRegulatorsHoldTheCentreOfMass) {
+  const fs::path dir = fs::temp_directory_path() / "freefloat_campaign_lab";
+  fs::remove_all(dir);
+  const CommandResult r = runFreefloat("campaign planar-lab --lab " + std::string(FREEFLOAT_SOURCE_DIR) +
+                                       "/experiments/planar_lab.yaml --out " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("thesis hardware, pure FF"));
+  expectLabFiles(dir);
+  std::ifstream in(dir / "lab.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_EQ(j["runs"].size(), 3u);
+  EXPECT_EQ(j["duration"], 20);
+  for (const auto& run : j["runs"])
+    for (const char* k : {"rms_fx", "rms_fy", "rms_tz", "rms_com_speed"})
+      EXPECT_GT(run[k].get<double>(), 0.0) << k;
+  const double pure = j["runs"][0]["com_drift_final"].get<double>();
+  EXPECT_GT(pure, 0.5);  // the leaked weight has pushed it by a metre in 20 s
+  EXPECT_LT(j["runs"][1]["com_drift_final"].get<double>(), 0.5 * pure);
+  EXPECT_LT(j["runs"][2]["com_drift_final"].get<double>(), 0.5 * pure);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace freefloat
