@@ -14,9 +14,9 @@
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "data_directory.hpp"
-#include "freefloat/experiment/campaign_report.hpp"
 #include "freefloat/experiment/planar_campaign.hpp"
 #include "freefloat/experiment/planar_lab.hpp"
+#include "freefloat/experiment/planar_report.hpp"
 #include "freefloat/experiment/spatial_report.hpp"
 
 namespace freefloat::apps {

@@ -62,10 +62,26 @@ struct ScenarioOptions {
 
 enum class Command { Run, Validate, ExportUrdf };
 
-// The scenario's controller, ticked by the run loop on what the instruments read.
-void addController(Simulation& sim, const Scenario& s) {
-  if (s.controller)
-    sim.addController(std::make_unique<ForceFeedbackController>(sim.controlContext(), *s.controller));
+// The scenario's controllers, ticked by the run loop on what the instruments read.
+void addControllers(Simulation& sim, const Scenario& s) {
+  for (const ControllerSpec& spec : s.controllers)
+    sim.addController(makeController(spec, sim.controlContext()));
+}
+
+// What validate prints of them: "force feedback + CoM regulator, joint_servo", or "none".
+std::string describeControllers(const Scenario& s) {
+  std::string out;
+  for (const ControllerSpec& spec : s.controllers) {
+    std::string name = spec.kind;
+    if (const auto* ff = spec.configAs<ForceFeedbackConfig>())
+      name = ff->com ? "force_feedback + CoM regulator" : "force_feedback";
+    if (const auto* sff = spec.configAs<SpatialForceFeedbackSpecConfig>())
+      name = sff->config.law == SpatialForceFeedbackConfig::Law::OperationalSpace
+                 ? "spatial_force_feedback (operational space, FF-OS)"
+                 : "spatial_force_feedback (transpose Jacobian, FF-TJ)";
+    out += (out.empty() ? "" : ", ") + name;
+  }
+  return out.empty() ? "none" : out;
 }
 
 ScenarioOptions parseArguments(std::span<const std::string> args, Command command) {
@@ -151,7 +167,7 @@ int validateCommand(std::span<const std::string> args) {
     const ScenarioOptions o = parseArguments(args, Command::Validate);
     const Scenario s = loadScenario(o.file, o.sets);
     Simulation sim(s.plant, s.run, s.instruments);  // the property tree, so that log globs are checked too
-    addController(sim, s);
+    addControllers(sim, s);
     for (const std::string& glob : s.run.log.signals)
       if (sim.properties().match(glob).empty())
         throw std::runtime_error(o.file + ": log.signals: '" + glob +
@@ -164,12 +180,10 @@ int validateCommand(std::span<const std::string> args) {
               << (s.plant.sensor_joints.empty() ? std::string("no")
                                                 : std::to_string(s.plant.sensor_joints.size()) + "-axis")
               << " sensor\n"
-              << "  controller "
-              << (s.controller ? (s.controller->com ? "force feedback + CoM regulator" : "force feedback")
-                               : "none")
-              << "\n  run " << s.run.simulation.duration << " s, control period "
-              << s.run.simulation.control_period << " s, " << toString(s.run.simulation.integrator.kind)
-              << " step " << s.run.simulation.integrator.step << " s\n"
+              << "  controller " << describeControllers(s) << "\n  run " << s.run.simulation.duration
+              << " s, control period " << s.run.simulation.control_period << " s, "
+              << toString(s.run.simulation.integrator.kind) << " step " << s.run.simulation.integrator.step
+              << " s\n"
               << "  " << sim.properties().size() << " signals";
     if (!s.run.log.file.empty())
       std::cout << "; log " << s.run.log.file << " every " << s.run.log.period << " s";
@@ -209,7 +223,7 @@ int runScenarioCommand(std::span<const std::string> args) {
     const ScenarioOptions o = parseArguments(args, Command::Run);
     const Scenario s = loadScenario(o.file, o.sets);
     Simulation sim(s.plant, s.run, s.instruments);
-    addController(sim, s);
+    addControllers(sim, s);
     const std::string log_file = o.log ? *o.log : s.run.log.file;
     if (!log_file.empty()) sim.openLog(log_file, s.run.log.period, s.run.log.signals);
     RunSummary summary;

@@ -13,7 +13,7 @@ coordinates:
 simulation:
   duration: 10          # s
   control_period: 0.001 # s: inputs held, instruments sampled
-  integrator: ros2
+  integrator: rosenbrock2
   step: 0.001
 log:
   file: planar_space_robot.csv

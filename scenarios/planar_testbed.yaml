@@ -20,7 +20,7 @@ inputs:
 simulation:
   duration: 5
   control_period: 0.001
-  integrator: ros2
+  integrator: rosenbrock2
   step: 0.001
 log:
   file: planar_testbed.csv

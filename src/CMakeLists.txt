@@ -11,7 +11,7 @@ add_library(freefloat_multibody
   multibody/kinematics.cpp
   multibody/model.cpp
   multibody/model_builder.cpp
-  multibody/model_error.cpp
+  multibody/body_scaling.cpp
   multibody/momentum.cpp
   multibody/passive_forces.cpp
   multibody/rnea.cpp

@@ -46,6 +46,7 @@ freefloat_test(no_allocation_tests
 freefloat_test(apps_tests
   apps/eval_command_test.cpp
   apps/run_inputs_test.cpp
+  apps/controller_scenarios_test.cpp
   apps/run_command_test.cpp
   apps/campaign_command_test.cpp)
 # The campaigns' physics, from their command line: minutes under ASan, where apps_tests runs

@@ -2,8 +2,8 @@
 
 #include <utility>
 
+#include "freefloat/multibody/body_scaling.hpp"
 #include "freefloat/multibody/center_of_mass.hpp"
-#include "freefloat/multibody/model_error.hpp"
 #include "freefloat/multibody/rnea.hpp"
 
 namespace freefloat {

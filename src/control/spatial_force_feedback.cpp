@@ -4,9 +4,9 @@
 #include <limits>
 #include <stdexcept>
 
+#include "freefloat/multibody/body_scaling.hpp"
 #include "freefloat/multibody/crba.hpp"
 #include "freefloat/multibody/jacobian.hpp"
-#include "freefloat/multibody/model_error.hpp"
 #include "freefloat/multibody/passive_forces.hpp"
 #include "freefloat/multibody/rnea.hpp"
 

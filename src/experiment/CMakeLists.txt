@@ -3,7 +3,7 @@ add_library(freefloat_experiment
   excitation_sets.cpp
   planar_campaign.cpp
   planar_campaign_file.cpp
-  campaign_report.cpp
+  planar_report.cpp
   planar_lab.cpp
   spatial_campaign.cpp
   spatial_campaign_file.cpp

@@ -28,7 +28,7 @@ inline PlantDescription readPlant(const ConfigReader& r) {
 /// `integrator: {kind, step, rtol, atol}`, over the defaults in `options`.
 inline void readIntegrator(const ConfigReader& i, IntegratorOptions& options) {
   i.expectKeys({"kind", "step", "rtol", "atol"});
-  options.kind = parseIntegratorKind(i.at("kind").choice({"rk4", "dopri5", "ros2"}));
+  options.kind = parseIntegratorKind(i.at("kind").choice({"rk4", "dopri5", "rosenbrock2", "ros2"}));
   if (auto v = i.optional("step")) options.step = v->positive("s");
   if (auto v = i.optional("rtol")) options.rtol = v->positive("");
   if (auto v = i.optional("atol")) options.atol = v->positive("");

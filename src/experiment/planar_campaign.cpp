@@ -5,10 +5,10 @@
 #include <memory>
 #include <numbers>
 
-#include "freefloat/control/joint_pd.hpp"
+#include "freefloat/control/controller_spec.hpp"
 #include "freefloat/io/config_reader.hpp"
 #include "freefloat/io/scenario.hpp"
-#include "freefloat/multibody/model_error.hpp"
+#include "freefloat/multibody/body_scaling.hpp"
 #include "freefloat/multibody/momentum.hpp"
 #include "freefloat/sim/simulation.hpp"
 #include "parallel_sets.hpp"
@@ -175,17 +175,17 @@ SrTrajectory simulate(const PlanarCampaign& c, const ExcitationSet& set, PlanarR
   Simulation sim(description, spec, idealInstruments(description));
   const ControlContext context = sim.controlContext();
   if (!hil && !set.targets.empty())
-    sim.addController(std::make_unique<JointPdController>(context, set.targets, c.servo_kp, c.servo_kd));
+    sim.addController(makeController(jointServoSpec(set.targets, c.servo_kp, c.servo_kd), context));
   if (hil) {
     if (!hil_reference) throw std::invalid_argument("campaign: a HIL run needs its reference");
     // The lab's model of the testbed: the ASR, or the MSR it believes in (docs/glossary.md).
     PlantDescription lab = run == PlanarRun::HilMt ? withMsr(c, c.testbed) : c.testbed;
-    sim.addController(std::make_unique<ComputedTorqueTracker>(context, std::move(lab), hil_reference, c.hil));
+    sim.addController(makeController(computedTorqueSpec(std::move(lab), hil_reference, c.hil), context));
   }
   if (run == PlanarRun::Ff || run == PlanarRun::FfCom || run == PlanarRun::Ff2) {
     ForceFeedbackConfig ff = run == PlanarRun::Ff2 ? c.ff2 : c.ff;
     if (run == PlanarRun::FfCom) ff.com = c.com;
-    sim.addController(std::make_unique<ForceFeedbackController>(context, std::move(ff)));
+    sim.addController(makeController(forceFeedbackSpec(std::move(ff)), context));
   }
   const long ticks = std::lround(c.duration / c.control_period) + 1;
   Plant probe(description);  // the recorder's own plant: the loop's is busy

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "freefloat/experiment/campaign_report.hpp"
+#include "freefloat/experiment/planar_report.hpp"
 #include "freefloat/io/config_reader.hpp"
 #include "freefloat/io/scenario.hpp"
 #include "freefloat/sim/simulation.hpp"
@@ -43,7 +43,7 @@ PlanarLab loadPlanarLab(const fs::path& file, std::span<const std::string> overr
     std::vector<std::string> o = v.overrides;
     o.push_back("simulation.duration=" + std::to_string(lab.duration));
     const Scenario s = loadScenario(lab.scenario, o);
-    if (!s.controller)
+    if (s.controllers.empty())
       throw r.at("variants").error("variant '" + v.name + "' has no controller", "force feedback");
   }
   return lab;
@@ -57,7 +57,8 @@ LabRun runVariant(const PlanarLab& lab, const LabVariant& variant) {
   Scenario s = loadScenario(lab.scenario, overrides);
   s.run.log.file.clear();
   Simulation sim(s.plant, s.run, s.instruments);
-  sim.addController(std::make_unique<ForceFeedbackController>(sim.controlContext(), *s.controller));
+  for (const ControllerSpec& spec : s.controllers)
+    sim.addController(makeController(spec, sim.controlContext()));
   const PropertyTree& tree = sim.properties();
   const auto handle = [&](const char* path) {
     const auto p = tree.find(path);

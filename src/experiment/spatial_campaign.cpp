@@ -4,10 +4,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "freefloat/control/joint_gravity_compensation.hpp"
-#include "freefloat/control/joint_pd.hpp"
+#include "freefloat/control/controller_spec.hpp"
 #include "freefloat/control/space_robot_gravity.hpp"
-#include "freefloat/multibody/model_error.hpp"
+#include "freefloat/multibody/body_scaling.hpp"
 #include "freefloat/multibody/momentum.hpp"
 #include "freefloat/multibody/rnea.hpp"
 #include "freefloat/sim/simulation.hpp"
@@ -199,17 +198,17 @@ SpatialTrajectory runSpatial(const SpatialCampaign& c, const ExcitationSet& set,
   Simulation sim(description, spec, idealInstruments(description));
   const ControlContext context = sim.controlContext();
   if (!set.targets.empty())
-    sim.addController(std::make_unique<JointPdController>(context, set.targets, c.servo_kp, c.servo_kd));
+    sim.addController(makeController(jointServoSpec(set.targets, c.servo_kp, c.servo_kd), context));
   // The lab's model of the testbed: the plant's, or with the mass error the campaign sets.
   PlantDescription lab = c.testbed;
   if (!c.lab_error_bodies.empty())
     lab.model = withScaledBodies(lab.model, c.lab_error_bodies, c.lab_error_scale);
   if (!free && joint_compensation && c.joint_gravity_compensation)
-    sim.addController(std::make_unique<JointGravityCompensation>(context, lab, c.sr_joints));
+    sim.addController(makeController(jointGravityCompensationSpec(lab, c.sr_joints), context));
   if (!free) {
     SpatialForceFeedbackConfig ff = run == SpatialRun::FfTj ? c.ff_tj : c.ff_os;
     if (c.calibrate_at_rest) ff.bias = calibrationBias(c, lab);
-    sim.addController(std::make_unique<SpatialForceFeedback>(context, lab, std::move(ff)));
+    sim.addController(makeController(spatialForceFeedbackSpec(lab, std::move(ff)), context));
   }
   const long ticks = std::lround(c.duration / c.control_period) + 1;
   SpatialRecorder recorder(c, description.model, ticks);

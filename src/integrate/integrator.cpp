@@ -17,7 +17,7 @@ std::string_view toString(IntegratorKind kind) {
     case IntegratorKind::DormandPrince5:
       return "dopri5";
     case IntegratorKind::Rosenbrock2:
-      return "ros2";
+      return "rosenbrock2";
   }
   return "unknown";
 }
@@ -25,8 +25,9 @@ std::string_view toString(IntegratorKind kind) {
 IntegratorKind parseIntegratorKind(std::string_view name) {
   for (auto kind : {IntegratorKind::RungeKutta4, IntegratorKind::DormandPrince5, IntegratorKind::Rosenbrock2})
     if (name == toString(kind)) return kind;
+  if (name == "ros2") return IntegratorKind::Rosenbrock2;  // the name it had first, still read
   throw std::invalid_argument("unknown integrator '" + std::string(name) +
-                              "': expected one of rk4, dopri5, ros2");
+                              "': expected one of rk4, dopri5, rosenbrock2 (or ros2)");
 }
 
 Integrator::Integrator(const IntegratorOptions& options) : options_(options) {}

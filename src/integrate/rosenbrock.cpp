@@ -10,7 +10,7 @@ namespace freefloat {
 
 Rosenbrock2::Rosenbrock2(const IntegratorOptions& options) : FixedStepIntegrator(options) {
   if (!(options.step > 0.0) || !std::isfinite(options.step))
-    throw std::invalid_argument("ros2: expected step > 0 s, got " + std::to_string(options.step));
+    throw std::invalid_argument("rosenbrock2: expected step > 0 s, got " + std::to_string(options.step));
 }
 
 void Rosenbrock2::resize(int nq, int nv) {
@@ -57,7 +57,7 @@ void Rosenbrock2::step(SecondOrderSystem& system, double t, double h, VectorX& x
   llt_.compute(A_);
   if (llt_.info() != Eigen::Success) {
     std::ostringstream os;
-    os << "ros2: M + γh D + γ²h² K is not positive definite at t = " << t
+    os << "rosenbrock2: M + γh D + γ²h² K is not positive definite at t = " << t
        << " s (negative stiffness or damping from stiffApproximation?)";
     throw IntegrationError(os.str(), t, -1);
   }

@@ -63,22 +63,31 @@ std::optional<ConfigReader> ConfigReader::optional(const std::string& key) const
 }
 
 void ConfigReader::expectKeys(std::initializer_list<const char*> allowed) const {
-  if (!node_->isMap()) throw error("is " + kindName(*node_), "a map with keys " + join(allowed));
-  std::vector<std::string> names(allowed.begin(), allowed.end());
+  expectKeys(std::span<const char* const>(allowed.begin(), allowed.size()));
+}
+
+void ConfigReader::expectKeys(std::span<const char* const> allowed) const {
+  const std::vector<std::string> names(allowed.begin(), allowed.end());
+  std::string listed;
+  for (const std::string& n : names) listed += (listed.empty() ? "" : ", ") + n;
+  if (!node_->isMap()) throw error("is " + kindName(*node_), "a map with keys " + listed);
   for (const auto& [key, value] : node_->entries) {
     if (std::find(names.begin(), names.end(), key) != names.end()) continue;
     const auto suggestion = didYouMean(key, names);
     throw ConfigError(value.source, path_.empty() ? key : path_ + "." + key,
                       "unknown key" + (suggestion ? " (did you mean '" + *suggestion + "'?)" : std::string()),
-                      "one of " + join(allowed));
+                      "one of " + listed);
   }
 }
 
 std::filesystem::path ConfigReader::filePath() const {
   std::filesystem::path named(string());
-  const std::string& from = node_->source.file;
-  if (named.is_absolute() || from.rfind("--set ", 0) == 0) return named;
-  return std::filesystem::path(from).parent_path() / named;
+  const ConfigSource& from = node_->source;
+  if (named.is_absolute() || from.file.rfind("--set ", 0) == 0) return named;
+  return std::filesystem::path(from.directory.empty()
+                                   ? std::filesystem::path(from.file).parent_path().string()
+                                   : from.directory) /
+         named;
 }
 
 std::filesystem::path ConfigReader::existingFilePath() const {

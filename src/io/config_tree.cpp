@@ -82,9 +82,17 @@ std::string readFile(const std::filesystem::path& path, const ConfigSource& from
   return ss.str();
 }
 
+// Every node of one document resolves its relative paths against that document's folder.
+void setDirectory(ConfigNode& node, const std::string& dir) {
+  node.source.directory = dir;
+  for (ConfigEntry& e : node.entries) setDirectory(e.value, dir);
+  for (ConfigNode& item : node.items) setDirectory(item, dir);
+}
+
 ConfigNode loadWithIncludes(const std::string& text, const std::string& source,
                             const std::filesystem::path& dir, std::vector<std::filesystem::path>& chain) {
   ConfigNode self = parse(text, source);
+  setDirectory(self, dir.string());
   if (!self.isMap())
     throw ConfigError(self.source, "", "the document is not a map", "key: value pairs at the top");
   const auto it = std::find_if(self.entries.begin(), self.entries.end(),

@@ -6,7 +6,7 @@
 #include "freefloat/io/excitation_reader.hpp"
 #include "freefloat/io/scenario.hpp"
 #include "freefloat/io/urdf_compose.hpp"
-#include "freefloat/multibody/model_error.hpp"
+#include "freefloat/multibody/body_scaling.hpp"
 
 namespace freefloat {
 
@@ -368,7 +368,7 @@ void readSimulation(const ConfigReader& r, SimulationSpec& sim) {
   if (auto x = r.optional("duration")) sim.duration = x->positive("s");
   if (auto x = r.optional("control_period")) sim.control_period = x->positive("s");
   if (auto x = r.optional("integrator"))
-    sim.integrator.kind = parseIntegratorKind(x->choice({"rk4", "dopri5", "ros2"}));
+    sim.integrator.kind = parseIntegratorKind(x->choice({"rk4", "dopri5", "rosenbrock2", "ros2"}));
   if (auto x = r.optional("step")) sim.integrator.step = x->positive("s");
   if (auto x = r.optional("rtol")) sim.integrator.rtol = x->positive("");
   if (auto x = r.optional("atol")) sim.integrator.atol = x->positive("");
@@ -525,20 +525,22 @@ Scenario interpretScenario(const ConfigNode& root, const std::filesystem::path& 
   if (auto vis = r.optional("visual")) readVisuals(*vis, s);
   if (auto i = r.optional("instruments")) readInstruments(*i, s);
   if (auto c = r.optional("controller")) {
-    c->expectKeys({"force_feedback"});
     if (!s.instruments)
       throw c->error("reads instruments the scenario does not have", "an `instruments` section");
-    s.controller = readForceFeedback(c->at("force_feedback"), s.plant.model.gravity().norm());
-    // The names must be the plant's: checked as the run would build it.
-    try {
-      ControlContext context;
-      context.inputs = Plant(s.plant).inputNames();
-      context.input_min.assign(context.inputs.size(), -1.0);
-      context.input_max.assign(context.inputs.size(), 1.0);
-      for (const EncoderSpec& e : s.instruments->encoders) context.encoders.push_back(e.joint);
-      ForceFeedbackController check(context, *s.controller);
-    } catch (const std::invalid_argument& e) {
-      throw c->at("force_feedback").error(e.what());
+    s.controllers = readControllers(*c, s.plant);
+    // The names must be the plant's: each is built as the run would build it.
+    ControlContext context;
+    context.period = s.run.simulation.control_period;
+    context.inputs = Plant(s.plant).inputNames();
+    context.input_min.assign(context.inputs.size(), -1.0);
+    context.input_max.assign(context.inputs.size(), 1.0);
+    for (const EncoderSpec& e : s.instruments->encoders) context.encoders.push_back(e.joint);
+    for (const ControllerSpec& spec : s.controllers) {
+      try {
+        (void)spec.build(context);
+      } catch (const std::invalid_argument& e) {
+        throw c->at(spec.kind).error(e.what());
+      }
     }
   }
   return s;

@@ -107,6 +107,15 @@ TEST(RunCommand, EnergyPastItsBoundStopsTheRun) {
   EXPECT_THAT(r.out, HasSubstr("J is past simulation.max_energy"));
 }
 
+TEST(Help, ListsEveryCommand) {
+  const CommandResult r = runFreefloat("--help");
+  EXPECT_EQ(r.status, 0);
+  for (const char* command :
+       {"run SCENARIO.yaml", "validate SCENARIO.yaml", "export-urdf SCENARIO.yaml", "eval MODEL.urdf",
+        "campaign planar ", "campaign planar-lab", "campaign spatial"})
+    EXPECT_THAT(r.out, HasSubstr(command));
+}
+
 TEST(ValidateCommand, ShippedScenariosAreValidAndABadOneSaysWhere) {
   for (const char* s : {"planar_space_robot.yaml", "planar_testbed.yaml"}) {
     const CommandResult r = runFreefloat("validate " + scenario(s));

@@ -11,7 +11,7 @@
 #include "freefloat/control/space_robot_gravity.hpp"
 #include "freefloat/control/spatial_force_feedback.hpp"
 #include "freefloat/experiment/spatial_campaign.hpp"
-#include "freefloat/multibody/model_error.hpp"
+#include "freefloat/multibody/body_scaling.hpp"
 #include "freefloat/multibody/rnea.hpp"
 #include "spatial_support.hpp"
 

@@ -19,7 +19,9 @@ constexpr IntegratorKind kAllKinds[] = {IntegratorKind::RungeKutta4, IntegratorK
 TEST(Integrator, ParsesTheNamesScenarioFilesUse) {
   EXPECT_EQ(parseIntegratorKind("rk4"), IntegratorKind::RungeKutta4);
   EXPECT_EQ(parseIntegratorKind("dopri5"), IntegratorKind::DormandPrince5);
-  EXPECT_EQ(parseIntegratorKind("ros2"), IntegratorKind::Rosenbrock2);
+  EXPECT_EQ(parseIntegratorKind("rosenbrock2"), IntegratorKind::Rosenbrock2);
+  EXPECT_EQ(parseIntegratorKind("ros2"), IntegratorKind::Rosenbrock2);  // its first name, still read
+  EXPECT_EQ(toString(IntegratorKind::Rosenbrock2), "rosenbrock2");
   for (IntegratorKind kind : kAllKinds) EXPECT_EQ(parseIntegratorKind(toString(kind)), kind);
 }
 
@@ -28,7 +30,7 @@ TEST(Integrator, AnUnknownNameListsTheValidOnes) {
     (void)parseIntegratorKind("euler");
     FAIL() << "no exception for 'euler'";
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "unknown integrator 'euler': expected one of rk4, dopri5, ros2");
+    EXPECT_STREQ(e.what(), "unknown integrator 'euler': expected one of rk4, dopri5, rosenbrock2 (or ros2)");
   }
   EXPECT_THROW((void)parseIntegratorKind("RK4"), std::invalid_argument);  // names are exact
 }

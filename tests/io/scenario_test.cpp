@@ -96,12 +96,16 @@ TEST(Scenario, NullDropsAnIncludedValue) {
   const Scenario lab = loadScenario(source("scenarios/planar_lab.yaml"));
   EXPECT_EQ(lab.plant.thrusters.size(), 0);  // models/planar_testbed_lab.yaml: `thrusters: ~`
   for (const DriveSpec& d : lab.plant.drives) EXPECT_NE(d.joint, "sr_wheel");  // `drives: {sr_wheel: ~}`
-  ASSERT_TRUE(lab.controller && lab.controller->com);
+  ASSERT_EQ(lab.controllers.size(), 1u);
+  const auto* ff = lab.controllers[0].configAs<ForceFeedbackConfig>();
+  ASSERT_TRUE(ff && ff->com);
   const std::vector<std::string> drop{"controller.force_feedback.com=~"};
   const Scenario pure = loadScenario(source("scenarios/planar_lab.yaml"), drop);
-  ASSERT_TRUE(pure.controller);
-  EXPECT_FALSE(pure.controller->com);
-  EXPECT_EQ(pure.controller->force.ki, lab.controller->force.ki);  // the rest stays
+  ASSERT_EQ(pure.controllers.size(), 1u);
+  const auto* pure_ff = pure.controllers[0].configAs<ForceFeedbackConfig>();
+  ASSERT_TRUE(pure_ff);
+  EXPECT_FALSE(pure_ff->com);
+  EXPECT_EQ(pure_ff->force.ki, ff->force.ki);  // the rest stays
 }
 
 // III.47's static model as the CoM regulator's estimate: a plant file and the joints it reads;
@@ -111,8 +115,10 @@ TEST(Scenario, ComRegulatorFromAStaticModel) {
                                        source("models/planar_space_robot.yaml").string() +
                                        ", joints: [sr_joint1, sr_joint2, sr_joint3, sr_joint4]}"};
   const Scenario s = loadScenario(source("scenarios/planar_lab.yaml"), model);
-  ASSERT_TRUE(s.controller && s.controller->com && s.controller->com->static_model);
-  EXPECT_EQ(s.controller->com->static_model_joints.size(), 4u);
+  ASSERT_EQ(s.controllers.size(), 1u);
+  const auto* ff = s.controllers[0].configAs<ForceFeedbackConfig>();
+  ASSERT_TRUE(ff && ff->com && ff->com->static_model);
+  EXPECT_EQ(ff->com->static_model_joints.size(), 4u);
   const std::vector<std::string> wheel{"controller.force_feedback.com.static_model={plant: " +
                                        source("models/planar_space_robot.yaml").string() +
                                        ", joints: [sr_wheel]}"};
@@ -153,6 +159,18 @@ TEST(ScenarioErrors, WrongType) {
 TEST(ScenarioErrors, MissingRequiredValue) {
   EXPECT_THAT(errorOf("plant: {root: planar}\n"),
               HasSubstr("bad.yaml:1:8: plant.urdf: missing required value"));
+}
+
+// A file the scenario names but that is not there is the scenario's error, at its key.
+TEST(ScenarioErrors, AMissingFileIsNamedAtItsKey) {
+  const std::string missing = errorOf("plant: {urdf: no_such_robot.urdf, root: planar}\n");
+  EXPECT_THAT(missing,
+              HasSubstr("bad.yaml:1:15: plant.urdf: cannot open 'no_such_robot.urdf' (resolved to "));
+  EXPECT_THAT(missing, HasSubstr((source("scenarios") / "no_such_robot.urdf").lexically_normal().string()));
+  EXPECT_THAT(errorOf("plant: {urdf: ../models, root: planar}\n"),
+              HasSubstr("plant.urdf: is a directory, not a file: '../models'"));
+  EXPECT_THAT(errorOf(std::string(kBase) + "visual: {sr_base: {mesh: base.stl}}\n"),
+              HasSubstr("visual.sr_base.mesh: cannot open 'base.stl'"));
 }
 
 TEST(ScenarioErrors, RangeViolations) {

@@ -4,7 +4,7 @@
 // joint angles, free-floating against emulated), drawn by gnuplot from data files beside it.
 #include <filesystem>
 
-#include "freefloat/experiment/campaign_report.hpp"
+#include "freefloat/experiment/planar_report.hpp"
 #include "freefloat/experiment/spatial_campaign.hpp"
 
 namespace freefloat {

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <initializer_list>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,7 @@ class ConfigReader {
 
   /// This node must be a map whose keys are all among `allowed` (unknown key: did you mean).
   void expectKeys(std::initializer_list<const char*> allowed) const;
+  void expectKeys(std::span<const char* const> allowed) const;
   /// The keys of a map, in file order (ConfigError if not a map).
   [[nodiscard]] std::vector<std::string> keys() const;
   /// The items of a sequence (ConfigError if not a sequence).

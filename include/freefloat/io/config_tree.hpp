@@ -15,8 +15,16 @@ namespace freefloat {
 
 /// Where a value was written: "FILE:LINE:COLUMN" (1-based), or "--set KEY=VALUE".
 struct ConfigSource {
+  ConfigSource() = default;
+  // Implicit, so that {file, line, column} makes one.
+  ConfigSource(std::string file_name, int line_number = 0, int column_number = 0)
+      : file(std::move(file_name)), line(line_number), column(column_number) {}
+
   std::string file;
   int line = 0, column = 0;
+  /// The folder that paths written here are relative to: the file's, or the base folder a
+  /// string was loaded with. Empty for a `--set` (the working directory).
+  std::string directory;
   [[nodiscard]] std::string str() const;
 };
 

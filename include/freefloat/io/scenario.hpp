@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "freefloat/control/force_feedback.hpp"
+#include "freefloat/control/controller_spec.hpp"
 #include "freefloat/integrate/integrator.hpp"
 #include "freefloat/io/config_tree.hpp"
 #include "freefloat/io/urdf_loader.hpp"
@@ -41,8 +41,9 @@ struct Scenario {
   /// What the control station reads (docs/scenario.md, `instruments`); none when absent.
   std::optional<InstrumentsDescription> instruments;
   std::vector<VisualSpec> visuals;
-  /// The lab's controller (docs/scenario.md, `controller`); none when absent.
-  std::optional<ForceFeedbackConfig> controller;
+  /// The lab's (and the SR's) controllers (docs/scenario.md, `controller`), in file order;
+  /// makeController binds each to the run. Empty when absent.
+  std::vector<ControllerSpec> controllers;
 };
 
 /// Loads SCENARIO.yaml with its includes, then applies each "key.path=value" override in

@@ -1,4 +1,4 @@
-#include "freefloat/experiment/campaign_report.hpp"
+#include "freefloat/experiment/planar_report.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>

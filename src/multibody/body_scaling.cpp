@@ -1,4 +1,4 @@
-#include "freefloat/multibody/model_error.hpp"
+#include "freefloat/multibody/body_scaling.hpp"
 
 #include <stdexcept>
 

@@ -1,6 +1,6 @@
 #pragma once
-// Model error for the HIL studies: the MSR is the ASR with chosen bodies' mass moments
-// scaled (+10 % in the thesis, Chapter IV), so that its centres of mass stay where they are.
+// Body scaling, the model error of the HIL studies: the MSR is the ASR with chosen bodies'
+// mass moments scaled (+10 % in the thesis, Chapter IV), so that its centres of mass stay where they are.
 #include <span>
 #include <string>
 
