@@ -263,6 +263,7 @@ constexpr std::array<ControllerKind, 5> kKinds{{
 
 std::vector<std::string> controllerKinds() {
   std::vector<std::string> names;
+  names.reserve(kKinds.size());
   for (const ControllerKind& k : kKinds) names.emplace_back(k.name);
   return names;
 }

@@ -4,9 +4,9 @@
 
 #include <random>
 
+#include "freefloat/multibody/body_scaling.hpp"
 #include "freefloat/multibody/center_of_mass.hpp"
 #include "freefloat/multibody/configuration.hpp"
-#include "freefloat/multibody/body_scaling.hpp"
 #include "freefloat/multibody/passive_forces.hpp"
 #include "freefloat/multibody/rnea.hpp"
 #include "plant_support.hpp"
