@@ -208,7 +208,7 @@ SpatialTrajectory runSpatial(const SpatialCampaign& c, const ExcitationSet& set,
   if (!free) {
     SpatialForceFeedbackConfig ff = run == SpatialRun::FfTj ? c.ff_tj : c.ff_os;
     if (c.calibrate_at_rest) ff.bias = calibrationBias(c, lab);
-    sim.addController(makeController(spatialForceFeedbackSpec(lab, std::move(ff)), context));
+    sim.addController(makeController(spatialForceFeedbackSpec(std::move(lab), std::move(ff)), context));
   }
   const long ticks = std::lround(c.duration / c.control_period) + 1;
   SpatialRecorder recorder(c, description.model, ticks);

@@ -18,7 +18,6 @@ namespace {
 using test::campaign;
 using test::CommandResult;
 using test::expectCampaignFiles;
-using test::expectLabFiles;
 using test::runFreefloat;
 using test::summary;
 using ::testing::HasSubstr;
@@ -46,15 +45,7 @@ TEST(CampaignCommand, ReducedCampaignWritesEveryFile) {
 
 TEST(CampaignCommand, LabRunWritesItsTableSeriesAndFigure) {
   const fs::path dir = fs::temp_directory_path() / "freefloat_campaign_lab_files";
-  fs::remove_all(dir);
-  const CommandResult r =
-      runFreefloat("campaign planar-lab --lab " + std::string(FREEFLOAT_SOURCE_DIR) +
-                   "/experiments/planar_lab.yaml --set duration=0.5 --out " + dir.string());
-  ASSERT_EQ(r.status, 0) << r.out;
-  EXPECT_THAT(r.out, HasSubstr("thesis hardware, pure FF"));
-  expectLabFiles(dir);
-  std::ifstream in(dir / "lab.json");
-  const nlohmann::json j = nlohmann::json::parse(in);
+  const nlohmann::json j = test::runLab(dir, "--set duration=0.5");
   ASSERT_EQ(j["runs"].size(), 3u);
   EXPECT_EQ(j["duration"], 0.5);
   fs::remove_all(dir);

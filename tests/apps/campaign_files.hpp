@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "command_runner.hpp"
+
 namespace freefloat::test {
 
 inline std::string campaign() {
@@ -44,6 +46,19 @@ inline void expectLabFiles(const std::filesystem::path& dir) {
   for (const char* f : {"lab.md", "lab.json", "lab_figure.gp", "lab_figure.svg", "lab_series_1.csv",
                         "lab_series_2.csv", "lab_series_3.csv"})
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+}
+
+/// Runs `campaign planar-lab` on the shipped lab file with `options` into `dir` (emptied first),
+/// checks that it succeeded and wrote every file, and returns its lab.json.
+inline nlohmann::json runLab(const std::filesystem::path& dir, const std::string& options) {
+  std::filesystem::remove_all(dir);
+  const CommandResult r = runFreefloat("campaign planar-lab --lab " + std::string(FREEFLOAT_SOURCE_DIR) +
+                                       "/experiments/planar_lab.yaml " + options + " --out " + dir.string());
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("thesis hardware, pure FF"), std::string::npos) << r.out;
+  expectLabFiles(dir);
+  std::ifstream in(dir / "lab.json");
+  return r.status == 0 ? nlohmann::json::parse(in) : nlohmann::json::object();
 }
 
 }  // namespace freefloat::test

@@ -19,7 +19,6 @@ namespace {
 using test::campaign;
 using test::CommandResult;
 using test::expectCampaignFiles;
-using test::expectLabFiles;
 using test::runFreefloat;
 using test::summary;
 using ::testing::HasSubstr;
@@ -81,14 +80,7 @@ TEST(CampaignPhysics, AReducedCampaignPointsTheWayThePhysicsSays) {
 // the SR's centre of mass drift; both regulators hold it far closer.
 TEST(CampaignPhysics, TheLabRunsRegulatorsHoldTheCentreOfMass) {
   const fs::path dir = fs::temp_directory_path() / "freefloat_campaign_lab";
-  fs::remove_all(dir);
-  const CommandResult r = runFreefloat("campaign planar-lab --lab " + std::string(FREEFLOAT_SOURCE_DIR) +
-                                       "/experiments/planar_lab.yaml --out " + dir.string());
-  ASSERT_EQ(r.status, 0) << r.out;
-  EXPECT_THAT(r.out, HasSubstr("thesis hardware, pure FF"));
-  expectLabFiles(dir);
-  std::ifstream in(dir / "lab.json");
-  const nlohmann::json j = nlohmann::json::parse(in);
+  const nlohmann::json j = test::runLab(dir, "");
   ASSERT_EQ(j["runs"].size(), 3u);
   EXPECT_EQ(j["duration"], 20);
   for (const auto& run : j["runs"])
