@@ -410,7 +410,8 @@ void printRatios(const MedianReporter& rep, int repetitions) {
 int repetitionsFromArgs(const std::vector<char*>& args) {
   int reps = 1;
   for (const char* a : args)
-    if (std::strncmp(a, "--benchmark_repetitions=", 24) == 0) reps = std::atoi(a + 24);
+    if (std::strncmp(a, "--benchmark_repetitions=", 24) == 0)
+      reps = static_cast<int>(std::strtol(a + 24, nullptr, 10));
   return reps;
 }
 

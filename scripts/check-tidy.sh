@@ -27,12 +27,19 @@ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=
   -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=0 -DCMAKE_EXPORT_COMPILE_COMMANDS=ON \
   -DFREEFLOAT_BUILD_FUZZ=ON >"$build.configure.log" 2>&1 || { cat "$build.configure.log"; exit 1; }
 
+# clang-tidy 22 leaves the declarations of system headers alone (Eigen, the standard library,
+# GoogleTest: most of each unit), which 14 walked with every check: 4 minutes against 10.
+tidy=clang-tidy-22
+run_tidy=run-clang-tidy-22
+command -v "$tidy" >/dev/null || { echo "check-tidy: $tidy not found (scripts/setup.sh installs it)" >&2; exit 1; }
 jobs=$(nproc)
 log="$build/clang-tidy.log"
 # Unity sources live in the build tree (.../Unity/unity_N_cxx.cxx); files a target keeps out
 # of its unity source (SKIP_UNITY_BUILD_INCLUSION) are checked as they are.
 status=0
-run-clang-tidy -p "$build" -j "$jobs" -quiet -checks='-bugprone-suspicious-include' \
+# -w: compiler warnings are the release build's to report (clang 14, -Werror); 22 knows newer ones.
+"$run_tidy" -clang-tidy-binary "$(command -v "$tidy")" -p "$build" -j "$jobs" -quiet \
+  -checks='-bugprone-suspicious-include' -extra-arg=-w \
   "($(pwd)/$build/.*/Unity/unity_[0-9]+_cxx\.cxx|$(pwd)/(src|apps|tests|bench|fuzz)/.*\.cpp)$" >"$log" 2>&1 || status=$?
 sed -i 's/\x1b\[[0-9;]*m//g' "$log"  # run-clang-tidy always asks for colour
 if [ "$status" -ne 0 ] || grep -qE ' (error|warning): ' "$log"; then

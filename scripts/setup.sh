@@ -15,7 +15,8 @@ packages=(
   libbenchmark-dev         # bench/
   libmujoco-dev            # the peer timed beside us in bench/
   gnuplot-nox              # the campaign's figures, from the data files it writes
-  clang-format clang-tidy cppcheck
+  clang-format cppcheck
+  clang-tidy-22            # skips system headers: 3x faster than Debian's default 14 here
 )
 
 missing=()

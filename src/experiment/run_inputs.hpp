@@ -12,6 +12,7 @@ namespace freefloat {
 // joints and the reference carries the thrusters' effect).
 inline std::vector<InputSpec> inputSpecs(const PlantDescription& d, const ExcitationSet& set, bool excite) {
   std::vector<InputSpec> specs;
+  specs.reserve(d.drives.size() + static_cast<std::size_t>(d.thrusters.size()));
   for (const DriveSpec& drive : d.drives)
     specs.push_back({.name = "V:" + drive.joint,
                      .min = -drive.drive.motor.voltage_limit,

@@ -90,6 +90,7 @@ SpatialCampaign loadSpatialCampaign(const std::filesystem::path& file,
   c.sets_file = sets.filePath();
   const Plant sr(c.space_robot);
   std::vector<std::string> driven;
+  driven.reserve(c.space_robot.drives.size());
   for (const DriveSpec& d : c.space_robot.drives) driven.push_back(d.joint);
   c.sets = loadExcitationSets(c.sets_file, sr.inputNames(), driven);
   if (auto f = r.optional("figures")) {

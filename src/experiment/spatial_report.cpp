@@ -171,6 +171,7 @@ void writeFigure(const SpatialCampaign& c, const SpatialOutcome& o, const fs::pa
   panel("fig4_11_position", "SR base position less its start", 0, 3, {"x (m)", "y (m)", "z (m)"});
   panel("fig4_11_euler", "SR base XYZ Euler angles (III.64)", 3, 3, {"φ (rad)", "θ (rad)", "ψ (rad)"});
   std::vector<std::string> joints;
+  joints.reserve(static_cast<std::size_t>(nj));
   for (Eigen::Index k = 0; k < nj; ++k) joints.push_back("q" + std::to_string(k + 1) + " (rad)");
   panel("fig4_11_joints", "SR joint angles", 6, nj, joints);
 }

@@ -114,6 +114,7 @@ std::vector<std::string> ConfigReader::keys() const {
 std::vector<ConfigReader> ConfigReader::items() const {
   if (!node_->isSequence()) throw error("is " + kindName(*node_), "a list");
   std::vector<ConfigReader> out;
+  out.reserve(node_->items.size());
   for (std::size_t k = 0; k < node_->items.size(); ++k)
     out.emplace_back(node_->items[k], path_ + "[" + std::to_string(k) + "]");
   return out;

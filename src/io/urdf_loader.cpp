@@ -584,6 +584,7 @@ class UrdfScanner {
   void checkTree() {
     if (scan_.links.empty()) return;
     std::vector<std::string> link_names;
+    link_names.reserve(scan_.links.size());
     for (const auto& l : scan_.links) link_names.push_back(l.name);
     const std::size_t errors_before = diag_.count();
 

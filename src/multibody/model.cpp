@@ -28,7 +28,7 @@ std::optional<int> findByName(const Range& r, std::string_view name, Name get) {
 }  // namespace
 
 std::optional<int> Model::bodyId(std::string_view name) const {
-  return findByName(body_names_, name, [](const std::string& s) -> const std::string& { return s; });
+  return findByName(body_names_, name, [](const std::string& s) -> std::string_view { return s; });
 }
 std::optional<int> Model::jointId(std::string_view name) const {
   auto id = findByName(joints_, name, [](const Joint& j) -> const std::string& { return j.name; });

@@ -95,6 +95,7 @@ Plant::Plant(PlantDescription description) : desc_(tilted(std::move(description)
 
 std::vector<std::string> Plant::inputNames() const {
   std::vector<std::string> names;
+  names.reserve(desc_.drives.size() + static_cast<std::size_t>(desc_.thrusters.size()));
   for (const DriveSpec& d : desc_.drives) names.push_back("V:" + d.joint);
   for (int k = 0; k < desc_.thrusters.size(); ++k) names.push_back("T" + std::to_string(k + 1));
   return names;

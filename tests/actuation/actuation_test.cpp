@@ -45,7 +45,8 @@ TEST(Transmission, ForceIsContinuousInVelocityAcrossTheRegimeChange) {
   const Transmission g = gearhead(12.0, 0.83);
   const double w = 1e-3;
   double prev = g.jointForce(1.0, -5e-3, w);
-  for (double v = -5e-3; v <= 5e-3; v += 1e-6) {
+  for (int k = 0; k <= 10000; ++k) {
+    const double v = -5e-3 + 1e-6 * k;
     const double F = g.jointForce(1.0, v, w);
     // A step of 1e-6 in v moves F by at most N τ (1/η − η) · 1e-6 / w · (slope of tanh ≤ 1).
     EXPECT_LE(std::abs(F - prev), 12.0 * (1 / 0.83 - 0.83) * 1e-6 / w + 1e-12) << v;

@@ -16,7 +16,8 @@ struct CommandResult {
 inline CommandResult runFreefloat(const std::string& args) {
   const std::string cmd = std::string(FREEFLOAT_BINARY) + " " + args + " 2>&1";
   CommandResult r;
-  FILE* pipe = popen(cmd.c_str(), "r");
+  // The CLI is run as a user would, through the shell (for the 2>&1).
+  FILE* pipe = popen(cmd.c_str(), "r");  // NOLINT(bugprone-command-processor)
   if (pipe == nullptr) return r;
   std::array<char, 4096> buf{};
   std::size_t n = 0;

@@ -289,7 +289,8 @@ TEST(CsvLogger, PartialUntilCloseRenamesOnlyOnClose) {
     log.log(0.0);
     log.log(0.1);
     throw std::runtime_error("diverged");
-  } catch (const std::runtime_error&) {
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "diverged");  // the run's failure, not the logger's
   }
   EXPECT_FALSE(std::filesystem::exists(failed));
   EXPECT_EQ(readRows(failed.string() + ".partial").size(), 2U);
