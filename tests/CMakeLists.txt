@@ -37,7 +37,8 @@ freefloat_test(io_tests
   io/urdf_loader_test.cpp
   io/urdf_writer_test.cpp)
 freefloat_test(scenario_tests
-  io/scenario_test.cpp)
+  io/scenario_test.cpp
+  io/config_limits_test.cpp)
 target_link_libraries(scenario_tests PRIVATE freefloat_scenario GTest::gmock)
 # Its own executable: it replaces the global operator new to count allocations.
 freefloat_test(no_allocation_tests

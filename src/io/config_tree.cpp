@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <fstream>
 #include <sstream>
+#include <unordered_set>
 
 namespace freefloat {
 
@@ -26,10 +27,32 @@ std::string message(const ConfigSource& where, const std::string& key_path, cons
   return m;
 }
 
-ConfigNode convert(const YAML::Node& y, const std::string& file) {
+// What one load may grow to, so that a small hostile file cannot take the machine: YAML's
+// aliases share nodes that this conversion copies (a 600-byte "billion laughs" file expands
+// to 10⁹ values), and includes may repeat a file. A scenario is a few hundred values (the 55
+// planar sets 1,266); the bound leaves room for long tables.
+constexpr std::size_t kMaxValues = 250'000;  // scalars, lists and maps, over every included file
+constexpr int kMaxDepth = 200;               // nesting of lists and maps
+constexpr std::size_t kMaxFiles = 256;       // files read for one load, includes counted
+constexpr std::uintmax_t kMaxFileBytes = 64U << 20U;
+
+struct LoadBudget {
+  std::size_t values = 0;
+  std::size_t files = 0;
+};
+
+ConfigNode convert(const YAML::Node& y, const std::string& file, LoadBudget& budget, int depth) {
   ConfigNode n;
   const YAML::Mark mark = y.Mark();
   n.source = {file, mark.line + 1, mark.column + 1};
+  if (++budget.values > kMaxValues)
+    throw ConfigError(n.source, "",
+                      "the configuration expands to more than " + std::to_string(kMaxValues) +
+                          " values (aliases of aliases?)",
+                      "a configuration of at most that size");
+  if (depth > kMaxDepth)
+    throw ConfigError(n.source, "", "nested more than " + std::to_string(kMaxDepth) + " levels deep",
+                      "lists and maps nested at most that deep");
   switch (y.Type()) {
     case YAML::NodeType::Scalar:
       n.kind = ConfigNode::Kind::Scalar;
@@ -37,19 +60,21 @@ ConfigNode convert(const YAML::Node& y, const std::string& file) {
       break;
     case YAML::NodeType::Sequence:
       n.kind = ConfigNode::Kind::Sequence;
-      for (const YAML::Node& item : y) n.items.push_back(convert(item, file));
+      for (const YAML::Node& item : y) n.items.push_back(convert(item, file, budget, depth + 1));
       break;
-    case YAML::NodeType::Map:
+    case YAML::NodeType::Map: {
       n.kind = ConfigNode::Kind::Map;
+      std::unordered_set<std::string> keys;  // a map of many keys stays linear
       for (const auto& kv : y) {
-        const std::string key = kv.first.Scalar();
-        if (n.find(key) != nullptr) {
+        std::string key = kv.first.Scalar();
+        if (!keys.insert(key).second) {
           const YAML::Mark k = kv.first.Mark();
           throw ConfigError({file, k.line + 1, k.column + 1}, key, "duplicate key", "each key once in a map");
         }
-        n.entries.push_back({key, convert(kv.second, file)});
+        n.entries.push_back({std::move(key), convert(kv.second, file, budget, depth + 1)});
       }
       break;
+    }
     default:
       n.kind = ConfigNode::Kind::Null;
   }
@@ -58,7 +83,8 @@ ConfigNode convert(const YAML::Node& y, const std::string& file) {
 
 // An empty or null document is an empty map for a file; for a --set value (`~`) it is null,
 // which drops the key (docs/scenario.md).
-ConfigNode parse(const std::string& text, const std::string& source, bool null_is_empty_map = true) {
+ConfigNode parse(const std::string& text, const std::string& source, LoadBudget& budget,
+                 bool null_is_empty_map = true) {
   try {
     const YAML::Node y = YAML::Load(text);
     if (!null_is_empty_map && y.IsNull()) return ConfigNode{};
@@ -68,13 +94,24 @@ ConfigNode parse(const std::string& text, const std::string& source, bool null_i
       empty.source = {source, 1, 1};
       return empty;
     }
-    return convert(y, source);
+    return convert(y, source, budget, 0);
   } catch (const YAML::Exception& e) {
     throw ConfigError({source, e.mark.line + 1, e.mark.column + 1}, "", "not valid YAML: " + e.msg);
   }
 }
 
-std::string readFile(const std::filesystem::path& path, const ConfigSource& from) {
+std::string readFile(const std::filesystem::path& path, const ConfigSource& from, LoadBudget& budget) {
+  if (++budget.files > kMaxFiles)
+    throw ConfigError(from, "include",
+                      "more than " + std::to_string(kMaxFiles) + " files read for one configuration",
+                      "includes that do not repeat files exponentially");
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw ConfigError(from, "", "'" + path.string() + "' is a directory", "a configuration file");
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  if (!ec && bytes > kMaxFileBytes)
+    throw ConfigError(from, "", "'" + path.string() + "' is " + std::to_string(bytes >> 20U) + " MiB",
+                      "a configuration file of at most " + std::to_string(kMaxFileBytes >> 20U) + " MiB");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(from, "", "cannot read '" + path.string() + "'", "an existing, readable file");
   std::stringstream ss;
@@ -90,8 +127,9 @@ void setDirectory(ConfigNode& node, const std::string& dir) {
 }
 
 ConfigNode loadWithIncludes(const std::string& text, const std::string& source,
-                            const std::filesystem::path& dir, std::vector<std::filesystem::path>& chain) {
-  ConfigNode self = parse(text, source);
+                            const std::filesystem::path& dir, std::vector<std::filesystem::path>& chain,
+                            LoadBudget& budget) {
+  ConfigNode self = parse(text, source, budget);
   setDirectory(self, dir.string());
   if (!self.isMap())
     throw ConfigError(self.source, "", "the document is not a map", "key: value pairs at the top");
@@ -122,7 +160,7 @@ ConfigNode loadWithIncludes(const std::string& text, const std::string& source,
     }
     chain.push_back(canonical);
     const ConfigNode inner =
-        loadWithIncludes(readFile(file, p->source), file.string(), file.parent_path(), chain);
+        loadWithIncludes(readFile(file, p->source, budget), file.string(), file.parent_path(), chain, budget);
     chain.pop_back();
     mergeConfig(merged, inner);
   }
@@ -151,13 +189,16 @@ ConfigNode* ConfigNode::find(std::string_view key) {
 ConfigNode loadConfigFile(const std::filesystem::path& path) {
   std::error_code ec;
   std::vector<std::filesystem::path> chain{std::filesystem::weakly_canonical(path, ec)};
-  return loadWithIncludes(readFile(path, {path.string()}), path.string(), path.parent_path(), chain);
+  LoadBudget budget;
+  return loadWithIncludes(readFile(path, {path.string()}, budget), path.string(), path.parent_path(), chain,
+                          budget);
 }
 
 ConfigNode loadConfigString(const std::string& text, const std::string& source,
                             const std::filesystem::path& base_dir) {
   std::vector<std::filesystem::path> chain;
-  return loadWithIncludes(text, source, base_dir, chain);
+  LoadBudget budget;
+  return loadWithIncludes(text, source, base_dir, chain, budget);
 }
 
 void mergeConfig(ConfigNode& base, const ConfigNode& over) {
@@ -185,7 +226,8 @@ void applyOverride(ConfigNode& root, const std::string& assignment) {
   if (eq + 1 == assignment.size()) {
     value.kind = ConfigNode::Kind::Scalar;
   } else {
-    value = parse(assignment.substr(eq + 1), from.file, false);
+    LoadBudget budget;
+    value = parse(assignment.substr(eq + 1), from.file, budget, false);
   }
   std::string walked;
   std::stringstream ss(path);

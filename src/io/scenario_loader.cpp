@@ -7,6 +7,7 @@
 #include "freefloat/io/scenario.hpp"
 #include "freefloat/io/urdf_compose.hpp"
 #include "freefloat/multibody/body_scaling.hpp"
+#include "freefloat/sim/csv_logger.hpp"
 
 namespace freefloat {
 
@@ -381,7 +382,12 @@ void readSimulation(const ConfigReader& r, SimulationSpec& sim) {
 void readLog(const ConfigReader& r, Scenario& s) {
   r.expectKeys({"file", "period", "signals"});
   // A log is a result: it goes where the user runs, not beside the scenario.
-  if (auto f = r.optional("file")) s.run.log.file = f->string();
+  if (auto f = r.optional("file")) {
+    s.run.log.file = f->string();
+    if (const std::string problem = s.run.log.file.empty() ? "" : logFileProblem(s.run.log.file);
+        !problem.empty())
+      throw f->error("cannot be written: " + problem, "a file in an existing, writable folder");
+  }
   if (auto p = r.optional("period")) {
     s.run.log.period = p->positive("s");
     const double ratio = s.run.log.period / s.run.simulation.control_period;

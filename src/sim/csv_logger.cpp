@@ -62,9 +62,25 @@ CsvLogger::CsvLogger(const PropertyTree& tree, std::filesystem::path file,
                      std::initializer_list<std::string_view> patterns, const CsvLoggerOptions& options)
     : CsvLogger(tree, std::move(file), Patterns{std::span(patterns.begin(), patterns.size())}, options) {}
 
+std::string logFileProblem(const std::filesystem::path& file) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (file.empty()) return "an empty file name";
+  if (fs::is_directory(file, ec)) return "'" + file.string() + "' is a directory";
+  const fs::path folder = file.has_parent_path() ? file.parent_path() : fs::path(".");
+  if (!fs::exists(folder, ec)) return "its folder '" + folder.string() + "' does not exist";
+  if (!fs::is_directory(folder, ec)) return "'" + folder.string() + "' is not a folder";
+  if (::access(folder.c_str(), W_OK) != 0) return "its folder '" + folder.string() + "' is not writable";
+  if (fs::exists(file, ec) && ::access(file.c_str(), W_OK) != 0)
+    return "'" + file.string() + "' is not writable";
+  return "";
+}
+
 CsvLogger::CsvLogger(const PropertyTree& tree, std::filesystem::path file, Patterns patterns,
                      const CsvLoggerOptions& options)
     : tree_(&tree), file_(std::move(file)), options_(options) {
+  if (const std::string problem = logFileProblem(file_); !problem.empty())
+    throw LogError("CSV log " + file_.string() + ": cannot be written: " + problem);
   if (!(options_.period >= 0.0) || !std::isfinite(options_.period))
     throw LogError("CSV log " + file_.string() + ": period " + std::to_string(options_.period) +
                    " s; expected a finite period >= 0 (0: a row per call)");

@@ -132,6 +132,26 @@ TEST(ValidateCommand, ShippedScenariosAreValidAndABadOneSaysWhere) {
       runFreefloat("validate " + scenario("planar_testbed.yaml") + " --set 'log.signals=[/rp/q/*]'");
   EXPECT_EQ(glob.status, 1);
   EXPECT_THAT(glob.out, HasSubstr("'/rp/q/*' matches no signal"));
+  // A log that could not be written is found by validate, not at the end of a run.
+  const CommandResult log =
+      runFreefloat("validate " + scenario("planar_testbed.yaml") + " --set log.file=/no_such_folder/run.csv");
+  EXPECT_EQ(log.status, 1);
+  EXPECT_THAT(log.out,
+              HasSubstr("--set log.file=/no_such_folder/run.csv: log.file: cannot be written: its folder "
+                        "'/no_such_folder' does not exist; expected a file in an existing, writable folder"));
+  // A directory given as the scenario: said so, not read as an empty scenario.
+  const CommandResult dir = runFreefloat("validate " + std::filesystem::temp_directory_path().string());
+  EXPECT_EQ(dir.status, 1);
+  EXPECT_THAT(dir.out, HasSubstr("is a directory; expected a configuration file"));
+}
+
+TEST(RunCommand, ALogThatIsADirectoryFailsBeforeTheRun) {
+  const std::string folder = std::filesystem::temp_directory_path().string();
+  const CommandResult r = runFreefloat("run " + scenario("planar_testbed.yaml") +
+                                       " --set simulation.duration=600 --log " + folder);
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("cannot be written: '" + folder + "' is a directory"));
+  EXPECT_THAT(r.out, ::testing::Not(HasSubstr("the run diverged")));
 }
 
 }  // namespace

@@ -304,7 +304,14 @@ TEST(CsvLogger, ErrorsNameWhatIsWrong) {
             "CSV log: pattern '/rp/qq/*' matches no property (the tree holds: /ctrl, /ft, /rp, /sr)");
   EXPECT_EQ(
       logErrorOf([&] { const CsvLogger log(tb.tree, "/nonexistent_dir_of_freefloat/run.csv", {"/rp/q/*"}); }),
-      "CSV log: cannot open /nonexistent_dir_of_freefloat/run.csv for writing: No such file or directory");
+      "CSV log /nonexistent_dir_of_freefloat/run.csv: cannot be written: its folder "
+      "'/nonexistent_dir_of_freefloat' does not exist");
+  // A directory would be found only at the end, when FILE.partial is renamed onto it.
+  const auto folder = std::filesystem::temp_directory_path();
+  EXPECT_EQ(
+      logErrorOf([&] { const CsvLogger log(tb.tree, folder, {"/rp/q/*"}, {.partial_until_close = true}); }),
+      "CSV log " + folder.string() + ": cannot be written: '" + folder.string() + "' is a directory");
+  EXPECT_FALSE(std::filesystem::exists(folder.string() + ".partial"));
   EXPECT_THAT(logErrorOf([&] { const CsvLogger log(tb.tree, scratchFile(), {"/rp/q/*"}, {.period = -1.0}); }),
               HasSubstr("expected a finite period >= 0"));
   EXPECT_THAT(

@@ -18,6 +18,11 @@ class LogError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Why `file` could not be written as a log, or "" if it can: a directory, a folder that does
+/// not exist or is not writable, a file that is read-only. Checked before a run, so that a
+/// bad log path fails in seconds, not at the end of the simulation.
+std::string logFileProblem(const std::filesystem::path& file);
+
 struct CsvLoggerOptions {
   /// Seconds between rows written by sample(); 0 writes a row at every call.
   double period = 0.0;
