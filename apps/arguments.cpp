@@ -1,22 +1,16 @@
 #include "arguments.hpp"
 
-#include <cmath>
-#include <sstream>
+#include <algorithm>
 #include <utility>
+
+#include "freefloat/io/config_tree.hpp"
+#include "freefloat/io/number_text.hpp"
 
 namespace freefloat::apps {
 
 namespace {
 
-bool toFinite(const std::string& text, double& x) {
-  std::size_t used = 0;
-  try {
-    x = std::stod(text, &used);
-  } catch (const std::exception&) {
-    return false;
-  }
-  return used != 0 && used == text.size() && std::isfinite(x);
-}
+bool toFinite(const std::string& text, double& x) { return parseDecimal(text, x) == NumberStatus::Ok; }
 
 }  // namespace
 
@@ -37,11 +31,23 @@ std::string ArgumentCursor::value() {
   return args_[next_++];
 }
 
+std::string overrideValue(ArgumentCursor& cursor) {
+  std::string assignment = cursor.value();
+  try {
+    checkOverrideSyntax(assignment);
+  } catch (const ConfigError& e) {
+    throw UsageError(e.what());
+  }
+  return assignment;
+}
+
 std::vector<double> parseList(const std::string& option, const std::string& text) {
   std::vector<double> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
+  // Every item between commas counts, an empty last one too ("1,2," is a typo, not [1, 2]).
+  for (std::size_t at = 0; at <= text.size() && !text.empty();) {
+    const std::size_t comma = std::min(text.find(',', at), text.size());
+    const std::string item = text.substr(at, comma - at);
+    at = comma + 1;
     double x = 0.0;
     if (!toFinite(item, x))
       throw UsageError(option + ": '" + item + "' (item " + std::to_string(out.size() + 1) +

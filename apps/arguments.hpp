@@ -52,6 +52,10 @@ int runCommand(const char* command, Body body) {
   }
 }
 
+/// The value of a `--set KEY.PATH=VALUE`, its syntax checked here: a malformed one is a
+/// usage error (exit 2), like any other bad argument.
+std::string overrideValue(ArgumentCursor& cursor);
+
 /// "a,b,c" → numbers; names `option` and the bad item in the error.
 std::vector<double> parseList(const std::string& option, const std::string& text);
 

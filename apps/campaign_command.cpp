@@ -2,6 +2,7 @@
 // cores, with its tables, summary and figures (docs/campaign.md).
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -27,6 +28,25 @@ constexpr const char* kCampaignHelp = R"(Usage: freefloat campaign planar [OPTIO
        freefloat campaign planar-lab [OPTIONS]
        freefloat campaign spatial [OPTIONS]
 
+planar      the 55-set planar campaign: HIL and force-feedback emulations against the SR's
+            free-floating motion, Tables 4.1-4.2, Figures 4.1-4.6
+planar-lab  the thesis's hardware experiment in simulation, with the lab's imperfections
+spatial     the 19-coordinate spatial testbed: FF-TJ and FF-OS against the free SR, Figure 4.11
+
+`freefloat campaign NAME --help` lists NAME's options (docs/campaign.md). Each exits 0, 1 on
+an error (a bad campaign or sets file is reported before anything runs), 2 on a bad command
+line.
+)";
+
+constexpr const char* kDataHelp = R"(
+The shipped files are PREFIX/share/freefloat/experiments/ of an installed freefloat, or the
+experiments/ of the source tree the binary was built in; FREEFLOAT_DATA_DIR=DIR overrides
+(DIR holds models/, scenarios/, experiments/). Paths given on the command line are relative
+to the current directory.
+)";
+
+constexpr const char* kPlanarHelp = R"(Usage: freefloat campaign planar [OPTIONS]
+
 Runs the planar campaign (docs/campaign.md): for each excitation set, the ASR and the MSR
 free-floating (AT, MT), HIL tracking of each on the testbed carrying the ASR (HIL-ASR-AT,
 HIL-ASR-MT), force feedback (FF-ASR), force feedback with the centre-of-mass regulator
@@ -41,38 +61,59 @@ Options:
   --campaign FILE        The campaign file (default: the shipped experiments/planar_campaign.yaml)
   --sets FILE            An excitation-sets file instead of the campaign's (docs/campaign.md)
   --set KEY.PATH=VALUE   Override a value of the campaign file (repeatable), e.g. --set duration=5
-  --only LIST            Run only these set numbers (e.g. 1,8,40); figures from the first and last
+  --only LIST            Run only these set numbers, each once (e.g. 1,8,40); they keep their
+                         numbers and names; figures from the first and last
   --jobs N               Threads (default: the number of cores)
   --out DIR              Where to write (default: campaign-planar)
   --no-figures           Write the figures' data and scripts but do not run gnuplot
   -h, --help             Show this help
+)";
 
-planar-lab runs the thesis's hardware experiment in simulation (experiments/planar_lab.yaml:
+constexpr const char* kLabHelp = R"(Usage: freefloat campaign planar-lab [OPTIONS]
+
+Runs the thesis's hardware experiment in simulation (experiments/planar_lab.yaml:
 scenarios/planar_lab.yaml with sensor noise, bias, quantisation, latency, encoder resolution
 and a misaligned platform) once per controller variant, and writes lab.md, lab.json, the
-series and lab_figure.svg to DIR (default campaign-planar-lab): RMS forces and torque as
-read, RMS CoM speed, CoM drift, beside the thesis's hardware table. --set duration=600 is the
-long-run drift study. Options: --lab FILE, --set, --jobs, --out, --no-figures.
+series and lab_figure.svg to DIR: RMS forces and torque as read, RMS CoM speed, CoM drift,
+beside the thesis's hardware table. --set duration=600 is the long-run drift study. Exit 0,
+1 on an error, 2 on a bad command line.
 
-spatial runs the 19-coordinate spatial testbed (experiments/spatial_campaign.yaml: the iiwa
-platform, the 6-axis Mini40, the 6-DOF-arm SR; III.62-87): for each set of
-experiments/spatial_sets.yaml the SR free-floating (FREE), gravity-compensated force feedback
-by the transpose Jacobian (FF-TJ, the thesis's) and in operational space (FF-OS, ours), and
-writes sets.csv, summary.md, summary.json (pos_rms, euler_rms, joint_rms, dp_rms, dh_rms per
-emulation) and figures/ (Figure 4.11) to DIR (default campaign-spatial). Options:
---campaign FILE, --set, --jobs, --out, --no-figures.
+Options:
+  --lab FILE             The lab file (default: the shipped experiments/planar_lab.yaml)
+  --set KEY.PATH=VALUE   Override a value of the lab file (repeatable), e.g. --set duration=600
+  --jobs N               Threads (default: the number of cores)
+  --out DIR              Where to write (default: campaign-planar-lab)
+  --no-figures           Write the figure's data and script but do not run gnuplot
+  -h, --help             Show this help
+)";
 
-The shipped files are PREFIX/share/freefloat/experiments/ of an installed freefloat, or the
-experiments/ of the source tree the binary was built in; FREEFLOAT_DATA_DIR=DIR overrides
-(DIR holds models/, scenarios/, experiments/). Paths given on the command line are relative
-to the current directory.
+constexpr const char* kSpatialHelp = R"(Usage: freefloat campaign spatial [OPTIONS]
+
+Runs the 19-coordinate spatial testbed (experiments/spatial_campaign.yaml: the iiwa platform,
+the 6-axis Mini40, the 6-DOF-arm SR; III.62-87): for each set of experiments/spatial_sets.yaml
+the SR free-floating (FREE), gravity-compensated force feedback by the transpose Jacobian
+(FF-TJ, the thesis's) and in operational space (FF-OS, ours), and writes sets.csv,
+summary.md, summary.json (pos_rms, euler_rms, joint_rms, dp_rms, dh_rms per emulation) and
+figures/ (Figure 4.11) to DIR. Exit 0, 1 on an error, 2 on a bad command line.
+
+Options:
+  --campaign FILE        The campaign file (default: the shipped experiments/spatial_campaign.yaml)
+  --set KEY.PATH=VALUE   Override a value of the campaign file (repeatable), e.g. --set duration=60
+  --jobs N               Threads (default: the number of cores)
+  --out DIR              Where to write (default: campaign-spatial)
+  --no-figures           Write the figures' data and scripts but do not run gnuplot
+  -h, --help             Show this help
 )";
 
 std::vector<int> parseSetList(const std::string& text) {
   std::vector<int> out;
   for (const double x : parseList("--only", text)) {
-    if (x < 1 || x != std::floor(x)) throw UsageError("--only: expected set numbers >= 1, got " + text);
-    out.push_back(static_cast<int>(x));
+    if (x < 1 || x != std::floor(x) || x > 1e6)
+      throw UsageError("--only: expected set numbers >= 1, got " + text);
+    const int k = static_cast<int>(x);
+    if (std::find(out.begin(), out.end(), k) != out.end())
+      throw UsageError("--only: set " + std::to_string(k) + " is named twice in " + text);
+    out.push_back(k);
   }
   return out;
 }
@@ -90,8 +131,8 @@ struct CampaignOptions {
   bool help = false;
 };
 
-CampaignOptions parseOptions(ArgumentCursor& cursor, const std::string& file_flag, const char* shipped,
-                             std::string out, bool planar) {
+CampaignOptions parseOptions(ArgumentCursor& cursor, const char* name, const std::string& file_flag,
+                             const char* shipped, std::string out, bool planar) {
   CampaignOptions o{.out = std::move(out)};
   while (cursor.next()) {
     const std::string& n = cursor.name();
@@ -102,7 +143,7 @@ CampaignOptions parseOptions(ArgumentCursor& cursor, const std::string& file_fla
     if (n == file_flag)
       o.file = cursor.value();
     else if (n == "--set")
-      o.overrides.push_back(cursor.value());
+      o.overrides.push_back(overrideValue(cursor));
     else if (planar && n == "--sets")
       o.overrides.push_back("sets=" + std::filesystem::absolute(cursor.value()).string());
     else if (planar && n == "--only")
@@ -114,7 +155,8 @@ CampaignOptions parseOptions(ArgumentCursor& cursor, const std::string& file_fla
     else if (n == "--no-figures")
       o.report.figures = false;
     else
-      throw UsageError("unknown option '" + n + "' (see freefloat campaign --help)");
+      throw UsageError("unknown option '" + n + "' (see freefloat campaign " + std::string(name) +
+                       " --help)");
   }
   if (o.jobs < 1) throw UsageError("--jobs: expected a number >= 1");
   if (o.file.empty()) o.file = (dataDirectory() / "experiments" / shipped).string();
@@ -128,9 +170,10 @@ void requireGnuplot(const ReportOptions& report) {
 }
 
 int labCommand(ArgumentCursor& cursor) {
-  const CampaignOptions o = parseOptions(cursor, "--lab", "planar_lab.yaml", "campaign-planar-lab", false);
+  const CampaignOptions o =
+      parseOptions(cursor, "planar-lab", "--lab", "planar_lab.yaml", "campaign-planar-lab", false);
   if (o.help) {
-    std::cout << kCampaignHelp;
+    std::cout << kLabHelp << kDataHelp;
     return static_cast<int>(kOk);
   }
   const PlanarLab lab = loadPlanarLab(o.file, o.overrides);
@@ -147,9 +190,9 @@ int labCommand(ArgumentCursor& cursor) {
 
 int spatialCommand(ArgumentCursor& cursor) {
   const CampaignOptions o =
-      parseOptions(cursor, "--campaign", "spatial_campaign.yaml", "campaign-spatial", false);
+      parseOptions(cursor, "spatial", "--campaign", "spatial_campaign.yaml", "campaign-spatial", false);
   if (o.help) {
-    std::cout << kCampaignHelp;
+    std::cout << kSpatialHelp << kDataHelp;
     return static_cast<int>(kOk);
   }
   const SpatialCampaign campaign = loadSpatialCampaign(o.file, o.overrides);
@@ -178,9 +221,9 @@ int campaignCommand(std::span<const std::string> args) {
       throw UsageError("unknown campaign '" + cursor.name() +
                        "'; expected planar, planar-lab or spatial (see --help)");
     const CampaignOptions o =
-        parseOptions(cursor, "--campaign", "planar_campaign.yaml", "campaign-planar", true);
+        parseOptions(cursor, "planar", "--campaign", "planar_campaign.yaml", "campaign-planar", true);
     if (o.help) {
-      std::cout << kCampaignHelp;
+      std::cout << kPlanarHelp << kDataHelp;
       return static_cast<int>(kOk);
     }
     PlanarCampaign campaign = loadPlanarCampaign(o.file, o.overrides);
@@ -191,12 +234,11 @@ int campaignCommand(std::span<const std::string> args) {
         if (k > static_cast<int>(campaign.sets.size()))
           throw UsageError("--only: set " + std::to_string(k) + " is past the last (" +
                            std::to_string(campaign.sets.size()) + ")");
-        chosen.push_back(campaign.sets[static_cast<std::size_t>(k - 1)]);
-        chosen.back().number = static_cast<int>(chosen.size());
+        chosen.push_back(campaign.sets[static_cast<std::size_t>(k - 1)]);  // keeps its number and name
       }
       campaign.sets = std::move(chosen);
-      campaign.figure_low = 1;
-      campaign.figure_high = static_cast<int>(campaign.sets.size());
+      campaign.figure_low = campaign.sets.front().number;
+      campaign.figure_high = campaign.sets.back().number;
     }
     requireGnuplot(o.report);
     const bool tty = isatty(STDERR_FILENO) != 0;

@@ -91,7 +91,7 @@ ScenarioOptions parseArguments(std::span<const std::string> args, Command comman
   while (cursor.next()) {
     const std::string& arg = cursor.name();
     if (arg == "--set") {
-      o.sets.push_back(cursor.value());
+      o.sets.push_back(overrideValue(cursor));
     } else if (run && arg == "--duration") {
       o.sets.push_back("simulation.duration=" + cursor.value());
     } else if (run && arg == "--input") {

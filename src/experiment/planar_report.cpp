@@ -22,6 +22,13 @@ const std::array<double, 6> kThesisFfMean{7.97e-4, 2.44e-3, 2.28e-3, 4.53e-4, 2.
 
 namespace {
 
+// A set by its own number: a campaign run with --only keeps the numbers of the sets file.
+std::size_t setIndex(const PlanarCampaign& c, int number) {
+  for (std::size_t i = 0; i < c.sets.size(); ++i)
+    if (c.sets[i].number == number) return i;
+  throw std::runtime_error("report: the campaign has no set " + std::to_string(number));
+}
+
 namespace fs = std::filesystem;
 using experiment_detail::replaceDirectory;
 using experiment_detail::TextFile;
@@ -169,7 +176,7 @@ void writeSummary(const PlanarCampaign& c, const CampaignOutcome& o, const fs::p
 
 // Time series of one set every 10 ms: errors against AT (Figures 4.1-4.3), momenta (4.4).
 void writeSeries(const CampaignOutcome& o, const PlanarCampaign& c, int number, const fs::path& dir) {
-  const SetOutcome& set = o.sets[static_cast<std::size_t>(number - 1)];
+  const SetOutcome& set = o.sets[setIndex(c, number)];
   const SrTrajectory& at = set.runs[0];
   const auto stride = static_cast<Eigen::Index>(std::max(1L, std::lround(0.01 / c.control_period)));
   TextFile f(dir / ("set" + std::to_string(number) + "_series.csv"));
@@ -239,7 +246,7 @@ void writeGnuplot(const PlanarCampaign& c, const fs::path& dir) {
     TextFile gp(dir / (name + ".gp"));
     const std::string data = "set" + std::to_string(set) + "_series.csv";
     gp << head << "set output '" << name << ".svg'\nset multiplot layout 4,1 title '" << title << " (set "
-       << set << ": " << c.sets[static_cast<std::size_t>(set - 1)].name << ")'\n";
+       << set << ": " << c.sets[setIndex(c, set)].name << ")'\n";
     const std::array<std::pair<const char*, const char*>, 4> panels{
         {{"dx", "Δx (m)"}, {"dy", "Δy (m)"}, {"dpsi", "Δψ (rad)"}, {"dtheta", "|Δθ| (rad)"}}};
     for (std::size_t p = 0; p < panels.size(); ++p) {
@@ -346,8 +353,7 @@ void writePlanarReport(const PlanarCampaign& c, const CampaignOutcome& o, const 
   writeTables(c, o, partial);
   writeSummary(c, o, partial);
   for (int number : {c.figure_low, c.figure_high})
-    if (!o.sets[static_cast<std::size_t>(number - 1)].runs.empty())
-      writeSeries(o, c, number, partial / "figures");
+    if (!o.sets[setIndex(c, number)].runs.empty()) writeSeries(o, c, number, partial / "figures");
   writeHistograms(o, partial / "figures");
   writeGnuplot(c, partial / "figures");
   if (options.figures) runFigureScripts(partial / "figures", options);

@@ -1,5 +1,7 @@
 #include "freefloat/io/config_reader.hpp"
 
+#include "freefloat/io/number_text.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -128,15 +130,9 @@ std::string ConfigReader::string() const {
 double ConfigReader::number() const {
   if (!node_->isScalar()) throw error("is " + kindName(*node_), "a number");
   const std::string& s = node_->scalar;
-  std::size_t used = 0;
-  double x = std::numeric_limits<double>::quiet_NaN();
-  try {
-    x = std::stod(s, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != s.size() || !std::isfinite(x))
-    throw error("'" + s + "' is not a finite number", "a number");
+  double x = 0.0;
+  if (parseDecimal(s, x) != NumberStatus::Ok)
+    throw error("'" + s + "' is not a finite number", "a decimal number");
   return x;
 }
 

@@ -215,28 +215,49 @@ void mergeConfig(ConfigNode& base, const ConfigNode& over) {
   }
 }
 
-void applyOverride(ConfigNode& root, const std::string& assignment) {
-  const ConfigSource from{"--set " + assignment};
+namespace {
+
+struct Override {
+  std::string path;
+  std::vector<std::string> keys;
+  ConfigNode value;
+};
+
+// KEY.PATH=VALUE, the value in YAML: what is wrong with the text itself, whatever the tree.
+Override parseOverride(const std::string& assignment, const ConfigSource& from) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw ConfigError(from, "", "not an assignment", "KEY.PATH=VALUE, e.g. simulation.duration=5");
-  const std::string path = assignment.substr(0, eq);
+  Override o{.path = assignment.substr(0, eq)};
   // An empty value is an empty string (--set log.file=), not YAML's empty document.
-  ConfigNode value;
   if (eq + 1 == assignment.size()) {
-    value.kind = ConfigNode::Kind::Scalar;
+    o.value.kind = ConfigNode::Kind::Scalar;
   } else {
     LoadBudget budget;
-    value = parse(assignment.substr(eq + 1), from.file, budget, false);
+    o.value = parse(assignment.substr(eq + 1), from.file, budget, false);
   }
+  // Every key between dots counts, an empty last one too ("a.b." is a typo).
+  for (std::size_t at = 0; at <= o.path.size();) {
+    const std::size_t dot = std::min(o.path.find('.', at), o.path.size());
+    if (dot == at) throw ConfigError(from, o.path, "empty key in the path", "keys separated by single dots");
+    o.keys.push_back(o.path.substr(at, dot - at));
+    at = dot + 1;
+  }
+  return o;
+}
+
+}  // namespace
+
+void checkOverrideSyntax(const std::string& assignment) {
+  (void)parseOverride(assignment, {"--set " + assignment});
+}
+
+void applyOverride(ConfigNode& root, const std::string& assignment) {
+  const ConfigSource from{"--set " + assignment};
+  Override parsed = parseOverride(assignment, from);
+  const std::vector<std::string>& keys = parsed.keys;
+  ConfigNode& value = parsed.value;
   std::string walked;
-  std::stringstream ss(path);
-  std::string key;
-  std::vector<std::string> keys;
-  while (std::getline(ss, key, '.')) {
-    if (key.empty()) throw ConfigError(from, path, "empty key in the path", "keys separated by single dots");
-    keys.push_back(key);
-  }
   ConfigNode* node = &root;
   for (std::size_t k = 0; k < keys.size(); ++k) {
     if (node->kind == ConfigNode::Kind::Null) node->kind = ConfigNode::Kind::Map;

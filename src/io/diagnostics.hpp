@@ -10,6 +10,8 @@
 #include <string_view>
 #include <vector>
 
+#include "freefloat/io/number_text.hpp"
+
 namespace freefloat::io_detail {
 
 /// Where a diagnostic points: a line of the source and the element it concerns.
@@ -116,19 +118,10 @@ std::string didYouMean(std::string_view name, const Names& candidates, std::stri
   return " (did you mean " + std::string(quote_open) + *best + std::string(quote_close) + "?)";
 }
 
-enum class NumberStatus { Ok, NotANumber, NotFinite };
+using freefloat::NumberStatus;
 
-/// Parses the whole of `text` (surrounding blanks allowed) as one finite number, locale-free.
-inline NumberStatus parseNumber(std::string_view text, double& value) {
-  const auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
-  while (!text.empty() && blank(text.front())) text.remove_prefix(1);
-  while (!text.empty() && blank(text.back())) text.remove_suffix(1);
-  if (!text.empty() && text.front() == '+') text.remove_prefix(1);  // from_chars rejects '+'
-  if (text.empty()) return NumberStatus::NotANumber;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (ec != std::errc() || end != text.data() + text.size()) return NumberStatus::NotANumber;
-  return std::isfinite(value) ? NumberStatus::Ok : NumberStatus::NotFinite;
-}
+/// The shared decimal reading (freefloat/io/number_text.hpp).
+inline NumberStatus parseNumber(std::string_view text, double& value) { return parseDecimal(text, value); }
 
 /// Splits a blank-separated list ("0 0.1 0") into its words.
 inline std::vector<std::string_view> splitWords(std::string_view text) {

@@ -21,6 +21,7 @@ using test::expectCampaignFiles;
 using test::runFreefloat;
 using test::summary;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace fs = std::filesystem;
 
@@ -115,9 +116,33 @@ TEST(CampaignCommand, UsageErrors) {
   EXPECT_EQ(runFreefloat("campaign spatial --jobs 0").status, 2);
   EXPECT_EQ(runFreefloat("campaign planar --jobs 0").status, 2);
   EXPECT_EQ(runFreefloat("campaign planar --only 99 --campaign " + campaign()).status, 2);
+  const CommandResult twice = runFreefloat("campaign planar --only 1,8,1 --campaign " + campaign());
+  EXPECT_EQ(twice.status, 2);
+  EXPECT_THAT(twice.out, HasSubstr("--only: set 1 is named twice in 1,8,1"));
+  EXPECT_EQ(runFreefloat("campaign planar --only 1,2, --campaign " + campaign()).status, 2);
+  // A malformed --set is a bad command line, found before the file is read.
+  const CommandResult set = runFreefloat("campaign planar --set duration --campaign " + campaign());
+  EXPECT_EQ(set.status, 2);
+  EXPECT_THAT(set.out, HasSubstr("--set duration: not an assignment"));
+  EXPECT_EQ(runFreefloat("campaign spatial --set 'a..b=1'").status, 2);
   const CommandResult help = runFreefloat("campaign --help");
   EXPECT_EQ(help.status, 0);
   EXPECT_THAT(help.out, HasSubstr("Usage: freefloat campaign planar"));
+  EXPECT_THAT(help.out, HasSubstr("freefloat campaign spatial"));
+  // Each campaign's help lists the options it takes, and only those.
+  const CommandResult spatial = runFreefloat("campaign spatial --help");
+  EXPECT_EQ(spatial.status, 0);
+  EXPECT_THAT(spatial.out, HasSubstr("Usage: freefloat campaign spatial [OPTIONS]"));
+  EXPECT_THAT(spatial.out, HasSubstr("--campaign FILE"));
+  EXPECT_THAT(spatial.out, Not(HasSubstr("--only")));
+  EXPECT_THAT(spatial.out, Not(HasSubstr("--sets")));
+  const CommandResult only = runFreefloat("campaign spatial --only 1");
+  EXPECT_EQ(only.status, 2);
+  EXPECT_THAT(only.out, HasSubstr("unknown option '--only' (see freefloat campaign spatial --help)"));
+  const CommandResult lab = runFreefloat("campaign planar-lab --help");
+  EXPECT_THAT(lab.out, HasSubstr("--lab FILE"));
+  EXPECT_THAT(lab.out, Not(HasSubstr("--campaign FILE")));
+  EXPECT_THAT(runFreefloat("campaign planar --help").out, HasSubstr("--only LIST"));
 }
 
 }  // namespace

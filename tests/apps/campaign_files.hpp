@@ -28,7 +28,7 @@ inline void expectCampaignFiles(const std::filesystem::path& dir) {
         "figures/fig4_1_hil_errors_low.svg", "figures/fig4_2_ff_errors_low.svg",
         "figures/fig4_3_ff_errors_high.svg", "figures/fig4_4_momentum_low.svg",
         "figures/fig4_5_trajectory_histograms.svg", "figures/fig4_6_momentum_histograms.svg",
-        "figures/set1_series.csv", "figures/set3_series.csv", "figures/fig4_1_hil_errors_low.gp"})
+        "figures/set1_series.csv", "figures/set49_series.csv", "figures/fig4_1_hil_errors_low.gp"})
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
   EXPECT_FALSE(std::filesystem::exists(dir.string() + ".partial"));
   // sets.csv: a header and one row per set and compared scenario.
@@ -36,9 +36,12 @@ inline void expectCampaignFiles(const std::filesystem::path& dir) {
   std::string header;
   std::getline(sets, header);
   EXPECT_EQ(header, "set,name,group,scenario,dpx,dpy,dhz,dr,dpsi,dtheta");
-  int rows = 0;
-  for (std::string line; std::getline(sets, line);) ++rows;
-  EXPECT_EQ(rows, 3 * 5);
+  // The sets keep their own numbers (not renumbered 1-3), five compared runs each.
+  std::vector<int> numbers;
+  for (std::string line; std::getline(sets, line);)
+    numbers.push_back(std::stoi(line.substr(0, line.find(','))));
+  const std::vector<int> expected{1, 1, 1, 1, 1, 33, 33, 33, 33, 33, 49, 49, 49, 49, 49};
+  EXPECT_EQ(numbers, expected);
 }
 
 /// `campaign planar-lab`: its table, summary, series per run and figure.

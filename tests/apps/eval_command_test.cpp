@@ -100,6 +100,21 @@ TEST(EvalCommand, ANonNumberIsNamed) {
   EXPECT_THAT(r.out, HasSubstr("--tau: 'x' (item 2) is not a finite number"));
 }
 
+TEST(EvalCommand, ListsAndNumbersAreStrict) {
+  const std::string base = "eval " + model("space_robot_planar.urdf") + " --base planar ";
+  // A trailing comma is a missing item, not the end of the list.
+  const CommandResult trailing = runFreefloat(base + "--tau 1,2,");
+  EXPECT_EQ(trailing.status, 2);
+  EXPECT_THAT(trailing.out, HasSubstr("--tau: '' (item 3) is not a finite number"));
+  EXPECT_EQ(runFreefloat(base + "--tau 1,,3").status, 2);
+  // Decimal only: hexadecimal, inf and nan are not a physical quantity's value.
+  for (const char* bad : {"0x10", "inf", "nan", "1e999"}) {
+    const CommandResult r = runFreefloat(base + "--tau " + bad);
+    EXPECT_EQ(r.status, 2) << bad;
+    EXPECT_THAT(r.out, HasSubstr(std::string("'") + bad + "' (item 1) is not a finite number")) << bad;
+  }
+}
+
 TEST(EvalCommand, AnUnknownOptionListsTheKnownOnes) {
   const CommandResult r = runFreefloat("eval " + model("space_robot_planar.urdf") + " --frobnicate");
   EXPECT_EQ(r.status, 2);

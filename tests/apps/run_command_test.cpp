@@ -145,6 +145,19 @@ TEST(ValidateCommand, ShippedScenariosAreValidAndABadOneSaysWhere) {
   EXPECT_THAT(dir.out, HasSubstr("is a directory; expected a configuration file"));
 }
 
+TEST(RunCommand, AMalformedSetIsAUsageError) {
+  for (const char* bad :
+       {"simulation.duration", "=5", "simulation..duration=5", "simulation.=5", "simulation.duration=[1"}) {
+    const CommandResult r = runFreefloat("run " + scenario("planar_testbed.yaml") + " --set '" + bad + "'");
+    EXPECT_EQ(r.status, 2) << bad << ": " << r.out;
+    EXPECT_THAT(r.out, HasSubstr(std::string("--set ") + bad)) << bad;
+  }
+  // A well-formed --set naming an unknown key is the scenario's error (exit 1), with a suggestion.
+  EXPECT_EQ(
+      runFreefloat("validate " + scenario("planar_testbed.yaml") + " --set simulation.integrater=rk4").status,
+      1);
+}
+
 TEST(RunCommand, ALogThatIsADirectoryFailsBeforeTheRun) {
   const std::string folder = std::filesystem::temp_directory_path().string();
   const CommandResult r = runFreefloat("run " + scenario("planar_testbed.yaml") +

@@ -153,7 +153,9 @@ TEST(ScenarioErrors, WrongType) {
   EXPECT_THAT(errorOf(std::string(kBase) + "simulation: {duration: [1, 2]}\n"),
               HasSubstr("bad.yaml:2:24: simulation.duration: is a list; expected a number"));
   EXPECT_THAT(errorOf(std::string(kBase) + "simulation: {duration: fast}\n"),
-              HasSubstr("simulation.duration: 'fast' is not a finite number; expected a number"));
+              HasSubstr("simulation.duration: 'fast' is not a finite number; expected a decimal number"));
+  EXPECT_THAT(errorOf(kBase, {"simulation.duration=0x10"}),
+              HasSubstr("simulation.duration: '0x10' is not a finite number; expected a decimal number"));
 }
 
 TEST(ScenarioErrors, MissingRequiredValue) {

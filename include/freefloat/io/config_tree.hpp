@@ -74,6 +74,10 @@ void mergeConfig(ConfigNode& base, const ConfigNode& over);
 /// a path that runs through a value that is not a map.
 void applyOverride(ConfigNode& root, const std::string& assignment);
 
+/// Throws the ConfigError applyOverride would for the assignment's own text (no '=', an
+/// empty key, a value that is not YAML), so that a command line can say so before reading a file.
+void checkOverrideSyntax(const std::string& assignment);
+
 /// The closest of `candidates` to `word` by edit distance, if it is close enough to suggest.
 std::optional<std::string> didYouMean(std::string_view word, std::span<const std::string> candidates);
 
