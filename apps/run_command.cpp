@@ -240,7 +240,7 @@ int runScenarioCommand(std::span<const std::string> args) {
     if (o.json) {
       nlohmann::json out{{"scenario", o.file},
                          {"name", s.name},
-                         {"simulated", summary.simulated},
+                         {"simulated_seconds", summary.simulated},
                          {"wall_seconds", summary.wall},
                          {"realtime_factor", summary.simulated / summary.wall},
                          {"steps", summary.integrator.steps},

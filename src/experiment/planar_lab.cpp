@@ -185,7 +185,7 @@ void writePlanarLabReport(const PlanarLab& lab, const std::vector<LabRun>& runs,
   gp.close();
   for (std::size_t k = 0; k < runs.size(); ++k) {
     TextFile f(partial / ("lab_series_" + std::to_string(k + 1) + ".csv"));
-    f << "t,fx,fy,tz,com_x,com_y,com_speed\n" << std::setprecision(9);
+    f << "time[s],fx[N],fy[N],tz[N.m],com_x[m],com_y[m],com_speed[m/s]\n" << std::setprecision(9);
     for (Eigen::Index i = 0; i < runs[k].series.rows(); ++i) {
       for (Eigen::Index c = 0; c < 7; ++c) f << (c ? "," : "") << runs[k].series(i, c);
       f << "\n";

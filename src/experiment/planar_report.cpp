@@ -59,13 +59,13 @@ Stats stats(const CampaignOutcome& o, std::size_t scenario) {
 
 std::string sci(double x) {
   std::ostringstream out;
-  out << std::scientific << std::setprecision(2) << x;
+  out << std::scientific << std::setprecision(2) << x + 0.0;  // + 0.0: no "-0"
   return out.str();
 }
 
 std::string num(double x) {
   std::ostringstream out;
-  out << std::setprecision(9) << x;
+  out << std::setprecision(9) << x + 0.0;
   return out.str();
 }
 
@@ -77,7 +77,8 @@ void writeTables(const PlanarCampaign& c, const CampaignOutcome& o, const fs::pa
   {
     TextFile csv(dir / "sets.csv");
     csv << "set,name,group,scenario";
-    for (const char* k : kMetricKeys) csv << "," << k;
+    for (std::size_t k = 0; k < kMetricKeys.size(); ++k)
+      csv << "," << kMetricKeys[k] << "[" << kMetricUnits[k] << "]";
     csv << "\n";
     for (std::size_t i = 0; i < o.sets.size(); ++i)
       for (std::size_t s = 0; s < kCompared.size(); ++s) {
@@ -117,7 +118,7 @@ void writeSummary(const PlanarCampaign& c, const CampaignOutcome& o, const fs::p
   j["campaign"] = c.file.string();
   j["sets"] = o.sets.size();
   j["duration_per_run"] = c.duration;
-  j["simulated_seconds"] = o.simulated;
+  j["simulated_seconds"] = o.simulated;  // the JSON keys: docs/campaign.md
   j["wall_seconds"] = o.wall;
   for (std::size_t k = 0; k < s.size(); ++k) {
     nlohmann::ordered_json m;
@@ -180,10 +181,17 @@ void writeSeries(const CampaignOutcome& o, const PlanarCampaign& c, int number, 
   const SrTrajectory& at = set.runs[0];
   const auto stride = static_cast<Eigen::Index>(std::max(1L, std::lround(0.01 / c.control_period)));
   TextFile f(dir / ("set" + std::to_string(number) + "_series.csv"));
-  f << "t";
+  f << "time[s]";
+  constexpr std::array<std::pair<const char*, const char*>, 7> kColumns{{{"dx", "m"},
+                                                                         {"dy", "m"},
+                                                                         {"dpsi", "rad"},
+                                                                         {"dtheta", "rad"},
+                                                                         {"px", "kg.m/s"},
+                                                                         {"py", "kg.m/s"},
+                                                                         {"hz", "kg.m^2/s"}}};
   for (std::size_t r = 0; r < kPlanarRuns.size(); ++r)
-    for (const char* col : {"dx", "dy", "dpsi", "dtheta", "px", "py", "hz"})
-      f << "," << runKey(kPlanarRuns[r]) << ":" << col;
+    for (const auto& [col, unit] : kColumns)
+      f << ",/" << runKey(kPlanarRuns[r]) << "/" << col << "[" << unit << "]";
   f << "\n";
   const Eigen::Index n = at.pose.rows();
   for (Eigen::Index k = 0; k < n; k += stride) {
@@ -220,8 +228,10 @@ void writeHistograms(const CampaignOutcome& o, const fs::path& dir) {
       for (const PlanarMetrics& m : set.metrics)
         if (const double v = values(m)[q]; v > 0.0) lo = std::min(lo, bin(v)), hi = std::max(hi, bin(v));
     TextFile f(dir / ("hist_" + std::string(kMetricKeys[q]) + ".csv"));
-    f << "log10_center";
-    for (PlanarRun r : kCompared) f << "," << runKey(r);
+    // Dimensionless columns ([1]): the bin's centre in decades of the metric's SI unit, and
+    // the fraction of the sets in it.
+    f << "log10_" << kMetricKeys[q] << "_center[1]";
+    for (PlanarRun r : kCompared) f << "," << runKey(r) << "[1]";
     f << "\n";
     for (int b = lo; b <= hi; ++b) {
       f << num((b + 0.5) * kBin);

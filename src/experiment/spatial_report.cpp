@@ -20,7 +20,7 @@ constexpr std::array<const char*, 5> kTitles{"position (m)", "Euler angles (rad)
 
 std::string scientific3(double x) {
   std::ostringstream out;
-  out << std::scientific << std::setprecision(3) << x;
+  out << std::scientific << std::setprecision(3) << x + 0.0;  // + 0.0: no "-0"
   return out.str();
 }
 
@@ -31,7 +31,8 @@ const SpatialSetOutcome& figureSet(const SpatialCampaign& c, const SpatialOutcom
 void writeSets(const SpatialCampaign& c, const SpatialOutcome& o, const fs::path& dir) {
   TextFile f(dir / "sets.csv");
   f << "set,name,run";
-  for (const char* k : kSpatialMetricKeys) f << "," << k;
+  for (std::size_t k = 0; k < kSpatialMetricKeys.size(); ++k)
+    f << "," << kSpatialMetricKeys[k] << "[" << kSpatialMetricUnits[k] << "]";
   f << ",peak_speed_ratio,peak_torque_ratio,peak_position_ratio\n";
   for (std::size_t s = 0; s < o.sets.size(); ++s)
     for (std::size_t r = 0; r < kEmulations.size(); ++r) {
@@ -115,8 +116,8 @@ void writeSummary(const SpatialCampaign& c, const SpatialOutcome& o, const fs::p
     e["sets"] = per_set;
     j[runKey(kEmulations[r])] = e;
   }
-  j["simulated_s"] = o.simulated;
-  j["wall_s"] = o.wall;
+  j["simulated_seconds"] = o.simulated;
+  j["wall_seconds"] = o.wall;
   TextFile js(dir / "summary.json");
   js << j.dump(2) << "\n";
   js.close();
@@ -129,10 +130,11 @@ void writeFigure(const SpatialCampaign& c, const SpatialOutcome& o, const fs::pa
   const auto nj = fig.runs[0].joints.cols();
   const Eigen::Index per_run = 6 + nj;
   TextFile f(dir / "fig4_11_series.csv");
-  f << "t";
+  f << "time[s]";
   for (SpatialRun r : kSpatialRuns) {
-    for (const char* a : {"x", "y", "z", "phi", "theta", "psi"}) f << "," << runKey(r) << "_" << a;
-    for (Eigen::Index k = 0; k < nj; ++k) f << "," << runKey(r) << "_q" << k + 1;
+    for (const char* a : {"x", "y", "z"}) f << ",/" << runKey(r) << "/" << a << "[m]";
+    for (const char* a : {"phi", "theta", "psi"}) f << ",/" << runKey(r) << "/" << a << "[rad]";
+    for (Eigen::Index k = 0; k < nj; ++k) f << ",/" << runKey(r) << "/q" << k + 1 << "[rad]";
   }
   f << "\n";
   Eigen::Index n = fig.runs[0].position.rows();

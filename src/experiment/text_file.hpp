@@ -2,6 +2,10 @@
 // Results files of the experiment layer. A TextFile is opened or an error naming it, written, and closed
 // by close(), which throws if anything written was lost (a full disk), so that a report is
 // never moved into place with a short file in it.
+//
+// Every CSV freefloat writes has one dialect (docs/properties.md): a header of `name[unit]`
+// (units in SI, spaces as dots: `kg.m^2/s`), the time column first as `time[s]`, commas, no
+// negative zero.
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -16,6 +20,11 @@ class TextFile {
   template <class T>
   TextFile& operator<<(const T& x) {
     out_ << x;
+    return *this;
+  }
+  /// x + 0 is x, but −0 becomes 0: no "-0" in a table or a CSV.
+  TextFile& operator<<(double x) {
+    out_ << x + 0.0;
     return *this;
   }
   /// Closes the file; throws if anything written to it was lost.

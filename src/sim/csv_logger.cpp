@@ -29,7 +29,8 @@ std::vector<Property> selectColumns(const PropertyTree& tree, std::span<const st
                      (groups.empty() ? "none, the tree is empty" : groups) + ")");
     }
     for (Property p : matched)
-      if (!taken[p.index]) {
+      // The first column is the time already (time[s]): a /time property is not repeated.
+      if (!taken[p.index] && tree.path(p) != "/time") {
         taken[p.index] = true;
         columns.push_back(p);
       }
@@ -155,7 +156,7 @@ void CsvLogger::log(double t) {
   char* out = buffer_.data() + used_;
   char* const end = buffer_.data() + buffer_.size();
   const auto put = [&](double x, char separator) {
-    out = std::to_chars(out, end, x).ptr;  // shortest text that strtod reads back to x
+    out = std::to_chars(out, end, x + 0.0).ptr;  // shortest text that strtod reads back to x; −0 as 0
     *out++ = separator;
   };
   put(t, columns_.empty() ? '\n' : ',');

@@ -35,7 +35,8 @@ inline void expectCampaignFiles(const std::filesystem::path& dir) {
   std::ifstream sets(dir / "sets.csv");
   std::string header;
   std::getline(sets, header);
-  EXPECT_EQ(header, "set,name,group,scenario,dpx,dpy,dhz,dr,dpsi,dtheta");
+  EXPECT_EQ(header,
+            "set,name,group,scenario,dpx[kg.m/s],dpy[kg.m/s],dhz[kg.m^2/s],dr[m],dpsi[rad],dtheta[rad]");
   // The sets keep their own numbers (not renumbered 1-3), five compared runs each.
   std::vector<int> numbers;
   for (std::string line; std::getline(sets, line);)

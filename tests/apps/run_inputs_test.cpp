@@ -34,7 +34,7 @@ TEST(RunInputs, AThrusterCoupleSpinsTheFloatingRobotByItsImpulse) {
     EXPECT_NEAR(finalValue(j, "/sr/momentum/angular/z"), 0.2, 1e-7) << integrator;
     EXPECT_NEAR(finalValue(j, "/sr/momentum/linear/x"), 0.0, 1e-6) << integrator;
     EXPECT_NEAR(finalValue(j, "/sr/momentum/linear/y"), 0.0, 1e-6) << integrator;
-    EXPECT_EQ(j["simulated"].get<double>(), 1.0);
+    EXPECT_EQ(j["simulated_seconds"].get<double>(), 1.0);
     EXPECT_GT(finalValue(j, "/q/root/psi"), 0.0) << "the base turns positive about z";
     EXPECT_EQ(finalValue(j, "/u/thrust/T3"), 1.0);
     EXPECT_EQ(finalValue(j, "/u/thrust/T1"), 0.0) << "unset inputs are 0";

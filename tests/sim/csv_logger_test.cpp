@@ -205,9 +205,15 @@ TEST(CsvLogger, ValuesRoundTripExactlyThroughStrtod) {
   const auto rows = readRows(file);
   ASSERT_EQ(rows.size(), 2U);
   EXPECT_EQ(std::bit_cast<std::uint64_t>(rows[0][0]), std::bit_cast<std::uint64_t>(0.30000000000000004));
+  // Exact to the bit, but for −0, which is written "0" (a sign no reader of a log wants).
   for (std::size_t k = 0; k < values.size(); ++k)
-    EXPECT_EQ(std::bit_cast<std::uint64_t>(rows[0][k + 1]), std::bit_cast<std::uint64_t>(values[k]))
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(rows[0][k + 1]), std::bit_cast<std::uint64_t>(values[k] + 0.0))
         << "column " << k + 1 << ": " << values[k];
+  std::ifstream text(file);
+  std::string header, first;
+  std::getline(text, header);
+  std::getline(text, first);
+  EXPECT_EQ(first.find("-0,"), std::string::npos) << first;
   EXPECT_TRUE(std::isnan(rows[1][13]));
   EXPECT_EQ(rows[1][4], -std::numeric_limits<double>::infinity());
 }

@@ -28,7 +28,8 @@ TEST(SimNoAllocation, PublishingReadingAndLoggingAfterTheFirstRow) {
   const auto file = std::filesystem::path(::testing::TempDir()) / "freefloat_sim_no_allocation.csv";
   for (int flush_rows : {1, 16}) {
     CsvLogger log(tree, file, {"/**"}, {.period = 2e-3, .flush_rows = flush_rows});
-    ASSERT_EQ(log.columns().size(), 50U);  // 50 columns, as a testbed run logs
+    ASSERT_EQ(log.columns().size(),
+              49U);  // 49 columns and the time, as a testbed run logs (/time is the time)
     VectorX x = VectorX::LinSpaced(14, -1.0, 1.0), y(14);
     Vector6 wrench = Vector6::Constant(0.5);
     log.sample(0.0);  // the first row

@@ -73,6 +73,8 @@ struct PlanarMetrics {
   double dpx = 0, dpy = 0, dhz = 0, dr = 0, dpsi = 0, dtheta = 0;
 };
 inline constexpr std::array<const char*, 6> kMetricKeys{"dpx", "dpy", "dhz", "dr", "dpsi", "dtheta"};
+/// Their SI units, as CSV headers write them (`dpx[kg.m/s]`).
+inline constexpr std::array<const char*, 6> kMetricUnits{"kg.m/s", "kg.m/s", "kg.m^2/s", "m", "rad", "rad"};
 [[nodiscard]] std::array<double, 6> values(const PlanarMetrics& m);
 PlanarMetrics compare(const SrTrajectory& run, const SrTrajectory& reference);
 

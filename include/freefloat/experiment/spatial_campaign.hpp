@@ -72,6 +72,8 @@ struct SpatialMetrics {
 };
 inline constexpr std::array<const char*, 5> kSpatialMetricKeys{"pos_rms", "euler_rms", "joint_rms", "dp_rms",
                                                                "dh_rms"};
+/// Their SI units, as CSV headers write them (`pos_rms[m]`).
+inline constexpr std::array<const char*, 5> kSpatialMetricUnits{"m", "rad", "rad", "kg.m/s", "kg.m^2/s"};
 [[nodiscard]] std::array<double, 5> values(const SpatialMetrics& m);
 SpatialMetrics compare(const SpatialTrajectory& run, const SpatialTrajectory& reference);
 /// The same norms of a run's own motion from its first sample: the scale the errors are read on.
