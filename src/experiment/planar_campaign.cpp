@@ -1,5 +1,7 @@
 #include "freefloat/experiment/planar_campaign.hpp"
 
+#include "freefloat/experiment/unwrap.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -99,7 +101,7 @@ class SrRecorder {
     const Force h = momentum(model_, data_, q, v, base_);  // runs the kinematics
     const Transform& X = data_.X_world[base_];
     double psi = std::atan2(X.rotation(1, 0), X.rotation(0, 0));
-    if (k > 0) psi = previous_psi_ + std::remainder(psi - previous_psi_, 2.0 * std::numbers::pi);
+    if (k > 0) psi = unwrapped(previous_psi_, psi);
     previous_psi_ = psi;
     out_.pose.row(k) << X.translation.x(), X.translation.y(), psi;
     for (std::size_t j = 0; j < joint_q_.size(); ++j)

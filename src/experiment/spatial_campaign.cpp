@@ -1,5 +1,7 @@
 #include "freefloat/experiment/spatial_campaign.hpp"
 
+#include "freefloat/experiment/unwrap.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -98,8 +100,7 @@ class SpatialRecorder {
     if (k == 0) start_ = X.translation;
     Vector3 euler = eulerXyz(X.rotation);
     if (k > 0)  // unwrapped
-      for (int a = 0; a < 3; ++a)
-        euler[a] = previous_[a] + std::remainder(euler[a] - previous_[a], 2.0 * std::numbers::pi);
+      for (int a = 0; a < 3; ++a) euler[a] = unwrapped(previous_[a], euler[a]);
     previous_ = euler;
     out_.position.row(k) = (X.translation - start_).transpose();
     out_.euler.row(k) = euler.transpose();
