@@ -211,6 +211,23 @@ void printSummary(const Model& model, const Vector3& com) {
   }
 }
 
+// An input in range can still overflow double arithmetic (--q 1e308): no inf or nan is ever
+// printed as an answer.
+void requireFinite(const char* name, const Eigen::Ref<const MatrixX>& x) {
+  for (Eigen::Index c = 0; c < x.cols(); ++c)
+    for (Eigen::Index r = 0; r < x.rows(); ++r)
+      if (!std::isfinite(x(r, c))) {
+        std::ostringstream where;
+        where << name;
+        if (x.size() > 1)
+          where << "[" << (x.cols() > 1 ? std::to_string(r) + "," + std::to_string(c) : std::to_string(r))
+                << "]";
+        throw std::runtime_error(where.str() + " is " + (std::isnan(x(r, c)) ? "nan" : "infinite") +
+                                 ": the state or the model overflowed double arithmetic; expected q, v, tau "
+                                 "and the model's numbers within physical ranges");
+      }
+}
+
 void printVector(const char* name, const Eigen::Ref<const VectorX>& x) {
   std::cout << std::left << std::setw(12) << name;
   for (Eigen::Index k = 0; k < x.size(); ++k) std::cout << (k ? " " : "") << x[k];
@@ -238,6 +255,7 @@ int evalCommand(std::span<const std::string> args) {
     const bool has_state = o.q || o.v || o.tau;
 
     const Vector3 com = centerOfMass(model, data, q);
+    requireFinite("centre of mass", com);
     if (!o.json && !has_state && !o.bench) {
       printSummary(model, com);
       return kOk;
@@ -253,6 +271,16 @@ int evalCommand(std::span<const std::string> args) {
     const Force h = momentum(model, data, q, v);
     const double T = kineticEnergy(model, data, q, v);
     const double V = potentialEnergy(model, data, q);
+    requireFinite("M", M);
+    requireFinite("qdd", qdd);
+    requireFinite("nle", nle);
+    requireFinite("gravity torque", g);
+    requireFinite("tau_passive", tau_passive);
+    requireFinite("qdd_passive", qdd_passive);
+    requireFinite("linear momentum", h.linear);
+    requireFinite("angular momentum", h.angular);
+    requireFinite("kinetic energy", VectorX::Constant(1, T));
+    requireFinite("potential energy", VectorX::Constant(1, V));
 
     std::optional<nlohmann::json> bench;
     if (o.bench) {

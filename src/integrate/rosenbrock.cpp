@@ -56,9 +56,16 @@ void Rosenbrock2::step(SecondOrderSystem& system, double t, double h, VectorX& x
   A_.diagonal() += gh * damping_ + (gh * gh) * stiffness_;
   llt_.compute(A_);
   if (llt_.info() != Eigen::Success) {
+    // Two different causes, told apart so that the hint is the right one.
     std::ostringstream os;
-    os << "rosenbrock2: M + γh D + γ²h² K is not positive definite at t = " << t
-       << " s (negative stiffness or damping from stiffApproximation?)";
+    os << "rosenbrock2: M + γh D + γ²h² K ";
+    if (!A_.allFinite() || !x.allFinite())
+      os << "is not finite at t = " << t
+         << " s (the state or the model's numbers overflowed: a mass, length or inertia past a physical "
+            "range?)";
+    else
+      os << "is not positive definite at t = " << t
+         << " s (negative stiffness or damping from stiffApproximation?)";
     throw IntegrationError(os.str(), t, -1);
   }
   rate(system, t, x, f_);

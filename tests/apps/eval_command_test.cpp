@@ -30,6 +30,7 @@ Eigen::VectorXd vector(const nlohmann::json& j) {
 }
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 TEST(EvalCommand, JsonHasEveryKeyAndItsDynamicsAreConsistent) {
   // The 12-DOF floating SR at a non-trivial state: M q̈ + n = τ must hold on the output.
@@ -113,6 +114,22 @@ TEST(EvalCommand, ListsAndNumbersAreStrict) {
     EXPECT_EQ(r.status, 2) << bad;
     EXPECT_THAT(r.out, HasSubstr(std::string("'") + bad + "' (item 1) is not a finite number")) << bad;
   }
+}
+
+TEST(EvalCommand, AnOverflowIsAnErrorNotAnInfOrNullAnswer) {
+  // Finite inputs whose results overflow: the position (centre of mass), then the velocity
+  // (momentum, energy: 1e200² is past a double).
+  for (const std::string& state :
+       {std::string("--q 1e308,0,0,0,0,0,0,0"), std::string("--v 1e200,0,0,0,0,0,0,0")})
+    for (const char* json : {"", " --json"}) {
+      const CommandResult r =
+          runFreefloat("eval " + model("space_robot_planar.urdf") + " --base planar " + state + json);
+      EXPECT_EQ(r.status, 1) << state << json << ": " << r.out;
+      EXPECT_THAT(r.out, HasSubstr(" is infinite: the state or the model overflowed double arithmetic"))
+          << state;
+      EXPECT_THAT(r.out, Not(HasSubstr("null")));
+      EXPECT_THAT(r.out, Not(HasSubstr("inf ")));
+    }
 }
 
 TEST(EvalCommand, AnUnknownOptionListsTheKnownOnes) {
