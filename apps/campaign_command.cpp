@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "arguments.hpp"
+#include "command_line.hpp"
 #include "commands.hpp"
 #include "data_directory.hpp"
 #include "freefloat/experiment/planar_campaign.hpp"
@@ -118,22 +119,16 @@ std::vector<int> parseSetList(const std::string& text) {
   return out;
 }
 
-// What every campaign's command line says. `file_flag` names its file option, which defaults to
-// `shipped` in the shipped experiments/ (dataDirectory(), looked up only then); the planar
-// campaign also takes --sets and --only.
-struct CampaignOptions {
-  std::string file;
-  std::vector<std::string> overrides;
-  std::vector<int> only;
-  std::string out;
-  int jobs = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
-  ReportOptions report;
-  bool help = false;
-};
+}  // namespace
 
-CampaignOptions parseOptions(ArgumentCursor& cursor, const char* name, const std::string& file_flag,
-                             const char* shipped, std::string out, bool planar) {
-  CampaignOptions o{.out = std::move(out)};
+CampaignOptions parseCampaignArguments(ArgumentCursor& cursor, const std::string& campaign) {
+  const bool planar = campaign == "planar", lab = campaign == "planar-lab";
+  if (!planar && !lab && campaign != "spatial")
+    throw UsageError("unknown campaign '" + campaign +
+                     "'; expected planar, planar-lab or spatial (see --help)");
+  const std::string file_flag = lab ? "--lab" : "--campaign";
+  const char* shipped = planar ? "planar_campaign.yaml" : lab ? "planar_lab.yaml" : "spatial_campaign.yaml";
+  CampaignOptions o{.out = "campaign-" + campaign};
   while (cursor.next()) {
     const std::string& n = cursor.name();
     if (n == "-h" || n == "--help") {
@@ -155,13 +150,14 @@ CampaignOptions parseOptions(ArgumentCursor& cursor, const char* name, const std
     else if (n == "--no-figures")
       o.report.figures = false;
     else
-      throw UsageError("unknown option '" + n + "' (see freefloat campaign " + std::string(name) +
-                       " --help)");
+      throw UsageError("unknown option '" + n + "' (see freefloat campaign " + campaign + " --help)");
   }
   if (o.jobs < 1) throw UsageError("--jobs: expected a number >= 1");
   if (o.file.empty()) o.file = (dataDirectory() / "experiments" / shipped).string();
   return o;
 }
+
+namespace {
 
 // After the campaign file is read, so that a bad file is reported first.
 void requireGnuplot(const ReportOptions& report) {
@@ -170,8 +166,7 @@ void requireGnuplot(const ReportOptions& report) {
 }
 
 int labCommand(ArgumentCursor& cursor) {
-  const CampaignOptions o =
-      parseOptions(cursor, "planar-lab", "--lab", "planar_lab.yaml", "campaign-planar-lab", false);
+  const CampaignOptions o = parseCampaignArguments(cursor, "planar-lab");
   if (o.help) {
     std::cout << kLabHelp << kDataHelp;
     return static_cast<int>(kOk);
@@ -189,8 +184,7 @@ int labCommand(ArgumentCursor& cursor) {
 }
 
 int spatialCommand(ArgumentCursor& cursor) {
-  const CampaignOptions o =
-      parseOptions(cursor, "spatial", "--campaign", "spatial_campaign.yaml", "campaign-spatial", false);
+  const CampaignOptions o = parseCampaignArguments(cursor, "spatial");
   if (o.help) {
     std::cout << kSpatialHelp << kDataHelp;
     return static_cast<int>(kOk);
@@ -217,11 +211,8 @@ int campaignCommand(std::span<const std::string> args) {
     }
     if (cursor.name() == "planar-lab") return labCommand(cursor);
     if (cursor.name() == "spatial") return spatialCommand(cursor);
-    if (cursor.name() != "planar")
-      throw UsageError("unknown campaign '" + cursor.name() +
-                       "'; expected planar, planar-lab or spatial (see --help)");
-    const CampaignOptions o =
-        parseOptions(cursor, "planar", "--campaign", "planar_campaign.yaml", "campaign-planar", true);
+    const std::string name = cursor.name();  // a copy: the cursor moves on
+    const CampaignOptions o = parseCampaignArguments(cursor, name);
     if (o.help) {
       std::cout << kPlanarHelp << kDataHelp;
       return static_cast<int>(kOk);

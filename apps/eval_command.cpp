@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "arguments.hpp"
+#include "command_line.hpp"
 #include "commands.hpp"
 #include "freefloat/io/urdf_loader.hpp"
 #include "freefloat/multibody/aba.hpp"
@@ -51,16 +52,9 @@ qdd is the rigid-body forward dynamics under tau and gravity; qdd_passive adds t
 joints' own springs, dampers and friction (tau_passive).
 )";
 
-struct EvalOptions {
-  std::string model_path;
-  RootJoint root = RootJoint::Fixed;
-  std::optional<std::vector<double>> q, v, tau;
-  std::optional<Vector3> gravity;
-  bool json = false;
-  bool bench = false;
-};
+}  // namespace
 
-EvalOptions parseArguments(std::span<const std::string> args) {
+EvalOptions parseEvalArguments(std::span<const std::string> args) {
   EvalOptions o;
   ArgumentCursor cursor(args);
   while (cursor.next()) {
@@ -99,6 +93,8 @@ EvalOptions parseArguments(std::span<const std::string> args) {
   if (o.model_path.empty()) throw UsageError("expected a MODEL.urdf (see freefloat eval --help)");
   return o;
 }
+
+namespace {
 
 VectorX toVector(const std::string& option, const std::vector<double>& x, int n, const char* size_name) {
   if (static_cast<int>(x.size()) != n)
@@ -243,7 +239,7 @@ int evalCommand(std::span<const std::string> args) {
     return kOk;
   }
   return runCommand("eval", [&] {
-    const EvalOptions o = parseArguments(args);
+    const EvalOptions o = parseEvalArguments(args);
     Model model = loadUrdf(o.model_path, UrdfOptions{.root = o.root});
     if (o.gravity) model = model.withGravity(*o.gravity);
     Data data(model);

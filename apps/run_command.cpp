@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "arguments.hpp"
+#include "command_line.hpp"
 #include "commands.hpp"
 #include "freefloat/io/scenario.hpp"
 #include "freefloat/io/urdf_writer.hpp"
@@ -53,15 +54,6 @@ To FILE, or to standard output. A planar or floating root is not a URDF joint: t
 first comment says which root to load it with (--base in freefloat eval).
 )";
 
-struct ScenarioOptions {
-  std::string file;
-  std::vector<std::string> sets;
-  std::optional<std::string> log, output;
-  bool json = false;
-};
-
-enum class Command { Run, Validate, ExportUrdf };
-
 // The scenario's controllers, ticked by the run loop on what the instruments read.
 void addControllers(Simulation& sim, const Scenario& s) {
   for (const ControllerSpec& spec : s.controllers)
@@ -84,8 +76,10 @@ std::string describeControllers(const Scenario& s) {
   return out.empty() ? "none" : out;
 }
 
-ScenarioOptions parseArguments(std::span<const std::string> args, Command command) {
-  const bool run = command == Command::Run;
+}  // namespace
+
+ScenarioOptions parseScenarioArguments(std::span<const std::string> args, ScenarioCommand command) {
+  const bool run = command == ScenarioCommand::Run;
   ScenarioOptions o;
   ArgumentCursor cursor(args);
   while (cursor.next()) {
@@ -108,13 +102,13 @@ ScenarioOptions parseArguments(std::span<const std::string> args, Command comman
       o.log = cursor.value();
     } else if (run && arg == "--json") {
       o.json = true;
-    } else if (command == Command::ExportUrdf && (arg == "--output" || arg == "-o")) {
+    } else if (command == ScenarioCommand::ExportUrdf && (arg == "--output" || arg == "-o")) {
       o.output = cursor.value();
     } else if (cursor.isOption()) {
       throw UsageError(
           "unknown option '" + arg + "'; expected one of " +
           (run ? "--set, --duration, --input, --log, --json, --help"
-               : (command == Command::ExportUrdf ? "--set, --output, --help" : "--set, --help")));
+               : (command == ScenarioCommand::ExportUrdf ? "--set, --output, --help" : "--set, --help")));
     } else if (o.file.empty()) {
       o.file = arg;
     } else {
@@ -124,6 +118,8 @@ ScenarioOptions parseArguments(std::span<const std::string> args, Command comman
   if (o.file.empty()) throw UsageError("expected a SCENARIO.yaml");
   return o;
 }
+
+namespace {
 
 bool wantsHelp(std::span<const std::string> args) {
   return std::any_of(args.begin(), args.end(),
@@ -164,7 +160,7 @@ int validateCommand(std::span<const std::string> args) {
     return kOk;
   }
   return runCommand("validate", [&] {
-    const ScenarioOptions o = parseArguments(args, Command::Validate);
+    const ScenarioOptions o = parseScenarioArguments(args, ScenarioCommand::Validate);
     const Scenario s = loadScenario(o.file, o.sets);
     Simulation sim(s.plant, s.run, s.instruments);  // the property tree, so that log globs are checked too
     addControllers(sim, s);
@@ -198,7 +194,7 @@ int exportUrdfCommand(std::span<const std::string> args) {
     return kOk;
   }
   return runCommand("export-urdf", [&] {
-    const ScenarioOptions o = parseArguments(args, Command::ExportUrdf);
+    const ScenarioOptions o = parseScenarioArguments(args, ScenarioCommand::ExportUrdf);
     const Scenario s = loadScenario(o.file, o.sets);
     const std::string urdf = toUrdf(s.plant.model);  // all checks before anything is written
     if (!o.output) {
@@ -220,7 +216,7 @@ int runScenarioCommand(std::span<const std::string> args) {
     return kOk;
   }
   return runCommand("run", [&] {
-    const ScenarioOptions o = parseArguments(args, Command::Run);
+    const ScenarioOptions o = parseScenarioArguments(args, ScenarioCommand::Run);
     const Scenario s = loadScenario(o.file, o.sets);
     Simulation sim(s.plant, s.run, s.instruments);
     addControllers(sim, s);
