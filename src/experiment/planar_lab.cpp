@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "freefloat/control/force_feedback.hpp"
 #include "freefloat/experiment/planar_report.hpp"
 #include "freefloat/io/config_reader.hpp"
 #include "freefloat/io/scenario.hpp"
@@ -71,6 +72,14 @@ LabRun runVariant(const PlanarLab& lab, const LabVariant& variant) {
                  vy = handle("/sr/com/velocity/y"), px = handle("/q/rp_x"), py = handle("/q/rp_y");
   LabRun run;
   run.name = variant.name;
+  // The lab's tare is the force controller's: the reading's mean over its first ticks at rest
+  // (a Net F/T "bias"), subtracted from everything after. Without one, the reading as is.
+  long tare_ticks = 0;
+  for (const ControllerSpec& spec : s.controllers)
+    if (const auto* ff = spec.configAs<ForceFeedbackConfig>())
+      tare_ticks = std::max<long>(tare_ticks, ff->tare_samples);
+  run.tare_seconds = static_cast<double>(tare_ticks) * s.run.simulation.control_period;
+  Vector3 tare = Vector3::Zero();
   const double period = s.run.simulation.control_period;
   const long stride = std::max(1L, std::lround(0.01 / period));
   std::vector<double> rows;
@@ -81,11 +90,17 @@ LabRun runVariant(const PlanarLab& lab, const LabVariant& variant) {
     const Vector2 com(tree.value(cx), tree.value(cy));
     if (tick == 0) start = com;
     const double speed = std::hypot(tree.value(vx), tree.value(vy));
-    sum_fx += std::pow(tree.value(fx), 2);
-    sum_fy += std::pow(tree.value(fy), 2);
-    sum_tz += std::pow(tree.value(tz), 2);
-    sum_v += speed * speed;
-    ++n;
+    const Vector3 reading(tree.value(fx), tree.value(fy), tree.value(tz));
+    if (tick < tare_ticks) {
+      tare += reading / static_cast<double>(tare_ticks);
+    } else {
+      const Vector3 tared = reading - tare;
+      sum_fx += tared.x() * tared.x();
+      sum_fy += tared.y() * tared.y();
+      sum_tz += tared.z() * tared.z();
+      sum_v += speed * speed;
+      ++n;
+    }
     const double drift = (com - start).norm();
     run.com_drift_max = std::max(run.com_drift_max, drift);
     run.com_drift_final = drift;
@@ -93,6 +108,10 @@ LabRun runVariant(const PlanarLab& lab, const LabVariant& variant) {
     if (tick++ % stride == 0)
       rows.insert(rows.end(), {t, tree.value(fx), tree.value(fy), tree.value(tz), com.x(), com.y(), speed});
   });
+  if (n == 0) throw std::runtime_error("lab: the run is no longer than the force controller's tare");
+  // The series as the RMS values: tared (the tare window's rows against the final tare).
+  for (std::size_t r = 0; r < rows.size(); r += 7)
+    for (int c = 0; c < 3; ++c) rows[r + 1 + static_cast<std::size_t>(c)] -= tare[c];
   run.rms_fx = std::sqrt(sum_fx / static_cast<double>(n));
   run.rms_fy = std::sqrt(sum_fy / static_cast<double>(n));
   run.rms_tz = std::sqrt(sum_tz / static_cast<double>(n));
@@ -134,7 +153,9 @@ void writePlanarLabReport(const PlanarLab& lab, const std::vector<LabRun>& runs,
     TextFile md(partial / "lab.md");
     md << "# Planar lab run\n\n"
        << lab.scenario.filename().string() << ", " << lab.duration
-       << " s per run. Forces and torque as the sensor read them (tared, through its imperfections);\n"
+       << " s per run. Forces and torque as the sensor read them, through its imperfections, tared\n"
+       << "as the force controller tares (the mean over its first " << runs.front().tare_seconds
+       << " s at rest subtracted; RMS over the rest of the run);\n"
        << "the CoM speed and drift are the SR's true ones.\n\n"
        << "| controller | RMS F_x (N) | RMS F_y (N) | RMS τ_z (N m) | RMS CoM speed (m/s) | CoM drift, end "
           "(m) | CoM drift, max (m) | platform travel, max (m) |\n"
@@ -153,6 +174,7 @@ void writePlanarLabReport(const PlanarLab& lab, const std::vector<LabRun>& runs,
   j["duration"] = lab.duration;
   for (const LabRun& r : runs)
     j["runs"].push_back({{"name", r.name},
+                         {"tare_seconds", r.tare_seconds},
                          {"rms_fx", r.rms_fx},
                          {"rms_fy", r.rms_fy},
                          {"rms_tz", r.rms_tz},

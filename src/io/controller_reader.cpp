@@ -43,6 +43,7 @@ ForceFeedbackConfig readForceFeedback(const ConfigReader& r, double gravity) {
   if (auto v = torque.optional("kii")) c.torque_kii = v->nonNegative("V/(N m s^2)");
   if (auto v = force.optional("input_filter")) c.force_filter = v->nonNegative("s");
   if (auto v = torque.optional("input_filter")) c.torque_filter = v->nonNegative("s");
+  if (auto t = r.optional("tare")) c.tare_samples = static_cast<int>(t->number(0, 1e6, "ticks"));
   if (auto com = r.optional("com")) {
     ComRegulatorConfig g;
     g.gains =

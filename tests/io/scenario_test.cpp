@@ -130,6 +130,18 @@ TEST(Scenario, ComRegulatorFromAStaticModel) {
   }
 }
 
+TEST(Scenario, ForceFeedbackReadsEveryKeyItAccepts) {
+  // The lab's 0.2 s tare at 1 kHz: a key accepted and documented must reach the controller.
+  const Scenario s = loadScenario(source("scenarios/planar_lab.yaml"));
+  ASSERT_EQ(s.controllers.size(), 1u);
+  const auto* ff = s.controllers[0].configAs<ForceFeedbackConfig>();
+  ASSERT_NE(ff, nullptr);
+  EXPECT_EQ(ff->tare_samples, 200);
+  const Scenario none =
+      loadScenario(source("scenarios/planar_lab.yaml"), {{"controller.force_feedback.tare=0"}});
+  EXPECT_EQ(none.controllers[0].configAs<ForceFeedbackConfig>()->tare_samples, 0);
+}
+
 // Every malformed input: the error's text names where and what.
 std::string errorOf(const std::string& text, const std::vector<std::string>& sets = {}) {
   try {

@@ -28,11 +28,14 @@ PlanarLab loadPlanarLab(const std::filesystem::path& file, std::span<const std::
 
 struct LabRun {
   std::string name;
-  double rms_fx = 0, rms_fy = 0, rms_tz = 0;      ///< N, N, N m: the measured (tared) reading
+  /// N, N, N m: the sensor's reading less its tare (its mean over the force controller's
+  /// tare window, as the controller subtracts it), RMS over the ticks after that window.
+  double rms_fx = 0, rms_fy = 0, rms_tz = 0;
+  double tare_seconds = 0;                        ///< s: the tare window (0: none, the reading as is)
   double rms_com_speed = 0;                       ///< m/s, the SR's true CoM
   double com_drift_final = 0, com_drift_max = 0;  ///< m from where it started
   double platform_travel_max = 0;                 ///< m, |(x, y)| of the platform
-  MatrixX series;  ///< every 10 ms: t, Fx, Fy, τz (measured), CoM x, y, CoM speed
+  MatrixX series;  ///< every 10 ms: t, Fx, Fy, τz (measured, tared), CoM x, y, CoM speed
 };
 
 /// Runs every variant (one thread each, up to `jobs`).
