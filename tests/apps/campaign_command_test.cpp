@@ -18,6 +18,7 @@ namespace {
 using test::campaign;
 using test::CommandResult;
 using test::expectCampaignFiles;
+using test::expectSummaryMatchesSets;
 using test::runFreefloat;
 using test::summary;
 using ::testing::HasSubstr;
@@ -36,11 +37,8 @@ TEST(CampaignCommand, ReducedCampaignWritesEveryFile) {
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_THAT(r.out, HasSubstr("HIL-ASR-MT, average"));
   expectCampaignFiles(a);
-  const nlohmann::json j = summary(a);
-  EXPECT_EQ(j["sets"], 3);
-  for (const char* key : {"dpx", "dpy", "dhz", "dr", "dpsi", "dtheta"})
-    for (const char* s : {"HIL-ASR-AT", "HIL-ASR-MT", "FF-ASR", "FF-COM-ASR", "FF2-ASR"})
-      for (const char* stat : {"mean", "std"}) EXPECT_TRUE(j[s][key][stat].is_number()) << s << " " << key;
+  EXPECT_EQ(summary(a)["sets"], 3);
+  expectSummaryMatchesSets(a);
   fs::remove_all(a);
 }
 

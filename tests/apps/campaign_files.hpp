@@ -3,10 +3,15 @@
 // summary.json, and the files each command must leave in its output folder.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "command_runner.hpp"
 
@@ -43,6 +48,52 @@ inline void expectCampaignFiles(const std::filesystem::path& dir) {
     numbers.push_back(std::stoi(line.substr(0, line.find(','))));
   const std::vector<int> expected{1, 1, 1, 1, 1, 33, 33, 33, 33, 33, 49, 49, 49, 49, 49};
   EXPECT_EQ(numbers, expected);
+}
+
+/// summary.json agrees with sets.csv: each run's mean and sample standard deviation over the
+/// sets are those of its rows, and reduction_pct is 100 (1 − FF-ASR / HIL-ASR-MT) of the means.
+/// sets.csv has three significant digits (%.2e), so each value is off by at most 5e-3 of itself,
+/// and so are their mean and (to first order, for sets that differ) their spread: 1e-2 covers it.
+inline void expectSummaryMatchesSets(const std::filesystem::path& dir) {
+  std::ifstream sets(dir / "sets.csv");
+  std::string line;
+  std::getline(sets, line);  // the header
+  std::map<std::string, std::vector<std::array<double, 6>>> rows;
+  while (std::getline(sets, line)) {
+    std::stringstream in(line);
+    std::string set, name, group, run, cell;
+    std::getline(in, set, ',');
+    std::getline(in, name, ',');
+    std::getline(in, group, ',');
+    std::getline(in, run, ',');
+    std::array<double, 6> v{};
+    for (double& x : v) {
+      std::getline(in, cell, ',');
+      x = std::stod(cell);
+    }
+    rows[run].push_back(v);
+  }
+  const nlohmann::json j = summary(dir);
+  ASSERT_EQ(rows.size(), 5U);
+  const std::array<const char*, 6> keys{"dpx", "dpy", "dhz", "dr", "dpsi", "dtheta"};
+  for (const auto& [run, values] : rows) {
+    const auto n = static_cast<double>(values.size());
+    ASSERT_EQ(j["sets"].get<double>(), n) << run;
+    for (std::size_t q = 0; q < keys.size(); ++q) {
+      double mean = 0.0, scale = 0.0, var = 0.0;
+      for (const auto& v : values) mean += v[q] / n, scale = std::max(scale, std::abs(v[q]));
+      for (const auto& v : values) var += (v[q] - mean) * (v[q] - mean) / (n - 1.0);
+      EXPECT_NEAR(j[run][keys[q]]["mean"].get<double>(), mean, 1e-2 * std::abs(mean))
+          << run << " " << keys[q];
+      EXPECT_NEAR(j[run][keys[q]]["std"].get<double>(), std::sqrt(var), 1e-2 * scale)
+          << run << " " << keys[q];
+    }
+  }
+  for (const char* key : keys) {
+    const double hil = j["HIL-ASR-MT"][key]["mean"].get<double>(),
+                 ff = j["FF-ASR"][key]["mean"].get<double>();
+    EXPECT_NEAR(j["reduction_pct"][key].get<double>(), 100.0 * (1.0 - ff / hil), 1e-9) << key;
+  }
 }
 
 /// `campaign planar-lab`: its table, summary, series per run and figure.

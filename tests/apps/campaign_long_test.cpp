@@ -19,6 +19,7 @@ namespace {
 using test::campaign;
 using test::CommandResult;
 using test::expectCampaignFiles;
+using test::expectSummaryMatchesSets;
 using test::runFreefloat;
 using test::summary;
 using ::testing::HasSubstr;
@@ -54,13 +55,7 @@ TEST(CampaignPhysics, AReducedCampaignPointsTheWayThePhysicsSays) {
   EXPECT_LT(metric(6, 4), 0.1 * metric(7, 4));
   const nlohmann::json j = summary(a);
   EXPECT_EQ(j["sets"], 3);
-  for (const char* key : {"dpx", "dpy", "dhz", "dr", "dpsi", "dtheta"}) {
-    for (const char* s : {"HIL-ASR-AT", "HIL-ASR-MT", "FF-ASR", "FF-COM-ASR", "FF2-ASR"}) {
-      EXPECT_GE(j[s][key]["mean"].get<double>(), 0.0) << s << " " << key;
-      EXPECT_GE(j[s][key]["std"].get<double>(), 0.0) << s << " " << key;
-    }
-    EXPECT_TRUE(j["reduction_pct"][key].is_number()) << key;
-  }
+  expectSummaryMatchesSets(a);
   // Tracking its own model's trajectory, HIL errs far less than tracking the wrong model's:
   // its error is the model error, not the controller's.
   for (const char* key : {"dr", "dpsi", "dtheta"})

@@ -162,7 +162,7 @@ TEST(ComputedTorqueTracker, FollowsAKnownTrajectory) {
   // it. Hence 0.5 % after the start, 1 % in the first 0.5 s (the step in the reference's
   // acceleration at t = 0 also rings the SR on the sensor, which the rigid model cannot see).
   const double lag = config.kd * 0.5e-3 * a_max / config.kp;
-  EXPECT_LT(lag, 5e-3);
+  EXPECT_GT(worst, lag);  // the lag is part of the error, the friction reversals the rest
   EXPECT_LT(worst, 5e-3);
   EXPECT_LT(start, 1e-2);
   RecordProperty("relative_error", std::to_string(worst));
