@@ -19,21 +19,31 @@ std::string_view toString(JointType t) {
 }
 
 namespace {
-template <class Range, class Name>
-std::optional<int> findByName(const Range& r, std::string_view name, Name get) {
-  for (std::size_t i = 0; i < r.size(); ++i)
-    if (get(r[i]) == name) return static_cast<int>(i);
-  return std::nullopt;
+std::optional<int> find(const auto& index, std::string_view name) {
+  const auto it = index.find(name);
+  if (it == index.end()) return std::nullopt;
+  return it->second;
 }
 }  // namespace
 
-std::optional<int> Model::bodyId(std::string_view name) const {
-  return findByName(body_names_, name, [](const std::string& s) -> std::string_view { return s; });
+void Model::indexNames() {
+  body_index_.clear();
+  joint_index_.clear();
+  frame_index_.clear();
+  body_index_.reserve(body_names_.size());
+  joint_index_.reserve(joints_.size());
+  frame_index_.reserve(frames_.size());
+  // emplace keeps the first of equal names, as a front-to-back scan would find.
+  for (std::size_t i = 0; i < body_names_.size(); ++i)
+    body_index_.emplace(body_names_[i], static_cast<int>(i));
+  for (std::size_t i = 1; i < joints_.size(); ++i) joint_index_.emplace(joints_[i].name, static_cast<int>(i));
+  for (std::size_t i = 0; i < frames_.size(); ++i) frame_index_.emplace(frames_[i].name, static_cast<int>(i));
 }
+
+std::optional<int> Model::bodyId(std::string_view name) const { return find(body_index_, name); }
 std::optional<int> Model::jointId(std::string_view name) const {
-  auto id = findByName(joints_, name, [](const Joint& j) -> const std::string& { return j.name; });
-  if (id && *id == 0) return std::nullopt;  // the world has no joint
-  return id;
+  if (name.empty()) return std::nullopt;  // the world's placeholder joint (index 0) is unnamed
+  return find(joint_index_, name);
 }
 Model Model::withInertia(int body, const Inertia& inertia) const {
   Model m = *this;
@@ -42,9 +52,7 @@ Model Model::withInertia(int body, const Inertia& inertia) const {
   return m;
 }
 
-std::optional<int> Model::frameId(std::string_view name) const {
-  return findByName(frames_, name, [](const Frame& f) -> const std::string& { return f.name; });
-}
+std::optional<int> Model::frameId(std::string_view name) const { return find(frame_index_, name); }
 
 VectorX Model::neutralConfiguration() const {
   VectorX q = VectorX::Zero(nq_);

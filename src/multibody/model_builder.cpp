@@ -1,6 +1,6 @@
 #include "freefloat/multibody/model_builder.hpp"
 
-#include <functional>
+#include <vector>
 
 namespace freefloat {
 
@@ -60,6 +60,18 @@ int ModelBuilder::addFixedBody(const std::string& name, int parent, const Transf
   return static_cast<int>(ids_.size()) - 1;
 }
 
+const Inertia& ModelBuilder::bodyInertia(int id) const {
+  if (id < 0 || id >= static_cast<int>(ids_.size()))
+    throw ModelError("unknown body id " + std::to_string(id));
+  return nodes_[ids_[id].body].inertia;
+}
+
+void ModelBuilder::setBodyInertia(int id, const Inertia& inertia) {
+  if (id < 0 || id >= static_cast<int>(ids_.size()) || ids_[id].body == 0)
+    throw ModelError("body id " + std::to_string(id) + " is not a moving body");
+  nodes_[ids_[id].body].inertia = inertia;
+}
+
 void ModelBuilder::addFrame(const std::string& name, int body, const Transform& X_BF) {
   if (body < 0 || body >= static_cast<int>(ids_.size()))
     throw ModelError("frame '" + name + "': unknown body id " + std::to_string(body));
@@ -72,15 +84,19 @@ Model ModelBuilder::build() const {
   std::vector<std::vector<int>> children(n);
   for (int i = 1; i < n; ++i) children[nodes_[i].parent].push_back(i);
 
-  // Depth-first order, children in insertion order: a subtree is then contiguous.
+  // Depth-first order, children in insertion order: a subtree is then contiguous. An explicit
+  // stack, not recursion: a 20 000-link chain would overflow the call stack.
   std::vector<int> order;         // new index → node
   std::vector<int> index(n, -1);  // node → new index
-  std::function<void(int)> visit = [&](int node) {
+  order.reserve(n);
+  std::vector<int> stack = {0};
+  while (!stack.empty()) {
+    const int node = stack.back();
+    stack.pop_back();
     index[node] = static_cast<int>(order.size());
     order.push_back(node);
-    for (int c : children[node]) visit(c);
-  };
-  visit(0);
+    for (auto c = children[node].rbegin(); c != children[node].rend(); ++c) stack.push_back(*c);
+  }
 
   Model m;
   m.name_ = name_;
@@ -152,6 +168,7 @@ Model ModelBuilder::build() const {
 
   m.frames_ = frames_;
   for (Frame& f : m.frames_) f.body = index[f.body];
+  m.indexNames();
   return m;
 }
 

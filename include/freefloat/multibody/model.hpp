@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "freefloat/multibody/joint.hpp"
@@ -73,6 +74,14 @@ class Model {
 
  private:
   friend class ModelBuilder;
+  /// Name → first index, so lookups in a loop over a large model stay O(1) each.
+  struct NameHash {
+    using is_transparent = void;
+    std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+  };
+  using NameIndex = std::unordered_map<std::string, int, NameHash, std::equal_to<>>;
+  void indexNames();
+
   std::string name_;
   int nq_ = 0, nv_ = 0;
   std::vector<Joint> joints_;            // (nbodies), joints_[0] is the world's placeholder
@@ -82,6 +91,7 @@ class Model {
   std::vector<int> parent_dof_;          // (nv)
   std::vector<int> dof_body_;            // (nv)
   std::vector<Frame> frames_;
+  NameIndex body_index_, joint_index_, frame_index_;
   Vector3 gravity_{0.0, 0.0, -9.81};
   double total_mass_ = 0.0;
   bool has_rotors_ = false;

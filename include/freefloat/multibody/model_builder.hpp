@@ -44,6 +44,12 @@ class ModelBuilder {
 
   void setGravity(const Vector3& g) { gravity_ = g; }
 
+  /// The inertia of the moving body that builder id `id` lives on, welded bodies merged, in
+  /// that body's frame; the world's is zero. For loaders that check or repair merged bodies.
+  [[nodiscard]] const Inertia& bodyInertia(int id) const;
+  /// Replaces that body's inertia (not the world's).
+  void setBodyInertia(int id, const Inertia& inertia);
+
   /// Checks and freezes the tree: bodies reordered depth-first (children in insertion
   /// order), indices assigned. Throws ModelError naming the offending body or joint.
   [[nodiscard]] Model build() const;
