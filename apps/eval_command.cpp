@@ -37,6 +37,11 @@ M (CRBA), nonlinear effects n = C(q,v)v + g(q), forward dynamics qdd = M^-1 (tau
 
 Options:
   --base fixed|planar|floating  How the URDF's root link joins the world (default fixed)
+  --min-mass KG                 Repair: a moving body lighter than this gets this mass
+  --min-inertia KGM2            Repair: each principal moment about a moving body's CoM at
+                                least this
+  --balance-inertia             Repair: principal moments breaking the triangle inequality
+                                become their mean (docs/urdf.md)
   --q a,b,...                   Configuration (nq numbers; free-flyer: x y z qx qy qz qw).
                                 Default: the neutral configuration
   --v a,b,...                   Velocity (nv numbers; free-flyer: linear, angular in the
@@ -53,7 +58,7 @@ joints' own springs, dampers and friction (tau_passive).
 
 struct EvalOptions {
   std::string model_path;
-  RootJoint root = RootJoint::Fixed;
+  UrdfOptions loader;
   std::optional<std::vector<double>> q, v, tau;
   std::optional<Vector3> gravity;
   bool json = false;
@@ -68,10 +73,18 @@ EvalOptions parseArguments(std::span<const std::string> args) {
     auto value = [&cursor] { return cursor.value(); };
     if (arg == "--base") {
       try {
-        o.root = parseRootJoint(value());
+        o.loader.root = parseRootJoint(value());
       } catch (const std::invalid_argument& e) {
         throw UsageError(std::string("--base: ") + e.what());
       }
+    } else if (arg == "--min-mass" || arg == "--min-inertia") {
+      const std::string text = value();
+      const auto x = parseList(arg, text);
+      if (x.size() != 1 || !(x[0] >= 0.0))
+        throw UsageError(arg + ": expected one number >= 0, got '" + text + "'");
+      (arg == "--min-mass" ? o.loader.min_mass : o.loader.min_inertia) = x[0];
+    } else if (arg == "--balance-inertia") {
+      o.loader.balance_inertia = true;
     } else if (arg == "--q") {
       o.q = parseList(arg, value());
     } else if (arg == "--v") {
@@ -88,8 +101,10 @@ EvalOptions parseArguments(std::span<const std::string> args) {
     } else if (arg == "--bench") {
       o.bench = true;
     } else if (cursor.isOption()) {
-      throw UsageError("unknown option '" + arg +
-                       "'; expected one of --base, --q, --v, --tau, --gravity, --json, --bench, --help");
+      throw UsageError(
+          "unknown option '" + arg +
+          "'; expected one of --base, --min-mass, --min-inertia, --balance-inertia, --q, --v, --tau, "
+          "--gravity, --json, --bench, --help");
     } else if (o.model_path.empty()) {
       o.model_path = arg;
     } else {
@@ -227,7 +242,7 @@ int evalCommand(std::span<const std::string> args) {
   }
   return runCommand("eval", [&] {
     const EvalOptions o = parseArguments(args);
-    Model model = loadUrdf(o.model_path, UrdfOptions{.root = o.root});
+    Model model = loadUrdf(o.model_path, o.loader);
     if (o.gravity) model = model.withGravity(*o.gravity);
     Data data(model);
     const int nq = model.nq(), nv = model.nv();

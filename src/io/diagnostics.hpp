@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_set>
 #include <vector>
 
 namespace freefloat::io_detail {
@@ -39,28 +40,36 @@ class Diagnostics {
     text += problem;
     if (!expected.empty()) text += "; expected " + std::string(expected);
     errors_.push_back(std::move(text));
+    kinds_.emplace_back(expected);
   }
 
   [[nodiscard]] bool empty() const { return errors_.empty(); }
   [[nodiscard]] std::size_t count() const { return errors_.size(); }
   [[nodiscard]] const std::string& source() const { return source_; }
 
-  /// All errors, one a line; long lists are cut so the first ones stay readable.
+  /// All errors, one a line; long lists are cut so the first ones stay readable, but the
+  /// first error of every kind (what it expected) is always shown, so a flood of one problem
+  /// does not hide another.
   [[nodiscard]] std::string text() const {
     constexpr std::size_t kShown = 20;
     std::string out;
-    for (std::size_t i = 0; i < errors_.size() && i < kShown; ++i) {
-      if (i > 0) out += '\n';
-      out += errors_[i];
+    std::unordered_set<std::string_view> kinds;
+    std::size_t shown = 0;
+    for (std::size_t i = 0; i < errors_.size(); ++i) {
+      if (!kinds.insert(kinds_[i]).second && i >= kShown) continue;
+      out += (shown == 0 ? "" : "\n") + errors_[i];
+      ++shown;
     }
-    if (errors_.size() > kShown)
-      out += "\n" + source_ + ": ... and " + std::to_string(errors_.size() - kShown) + " more errors";
+    if (errors_.size() > shown)
+      out += "\n" + source_ + ": ... and " + std::to_string(errors_.size() - shown) +
+             " more errors of the kinds above";
     return out;
   }
 
  private:
   std::string source_;
   std::vector<std::string> errors_;
+  std::vector<std::string> kinds_;  // per error: what it expected, which names its kind
 };
 
 /// Edit distance counting a swap of neighbours as one edit (optimal string alignment), for

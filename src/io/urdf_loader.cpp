@@ -13,7 +13,6 @@
 #include <array>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <iterator>
 #include <mutex>
 #include <tuple>
@@ -56,7 +55,8 @@ struct LinkRecord {
   std::string name;
   int line = 0;
   bool has_inertial = false;
-  int parent_joint = -1;  // index into UrdfScan::joints, −1 while none
+  int inertial_line = 0, inertia_line = 0;  // of its <inertial> and <inertia>, 0 if none
+  int parent_joint = -1;                    // index into UrdfScan::joints, −1 while none
 };
 
 struct JointRecord {
@@ -78,6 +78,9 @@ struct UrdfScan {
   std::unordered_map<std::string, int> link_index, joint_index;
   std::vector<std::vector<int>> child_joints;  // per link: joints in file order
   int root = -1;                               // link index
+  bool world_root = false;                     // the root link is named "world": the world itself
+  int base = -1;                               // the link a planar or floating root joint moves
+  int base_joint = -1;                         // world's fixed joint to `base`, or −1
 };
 
 enum class Sign { Any, NonNegative, Positive, NonZero };
@@ -129,6 +132,15 @@ class UrdfScanner {
     }
     if (scan_.links.empty() && diag_.empty())
       diag_.error(robot_where_, "has no <link>", "at least one <link name=\"...\">");
+    const std::size_t parts = std::max(scan_.links.size(), scan_.joints.size());
+    if (parts > static_cast<std::size_t>(kMaxUrdfLinks)) {
+      diag_.error(robot_where_,
+                  "has " + std::to_string(scan_.links.size()) + " links and " +
+                      std::to_string(scan_.joints.size()) + " joints, more than freefloat's limit of " +
+                      std::to_string(kMaxUrdfLinks),
+                  "at most " + std::to_string(kMaxUrdfLinks) + " links (kMaxUrdfLinks)");
+      tree_known_ = false;
+    }
     if (tree_known_) checkTree();
     return std::move(scan_);
   }
@@ -268,6 +280,9 @@ class UrdfScanner {
         }
         inertial_line = c->GetLineNum();
         link.has_inertial = true;
+        link.inertial_line = inertial_line;
+        if (const XMLElement* inertia = c->FirstChildElement("inertia"))
+          link.inertia_line = inertia->GetLineNum();
         scanInertial(*c, where);
       } else if (tag.starts_with(kExtensionPrefix)) {
         misplacedExtension(*c, where);
@@ -286,9 +301,11 @@ class UrdfScanner {
     for (const XMLElement* c = e.FirstChildElement(); c != nullptr; c = c->NextSiblingElement())
       checkTypo(*c, kInertialChildren, link);
 
-    constexpr std::string_view kMass = "a mass > 0 kg";
+    // Zero is allowed (URDF allows it; welded dummy links carry it): the mass a moving body
+    // needs is checked on the body, after its welded links are merged.
+    constexpr std::string_view kMass = "a mass >= 0 kg";
     if (const XMLElement* mass = e.FirstChildElement("mass"))
-      number(*mass, "value", Sign::Positive, {mass->GetLineNum(), link.element}, "mass", kMass);
+      number(*mass, "value", Sign::NonNegative, {mass->GetLineNum(), link.element}, "mass", kMass);
     else
       diag_.error(where, "<inertial> has no <mass>", "<mass value=\"...\"/> with " + std::string(kMass));
 
@@ -301,37 +318,14 @@ class UrdfScanner {
     const Where at{inertia->GetLineNum(), link.element};
     constexpr std::string_view kMoment = "a principal-axis moment of inertia >= 0 kg m^2";
     constexpr std::string_view kProduct = "a product of inertia in kg m^2";
-    const auto ixx = number(*inertia, "ixx", Sign::NonNegative, at, "ixx", kMoment);
-    const auto iyy = number(*inertia, "iyy", Sign::NonNegative, at, "iyy", kMoment);
-    const auto izz = number(*inertia, "izz", Sign::NonNegative, at, "izz", kMoment);
-    const auto ixy = number(*inertia, "ixy", Sign::Any, at, "ixy", kProduct);
-    const auto ixz = number(*inertia, "ixz", Sign::Any, at, "ixz", kProduct);
-    const auto iyz = number(*inertia, "iyz", Sign::Any, at, "iyz", kProduct);
-    if (!(ixx && iyy && izz && ixy && ixz && iyz)) return;
-    Matrix3 I;
-    I << *ixx, *ixy, *ixz, *ixy, *iyy, *iyz, *ixz, *iyz, *izz;
-    checkInertiaTensor(I, at);
-  }
-
-  /// A rigid body's inertia about its CoM is positive definite and its principal moments
-  /// obey the triangle inequality (each is an integral of r² minus one squared coordinate).
-  void checkInertiaTensor(const Matrix3& I, const Where& where) {
-    const Vector3 m =
-        Eigen::SelfAdjointEigenSolver<Matrix3>(I, Eigen::EigenvaluesOnly).eigenvalues();  // ascending
-    const std::string moments =
-        formatNumber(m[0]) + ", " + formatNumber(m[1]) + ", " + formatNumber(m[2]) + " kg m^2";
-    if (!(m[0] > 0.0)) {
-      diag_.error(where, "inertia is not positive definite (principal moments " + moments + ")",
-                  "a positive-definite inertia tensor about the centre of mass (every principal moment > 0)");
-      return;
-    }
-    // Relative slack for rounding: a flat plate has I_zz = I_xx + I_yy exactly.
-    constexpr double kTolerance = 1e-9;
-    if (m[2] > m[0] + m[1] + kTolerance * (m[0] + m[1] + m[2]))
-      diag_.error(where,
-                  "principal moments " + moments + " violate the triangle inequality (" + formatNumber(m[2]) +
-                      " > " + formatNumber(m[0]) + " + " + formatNumber(m[1]) + ")",
-                  "each principal moment <= the sum of the other two");
+    number(*inertia, "ixx", Sign::NonNegative, at, "ixx", kMoment);
+    number(*inertia, "iyy", Sign::NonNegative, at, "iyy", kMoment);
+    number(*inertia, "izz", Sign::NonNegative, at, "izz", kMoment);
+    number(*inertia, "ixy", Sign::Any, at, "ixy", kProduct);
+    number(*inertia, "ixz", Sign::Any, at, "ixz", kProduct);
+    number(*inertia, "iyz", Sign::Any, at, "iyz", kProduct);
+    // Positive definiteness and the triangle inequality are checked on the merged body: a
+    // welded link's singular or dummy tensor is harmless when the body it joins is physical.
   }
 
   // ---- joints ------------------------------------------------------------------------
@@ -379,8 +373,16 @@ class UrdfScanner {
         else
           extension(*c, where, joint);
       } else if (tag == "mimic") {
-        diag_.error({c->GetLineNum(), where.element}, "<mimic> is not supported",
-                    "independent joints (freefloat has no joint-coupling constraints)");
+        // Refused rather than approximated: following the leader exactly needs the leader's
+        // column to carry the follower's motion, which the tree's one-joint-per-body
+        // coordinates cannot express yet.
+        const char* leader = c->Attribute("joint");
+        const std::string who = leader != nullptr ? inQuotes(leader) : std::string("(no joint attribute)");
+        diag_.error({c->GetLineNum(), where.element},
+                    "<mimic> makes it follow joint " + who +
+                        " (q = multiplier * q_leader + offset), which freefloat does not support yet",
+                    "independent joints: remove the <mimic> to load " + inQuotes(joint.name) +
+                        " as a coordinate of its own");
       } else {
         checkTypo(*c, kJointChildren, where);
       }
@@ -461,18 +463,23 @@ class UrdfScanner {
     }
     const Where where{l->GetLineNum(), joint.element};
     const std::string unit = kind == UrdfJointKind::Prismatic ? "m" : "rad";
-    const bool need_position = bounded;
-    const auto lower = number(*l, "lower", Sign::Any, where, "lower limit",
-                              "a lower position limit in " + unit, need_position);
-    const auto upper = number(*l, "upper", Sign::Any, where, "upper limit",
-                              "an upper position limit in " + unit, need_position);
+    // URDF's defaults: a missing lower or upper is 0.
+    const auto lower =
+        number(*l, "lower", Sign::Any, where, "lower limit", "a lower position limit in " + unit, false)
+            .value_or(0.0);
+    const auto upper =
+        number(*l, "upper", Sign::Any, where, "upper limit", "an upper position limit in " + unit, false)
+            .value_or(0.0);
     number(*l, "effort", Sign::NonNegative, where, "effort limit",
            "an effort limit >= 0 (N m, or N for a prismatic joint)");
     number(*l, "velocity", Sign::NonNegative, where, "velocity limit",
            "a velocity limit >= 0 (rad/s, or m/s for a prismatic joint)");
-    if (bounded && lower && upper && *lower > *upper)
+    if (bounded && lower > upper)
       diag_.error(where,
-                  "lower limit " + formatNumber(*lower) + " is above upper limit " + formatNumber(*upper),
+                  "lower limit " + formatNumber(lower) + " is above upper limit " + formatNumber(upper) +
+                      (l->Attribute("lower") == nullptr || l->Attribute("upper") == nullptr
+                           ? " (URDF's default for a missing one is 0)"
+                           : ""),
                   "lower <= upper");
   }
 
@@ -659,47 +666,38 @@ class UrdfScanner {
       return;
     }
     scan_.root = roots[0];
-    checkMasses();
+    checkBase();
   }
 
-  /// Only a link that rides on a moving joint needs its own mass; a welded link adds its
-  /// mass to its parent's, and the world carries a fixed root.
-  void checkMasses() {
-    for (const JointRecord& j : scan_.joints) {
-      if (!isMoving(j.kind)) continue;
-      const LinkRecord& child = scan_.links[scan_.link_index.at(j.child)];
-      if (!child.has_inertial)
-        diag_.error(
-            {child.line, elementLabel("link", child.name)},
-            "has no <inertial>, but joint " + inQuotes(j.name) + " (line " + std::to_string(j.line) +
-                ") moves it",
-            "an <inertial> with a mass > 0 kg (only the root link, or a link welded by a fixed joint, "
-            "may omit it)");
-    }
+  /// A root link named "world" is the world (URDF's convention): under a moving base the
+  /// root joint moves the one link welded to it instead.
+  void checkBase() {
+    scan_.base = scan_.root;
+    const LinkRecord& root = scan_.links[scan_.root];
+    scan_.world_root = root.name == "world";
     if (options_.root == RootJoint::Fixed) return;
     const std::string base = rootJointWord(options_.root);
     if (const auto it = scan_.joint_index.find("root"); it != scan_.joint_index.end())
       diag_.error({scan_.joints[it->second].line, elementLabel("joint", "root")},
                   "the name 'root' is reserved for the " + base + " root joint", "another joint name");
-    // The base body is the root link with every link welded to it.
-    bool has_mass = false;
-    std::vector<int> stack = {scan_.root};
-    while (!stack.empty() && !has_mass) {
-      const int l = stack.back();
-      stack.pop_back();
-      has_mass = scan_.links[l].has_inertial;
-      for (int ji : scan_.child_joints[l])
-        if (scan_.joints[ji].kind == UrdfJointKind::Fixed)
-          stack.push_back(scan_.link_index.at(scan_.joints[ji].child));
+    if (!scan_.world_root) return;
+    const std::vector<int>& below = scan_.child_joints[scan_.root];
+    if (below.size() == 1 && scan_.joints[below[0]].kind == UrdfJointKind::Fixed) {
+      scan_.base_joint = below[0];
+      scan_.base = scan_.link_index.at(scan_.joints[below[0]].child);
+      return;
     }
-    if (!has_mass) {
-      const LinkRecord& root = scan_.links[scan_.root];
-      diag_.error({root.line, elementLabel("link", root.name)},
-                  "the root link has no <inertial> and no link with one is welded to it, but the " + base +
-                      " base joint moves it",
-                  "an <inertial> with a mass > 0 kg on the base link (the base of a " + base +
-                      " robot must have mass)");
-    }
+    std::string list;
+    for (std::size_t k = 0; k < below.size(); ++k)
+      list += (k == 0 ? "" : ", ") + inQuotes(scan_.joints[below[k]].name) + " (" +
+              scan_.joints[below[k]].type + ")";
+    diag_.error({root.line, elementLabel("link", root.name)},
+                "is the world (a root link named 'world' is URDF's name for it), which the " + base +
+                    " base joint cannot move, and it has " +
+                    (below.empty() ? std::string("no child joint")
+                                   : (below.size() == 1 ? "child joint " : "child joints ") + list),
+                "exactly one fixed joint from 'world' to the robot's base link, which the " + base +
+                    " root joint then moves (or --base fixed)");
   }
 
   Diagnostics& diag_;
@@ -833,6 +831,96 @@ JointSpec jointSpec(const urdf::Joint& j, const JointExtensions& x) {
   return spec;
 }
 
+/// A moving body of the model being built: the link it is named after, what moves it, and
+/// the links welded to it (for messages).
+struct BodyRecord {
+  int builder_id = 0;
+  int link = 0;
+  std::string moved_by;  // "joint 'j' (line 7)" or "the floating base joint"
+  std::vector<int> welded;
+};
+
+std::string bodyDescription(const BodyRecord& b, const UrdfScan& scan) {
+  std::string text = "the body of link " + inQuotes(scan.links[b.link].name);
+  if (b.welded.empty()) return text;
+  constexpr std::size_t kNamed = 4;
+  text += " (with the welded link" + std::string(b.welded.size() == 1 ? " " : "s ");
+  for (std::size_t k = 0; k < b.welded.size() && k < kNamed; ++k)
+    text += (k == 0 ? "" : ", ") + inQuotes(scan.links[b.welded[k]].name);
+  if (b.welded.size() > kNamed) text += " and " + std::to_string(b.welded.size() - kNamed) + " more";
+  return text + ")";
+}
+
+/// Repairs (when the options ask) and checks one merged moving body. A rigid body has a mass
+/// > 0 and an inertia about its CoM that is positive definite with principal moments obeying
+/// the triangle inequality (each is an integral of r² minus one squared coordinate).
+void checkBody(const BodyRecord& b, ModelBuilder& builder, const UrdfScan& scan, const UrdfOptions& o,
+               Diagnostics& diag) {
+  // Messages point at the body's own link: its <inertia> for the tensor, its <inertial> for the mass.
+  const LinkRecord& link = scan.links[b.link];
+  const Where mass_where{link.inertial_line > 0 ? link.inertial_line : link.line,
+                         elementLabel("link", link.name)};
+  const Where where{link.inertia_line > 0 ? link.inertia_line : mass_where.line, mass_where.element};
+  const Inertia& I = builder.bodyInertia(b.builder_id);
+  double mass = I.mass;
+  const Vector3 c = I.centerOfMass();  // the body origin when massless
+  const Eigen::SelfAdjointEigenSolver<Matrix3> eigen(I.rotationalAboutCenterOfMass());
+  Vector3 moments = eigen.eigenvalues();  // ascending
+  bool repaired = false;
+  if (o.min_mass > 0.0 && mass < o.min_mass) {
+    mass = o.min_mass;
+    repaired = true;
+  }
+  for (int k = 0; k < 3; ++k)
+    if (o.min_inertia > 0.0 && moments[k] < o.min_inertia) {
+      moments[k] = o.min_inertia;
+      repaired = true;
+    }
+  // Relative slack for rounding: a flat plate has I_zz = I_xx + I_yy exactly.
+  constexpr double kTolerance = 1e-9;
+  const auto breaks_triangle = [&](const Vector3& m) {
+    return m[2] > m[0] + m[1] + kTolerance * (m[0] + m[1] + m[2]);
+  };
+  if (o.balance_inertia && breaks_triangle(moments)) {
+    moments.setConstant(moments.mean());
+    repaired = true;
+  }
+  if (repaired) {  // in the same principal axes (columns of V, paired with `moments`)
+    const Matrix3& V = eigen.eigenvectors();
+    builder.setBodyInertia(b.builder_id,
+                           Inertia::fromCenterOfMass(mass, c, V * moments.asDiagonal() * V.transpose()));
+    std::sort(moments.begin(), moments.end());
+  }
+
+  const std::string body = bodyDescription(b, scan);
+  if (!(mass > 0.0)) {
+    diag.error(mass_where, body + " has no mass, but " + b.moved_by + " moves it",
+               "a mass > 0 kg in the <inertial> of this link or of a link welded to it (or "
+               "UrdfOptions::min_mass, the least mass a moving body gets)");
+    return;
+  }
+  const std::string shown = formatNumber(moments[0]) + ", " + formatNumber(moments[1]) + ", " +
+                            formatNumber(moments[2]) + " kg m^2";
+  if (!(moments[0] > 0.0)) {
+    diag.error(where,
+               body +
+                   " has an inertia about its centre of mass that is not positive definite (principal "
+                   "moments " +
+                   shown + "), but " + b.moved_by + " moves it",
+               "every principal moment > 0 (or UrdfOptions::min_inertia, the least principal moment a "
+               "moving body gets)");
+    return;
+  }
+  if (breaks_triangle(moments))
+    diag.error(where,
+               body + " has principal moments " + shown +
+                   " about its centre of mass that violate the triangle inequality (" +
+                   formatNumber(moments[2]) + " > " + formatNumber(moments[0]) + " + " +
+                   formatNumber(moments[1]) + ")",
+               "each principal moment <= the sum of the other two (or UrdfOptions::balance_inertia, which "
+               "replaces such moments by their mean)");
+}
+
 Model buildModel(const urdf::ModelInterface& urdf_model, const UrdfScan& scan, const UrdfOptions& options,
                  Diagnostics& diag) {
   const Where robot{scan.robot_line, elementLabel("robot", scan.robot_name)};
@@ -845,54 +933,86 @@ Model buildModel(const urdf::ModelInterface& urdf_model, const UrdfScan& scan, c
   if (!root || root->name != root_name)
     fail("liburdfdom found root link " + inQuotes(root ? root->name : "") + ", the checks found " +
          inQuotes(root_name));
+  const auto urdfLink = [&](int l) -> const urdf::Link& {
+    const urdf::LinkConstSharedPtr link = urdf_model.getLink(scan.links[l].name);
+    if (!link) fail("liburdfdom lost link " + inQuotes(scan.links[l].name));
+    return *link;
+  };
+  const auto urdfJoint = [&](int j) -> const urdf::Joint& {
+    const urdf::JointConstSharedPtr joint = urdf_model.getJoint(scan.joints[j].name);
+    if (!joint) fail("liburdfdom lost joint " + inQuotes(scan.joints[j].name));
+    return *joint;
+  };
 
   ModelBuilder builder(scan.robot_name);
-  int root_id = 0;
-  switch (options.root) {
-    case RootJoint::Fixed:
-      root_id = builder.addFixedBody(root->name, 0, Transform::Identity(), linkInertia(*root));
-      break;
-    case RootJoint::Planar:
-    case RootJoint::FreeFlyer: {
+  std::vector<BodyRecord> bodies;
+  std::vector<int> body_of = {-1};  // builder id → index in `bodies`, −1 for the world
+  // Depth first, children in the order their joints appear in the file (urdfdom keeps them
+  // sorted by name), so that q follows the file. An explicit stack of (joint, parent builder
+  // id), not recursion: a 20 000-link chain would overflow the call stack.
+  std::vector<std::pair<int, int>> stack;
+  const auto pushChildren = [&](int link, int id) {
+    const std::vector<int>& joints = scan.child_joints[link];
+    for (auto j = joints.rbegin(); j != joints.rend(); ++j) stack.emplace_back(*j, id);
+  };
+  try {
+    if (options.root == RootJoint::Fixed) {
+      int root_id = 0;  // a root link named "world" is the world
+      if (!scan.world_root) {
+        root_id = builder.addFixedBody(root->name, 0, Transform::Identity(), linkInertia(*root));
+        body_of.push_back(-1);
+      }
+      pushChildren(scan.root, root_id);
+    } else {
       JointSpec spec;
       spec.name = "root";
       spec.type = options.root == RootJoint::Planar ? JointType::Planar : JointType::FreeFlyer;
-      root_id = builder.addBody(root->name, 0, spec, linkInertia(*root));
-      break;
+      if (scan.base_joint >= 0)  // world ─fixed→ base: the base starts where the file puts it
+        spec.placement = toTransform(urdfJoint(scan.base_joint).parent_to_joint_origin_transform);
+      const urdf::Link& base = urdfLink(scan.base);
+      body_of.push_back(0);
+      bodies.push_back({builder.addBody(base.name, 0, spec, linkInertia(base)),
+                        scan.base,
+                        "the " + rootJointWord(options.root) + " base joint",
+                        {}});
+      pushChildren(scan.base, bodies.back().builder_id);
     }
-  }
-
-  // Depth first, children in the order their joints appear in the file (urdfdom keeps
-  // them sorted by name), so that q follows the file.
-  const std::function<void(const urdf::Link&, int)> visit = [&](const urdf::Link& link, int id) {
-    std::vector<urdf::JointSharedPtr> joints = link.child_joints;
-    std::sort(joints.begin(), joints.end(), [&](const auto& a, const auto& b) {
-      return scan.joint_index.at(a->name) < scan.joint_index.at(b->name);
-    });
-    for (const auto& j : joints) {
-      urdf::LinkConstSharedPtr child = urdf_model.getLink(j->child_link_name);
-      if (!child) fail("liburdfdom lost link " + inQuotes(j->child_link_name));
-      const JointRecord& record = scan.joints[scan.joint_index.at(j->name)];
+    while (!stack.empty()) {
+      const auto [ji, parent_id] = stack.back();
+      stack.pop_back();
+      const JointRecord& record = scan.joints[ji];
+      const urdf::Joint& j = urdfJoint(ji);
+      const int child = scan.link_index.at(record.child);
+      const urdf::Link& child_link = urdfLink(child);
       int child_id = 0;
-      switch (j->type) {
-        case urdf::Joint::FIXED:
-          child_id = builder.addFixedBody(child->name, id, toTransform(j->parent_to_joint_origin_transform),
-                                          linkInertia(*child));
+      switch (j.type) {
+        case urdf::Joint::FIXED: {
+          child_id =
+              builder.addFixedBody(child_link.name, parent_id,
+                                   toTransform(j.parent_to_joint_origin_transform), linkInertia(child_link));
+          const int owner = body_of[parent_id];
+          body_of.push_back(owner);
+          if (owner >= 0) bodies[owner].welded.push_back(child);
           break;
+        }
         case urdf::Joint::REVOLUTE:
         case urdf::Joint::CONTINUOUS:
         case urdf::Joint::PRISMATIC:
-          child_id = builder.addBody(child->name, id, jointSpec(*j, record.extensions), linkInertia(*child));
+          child_id = builder.addBody(child_link.name, parent_id, jointSpec(j, record.extensions),
+                                     linkInertia(child_link));
+          body_of.push_back(static_cast<int>(bodies.size()));
+          bodies.push_back({child_id,
+                            child,
+                            "joint " + inQuotes(record.name) + " (line " + std::to_string(record.line) + ")",
+                            {}});
           break;
         default:
-          fail("joint " + inQuotes(j->name) + " has a type the checks should have rejected");
+          fail("joint " + inQuotes(j.name) + " has a type the checks should have rejected");
       }
-      visit(*child, child_id);
+      pushChildren(child, child_id);
     }
-  };
-
-  try {
-    visit(*root, root_id);
+    for (const BodyRecord& b : bodies) checkBody(b, builder, scan, options, diag);
+    if (!diag.empty()) throw UrdfError(diag.text());
     return builder.build();
   } catch (const ModelError& e) {
     fail(std::string("the model cannot be built: ") + e.what());
@@ -900,10 +1020,21 @@ Model buildModel(const urdf::ModelInterface& urdf_model, const UrdfScan& scan, c
   return Model{};  // not reached: fail() throws
 }
 
+/// urdfdom's links own their children: dropping a long chain would recurse once per link,
+/// deep enough to overflow the stack. Cutting the links first leaves the map the only owner.
+void releaseFlat(urdf::ModelInterface& model) {
+  for (auto& [name, link] : model.links_) link->child_links.clear();
+}
+
 }  // namespace
 
 Model loadUrdfString(const std::string& xml, const UrdfOptions& options, const std::string& source) {
   Diagnostics diag(source);
+  for (const auto& [name, value] :
+       {std::pair{"min_mass", options.min_mass}, {"min_inertia", options.min_inertia}})
+    if (!(value >= 0.0 && std::isfinite(value)))
+      throw UrdfError(source + ": UrdfOptions::" + name + " is " + formatNumber(value) +
+                      "; expected a finite value >= 0");
   tinyxml2::XMLDocument doc;
   if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) {
     diag.error({doc.ErrorLineNum(), ""}, xmlProblem(doc), "well-formed XML");
@@ -921,6 +1052,7 @@ Model loadUrdfString(const std::string& xml, const UrdfOptions& options, const s
   UrdfScan scan = UrdfScanner(diag, options).scan(*robot);
   if (!diag.empty()) throw UrdfError(diag.text());
   const urdf::ModelInterfaceSharedPtr urdf_model = parseWithUrdfdom(xml, scan, diag);
+  if (urdf_model) releaseFlat(*urdf_model);
   if (!diag.empty()) throw UrdfError(diag.text());
   return buildModel(*urdf_model, scan, options, diag);
 }

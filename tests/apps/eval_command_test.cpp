@@ -2,6 +2,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -114,6 +116,24 @@ TEST(EvalCommand, ABadBaseAndANonUnitQuaternionAreUsageErrors) {
                    " --base floating --q 0,0,0,0,0,0,2,0,0,0,0,0,0");
   EXPECT_EQ(r.status, 2);
   EXPECT_THAT(r.out, HasSubstr("expected a unit quaternion"));
+}
+
+TEST(EvalCommand, RepairOptionsLoadAMasslessArm) {
+  const auto path = std::filesystem::temp_directory_path() / "freefloat_eval_massless.urdf";
+  std::ofstream(path) << R"(<robot name="r"><link name="base"/>
+<joint name="j" type="continuous"><parent link="base"/><child link="arm"/></joint>
+<link name="arm"/></robot>
+)";
+  CommandResult r = runFreefloat("eval " + path.string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.out, HasSubstr("UrdfOptions::min_mass"));
+  r = runFreefloat("eval " + path.string() + " --min-mass 0.5 --min-inertia 1e-4 --balance-inertia");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("moving mass 0.5 kg"));
+  r = runFreefloat("eval " + path.string() + " --min-mass -1");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.out, HasSubstr("--min-mass: expected one number >= 0, got '-1'"));
+  std::filesystem::remove(path);
 }
 
 TEST(EvalCommand, AMissingModelFileFailsWithItsPath) {

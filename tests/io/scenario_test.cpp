@@ -522,7 +522,8 @@ TEST(ScenarioPartsErrors, APartThatFailsToLoadPassesItsErrorThrough) {
     error = e.what();
   }
   EXPECT_THAT(error, HasSubstr("s.yaml:4:13: plant.parts[1].urdf: cannot be loaded: "));
-  EXPECT_THAT(error, HasSubstr("bad.urdf:52: <link 'sr_link1'>: principal moments"));
+  EXPECT_THAT(error,
+              HasSubstr("bad.urdf:52: <link 'sr_link1'>: the body of link 'sr_link1' has principal moments"));
   EXPECT_THAT(error, HasSubstr("violate the triangle inequality"));
 }
 

@@ -379,12 +379,13 @@ TEST_F(UrdfLoader, ADocumentWithoutRobotIsRejected) {
 
 TEST_F(UrdfLoader, ALinkMovedByAJointNeedsAnInertial) {
   const std::string xml = baseAnd("  <link name=\"arm\"/>\n");
-  EXPECT_THAT(
-      loadError(xml),
-      HasSubstr(at(xml, "<link name=\"arm\"") + "<link 'arm'>: has no <inertial>, but joint 'j' (line " +
-                std::to_string(lineOf(xml, "<joint")) +
-                ") moves it; expected an <inertial> with a mass > 0 kg (only the root link, "
-                "or a link welded by a fixed joint, may omit it)"));
+  EXPECT_THAT(loadError(xml),
+              HasSubstr(at(xml, "<link name=\"arm\"") +
+                        "<link 'arm'>: the body of link 'arm' has no mass, but joint 'j' (line " +
+                        std::to_string(lineOf(xml, "<joint")) +
+                        ") moves it; expected a mass > 0 kg in the <inertial> of this link or of "
+                        "a link welded to it (or UrdfOptions::min_mass, the least mass a moving "
+                        "body gets)"));
 }
 
 TEST_F(UrdfLoader, AMissingMassIsRejected) {
@@ -392,27 +393,28 @@ TEST_F(UrdfLoader, AMissingMassIsRejected) {
                                   "\n    </inertial>\n  </link>\n");
   EXPECT_THAT(loadError(xml), HasSubstr(at(xml, "<inertial>", "name=\"arm\"") +
                                         "<link 'arm'>: <inertial> has no <mass>; expected "
-                                        "<mass value=\"...\"/> with a mass > 0 kg"));
+                                        "<mass value=\"...\"/> with a mass >= 0 kg"));
   const std::string no_value = baseAnd(linkWith("arm", "<mass/>", kUnitInertia));
   EXPECT_THAT(loadError(no_value),
               HasSubstr(at(no_value, "<mass/>") +
-                        "<link 'arm'>: <mass> has no value attribute; expected a mass > 0 kg"));
+                        "<link 'arm'>: <mass> has no value attribute; expected a mass >= 0 kg"));
 }
 
 TEST_F(UrdfLoader, ANegativeOrZeroMassIsRejected) {
   const std::string negative = baseAnd(linkWith("arm", R"(<mass value="-1"/>)", kUnitInertia));
   EXPECT_THAT(loadError(negative), HasSubstr(at(negative, "<mass", "name=\"arm\"") +
-                                             "<link 'arm'>: mass -1 is negative; expected a mass > 0 kg"));
+                                             "<link 'arm'>: mass -1 is negative; expected a mass >= 0 kg"));
+  // A zero mass is URDF; a moving body without mass is not (checked on the merged body).
   const std::string zero = baseAnd(linkWith("arm", R"(<mass value="0"/>)", kUnitInertia));
-  EXPECT_THAT(loadError(zero), HasSubstr(at(zero, "<mass", "name=\"arm\"") +
-                                         "<link 'arm'>: mass 0 is not positive; expected a mass > 0 kg"));
+  EXPECT_THAT(loadError(zero), HasSubstr(at(zero, "<inertial>", "name=\"arm\"") +
+                                         "<link 'arm'>: the body of link 'arm' has no mass, but joint 'j'"));
 }
 
 TEST_F(UrdfLoader, ANonNumericNumberIsRejected) {
   const std::string mass = baseAnd(linkWith("arm", R"(<mass value="heavy"/>)", kUnitInertia));
   EXPECT_THAT(loadError(mass),
               HasSubstr(at(mass, "<mass", "name=\"arm\"") +
-                        "<link 'arm'>: mass 'heavy' is not a number; expected a mass > 0 kg"));
+                        "<link 'arm'>: mass 'heavy' is not a number; expected a mass >= 0 kg"));
   const std::string origin = baseAnd(link("arm"), R"(<origin xyz="0 a 0"/>)");
   EXPECT_THAT(loadError(origin),
               HasSubstr(at(origin, "<origin") + "<joint 'j'>: origin xyz '0 a 0' is not three numbers "
@@ -423,7 +425,7 @@ TEST_F(UrdfLoader, ANonNumericNumberIsRejected) {
                                                    "expected three numbers roll pitch yaw in rad"));
   const std::string infinite = baseAnd(linkWith("arm", R"(<mass value="inf"/>)", kUnitInertia));
   EXPECT_THAT(loadError(infinite),
-              HasSubstr("<link 'arm'>: mass 'inf' is not finite; expected a mass > 0 kg"));
+              HasSubstr("<link 'arm'>: mass 'inf' is not finite; expected a mass >= 0 kg"));
 }
 
 TEST_F(UrdfLoader, NegativeFrictionAndMomentsAreRejected) {
@@ -447,19 +449,22 @@ TEST_F(UrdfLoader, AnInertiaThatIsNotPositiveDefiniteIsRejected) {
   const std::string xml =
       baseAnd(linkWith("arm", R"(<mass value="1"/>)",
                        R"(<inertia ixx="0.01" ixy="0.02" ixz="0" iyy="0.01" iyz="0" izz="0.01"/>)"));
-  EXPECT_THAT(loadError(xml), HasSubstr(at(xml, "<inertia ", "name=\"arm\"") +
-                                        "<link 'arm'>: inertia is not positive definite "
-                                        "(principal moments -0.01, 0.01, 0.03 kg m^2); expected a "
-                                        "positive-definite inertia tensor about the centre of mass"));
+  EXPECT_THAT(loadError(xml),
+              HasSubstr(at(xml, "<inertia ", "name=\"arm\"") +
+                        "<link 'arm'>: the body of link 'arm' has an inertia about its centre "
+                        "of mass that is not positive definite (principal moments -0.01, 0.01, "
+                        "0.03 kg m^2), but joint 'j' (line 3) moves it; expected every principal "
+                        "moment > 0"));
 }
 
 TEST_F(UrdfLoader, AnInertiaViolatingTheTriangleInequalityIsRejected) {
   const std::string xml = baseAnd(linkWith(
       "arm", R"(<mass value="1"/>)", R"(<inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="1"/>)"));
-  EXPECT_THAT(loadError(xml), HasSubstr(at(xml, "<inertia ", "name=\"arm\"") +
-                                        "<link 'arm'>: principal moments 0.1, 0.1, 1 kg m^2 "
-                                        "violate the triangle inequality (1 > 0.1 + 0.1); expected "
-                                        "each principal moment <= the sum of the other two"));
+  EXPECT_THAT(loadError(xml),
+              HasSubstr(at(xml, "<inertia ", "name=\"arm\"") +
+                        "<link 'arm'>: the body of link 'arm' has principal moments 0.1, 0.1, 1 "
+                        "kg m^2 about its centre of mass that violate the triangle inequality (1 > "
+                        "0.1 + 0.1); expected each principal moment <= the sum of the other two"));
 }
 
 TEST_F(UrdfLoader, DuplicateLinkAndJointNamesAreRejected) {
@@ -570,9 +575,8 @@ TEST_F(UrdfLoader, AMassiveRootIsNeededForAPlanarOrFloatingBase) {
   EXPECT_EQ(loadUrdfString(xml, {}, kSource).nv(), 1);  // a fixed base may be massless
   EXPECT_THAT(
       loadError(xml, {.root = RootJoint::Planar}),
-      HasSubstr("test.urdf:2: <link 'base'>: the root link has no <inertial> and no link with one is welded "
-                "to it, but the planar base joint moves it; expected an <inertial> with a mass > 0 kg on the "
-                "base link"));
+      HasSubstr("test.urdf:2: <link 'base'>: the body of link 'base' has no mass, but the planar base joint "
+                "moves it; expected a mass > 0 kg in the <inertial> of this link or of a link welded to it"));
   EXPECT_THAT(loadError(xml, {.root = RootJoint::FreeFlyer}),
               HasSubstr("but the floating base joint moves it"));
 }
@@ -677,10 +681,11 @@ TEST_F(UrdfLoader, AllErrorsOfAFileAreReportedTogether) {
   const std::string xml =
       robot(link("base") + joint("j1", "continuous", "base", "a") +
             linkWith("a", R"(<mass value="-1"/>)", kUnitInertia) + joint("j2", "continuous", "a", "b") +
-            linkWith("b", R"(<mass value="0"/>)", kUnitInertia));
+            linkWith("b", R"(<mass value="x"/>)", kUnitInertia));
   const std::string message = loadError(xml);
   EXPECT_THAT(message, HasSubstr(at(xml, "<mass value=\"-1\"") + "<link 'a'>: mass -1 is negative"));
-  EXPECT_THAT(message, HasSubstr("\n" + at(xml, "<mass value=\"0\"") + "<link 'b'>: mass 0 is not positive"));
+  EXPECT_THAT(message,
+              HasSubstr("\n" + at(xml, "<mass value=\"x\"") + "<link 'b'>: mass 'x' is not a number"));
 }
 
 TEST(ParseRootJoint, ReadsTheThreeBaseWordsAndRejectsOthers) {

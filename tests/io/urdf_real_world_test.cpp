@@ -63,33 +63,36 @@ std::string joint(const std::string& name, const std::string& type, const std::s
 
 const std::string kAxisZ = R"(<axis xyz="0 0 1"/>)";
 
-Matrix3 steiner(double m, const Vector3& c) { return m * (c.squaredNorm() * Matrix3::Identity() - c * c.transpose()); }
+Matrix3 steiner(double m, const Vector3& c) {
+  return m * (c.squaredNorm() * Matrix3::Identity() - c * c.transpose());
+}
 
 // ---- (a) zero-mass inertials on welded links and on the fixed root ----------------------------
 
 TEST_F(UrdfRealWorld, AZeroMassInertialOnAWeldedLinkOrTheFixedRootLoads) {
   // UR and Panda style: a massless base_link, a massless "base" frame welded to it, a massless
   // tool0 at the end; the arm's bodies are unchanged by them.
-  const std::string xml = robot(link("base_link", "0", "0 0 0", "0 0 0 0 0 0") +
-                                joint("base_weld", "fixed", "base_link", "base") +
-                                link("base", "0", "0 0 0", "0 0 0 0 0 0") +
-                                joint("shoulder", "continuous", "base_link", "arm", kAxisZ) +
-                                link("arm", "2", "0.1 0 0") + joint("tool_weld", "fixed", "arm", "tool0") +
-                                link("tool0", "0", "0 0 0", "0 0 0 0 0 0"));
+  const std::string xml =
+      robot(link("base_link", "0", "0 0 0", "0 0 0 0 0 0") +
+            joint("base_weld", "fixed", "base_link", "base") + link("base", "0", "0 0 0", "0 0 0 0 0 0") +
+            joint("shoulder", "continuous", "base_link", "arm", kAxisZ) + link("arm", "2", "0.1 0 0") +
+            joint("tool_weld", "fixed", "arm", "tool0") + link("tool0", "0", "0 0 0", "0 0 0 0 0 0"));
   const Model model = loadUrdfString(xml, {}, kSource);
   ASSERT_EQ(model.nv(), 1);
   const Inertia& arm = model.inertia(model.bodyId("arm").value());
   EXPECT_DOUBLE_EQ(arm.mass, 2.0);
   EXPECT_TRUE(arm.centerOfMass().isApprox(Vector3(0.1, 0, 0), 1e-15));
   EXPECT_TRUE(arm.rotationalAboutCenterOfMass().isApprox(0.01 * Matrix3::Identity(), 1e-14));
-  for (const char* frame : {"base_link", "base", "tool0"}) EXPECT_TRUE(model.frameId(frame).has_value()) << frame;
+  for (const char* frame : {"base_link", "base", "tool0"})
+    EXPECT_TRUE(model.frameId(frame).has_value()) << frame;
 }
 
 TEST_F(UrdfRealWorld, AMassiveLinkWeldedToAMasslessFloatingBaseGivesTheBaseItsMass) {
   // Talos style: a massless base_link under a floating base, carried by a welded torso.
-  const std::string xml = robot(link("base_link", "0", "0 0 0", "0 0 0 0 0 0") +
-                                joint("torso_weld", "fixed", "base_link", "torso", R"(<origin xyz="0 0 0.2"/>)") +
-                                link("torso", "10", "0 0 0.1", "0.2 0.3 0.4 0 0 0"));
+  const std::string xml =
+      robot(link("base_link", "0", "0 0 0", "0 0 0 0 0 0") +
+            joint("torso_weld", "fixed", "base_link", "torso", R"(<origin xyz="0 0 0.2"/>)") +
+            link("torso", "10", "0 0 0.1", "0.2 0.3 0.4 0 0 0"));
   const Model model = loadUrdfString(xml, {.root = RootJoint::FreeFlyer}, kSource);
   ASSERT_EQ(model.nv(), 6);
   const Inertia& base = model.inertia(1);
@@ -103,10 +106,10 @@ TEST_F(UrdfRealWorld, AMassiveLinkWeldedToAMasslessFloatingBaseGivesTheBaseItsMa
 
 TEST_F(UrdfRealWorld, APointMassOnAWeldedLinkMergesIntoItsBody) {
   // A sensor or a gripper's dummy mass: mass, no inertia.
-  const std::string xml = robot(bareLink("base") + joint("j", "continuous", "base", "arm", kAxisZ) +
-                                link("arm", "1", "0.1 0 0") +
-                                joint("sensor_weld", "fixed", "arm", "sensor", R"(<origin xyz="0.3 0 0"/>)") +
-                                link("sensor", "0.5", "0 0 0", "0 0 0 0 0 0"));
+  const std::string xml =
+      robot(bareLink("base") + joint("j", "continuous", "base", "arm", kAxisZ) + link("arm", "1", "0.1 0 0") +
+            joint("sensor_weld", "fixed", "arm", "sensor", R"(<origin xyz="0.3 0 0"/>)") +
+            link("sensor", "0.5", "0 0 0", "0 0 0 0 0 0"));
   const Model model = loadUrdfString(xml, {}, kSource);
   const Inertia& arm = model.inertia(1);
   EXPECT_DOUBLE_EQ(arm.mass, 1.5);
@@ -126,7 +129,8 @@ TEST_F(UrdfRealWorld, SingularDummyInertiasOnWeldedLinksAreCheckedOnTheMergedBod
   const std::string dummy = "1e-6 1e-6 1e-6 1e-6 1e-6 1e-6";
   const std::string xml =
       robot(link("base", "1e-3", "0 0 0", dummy) + joint("j", "continuous", "base", "arm", kAxisZ) +
-            link("arm", "1", "0 0 0") + joint("weld", "fixed", "arm", "flange") + link("flange", "1e-3", "0 0 0", dummy));
+            link("arm", "1", "0 0 0") + joint("weld", "fixed", "arm", "flange") +
+            link("flange", "1e-3", "0 0 0", dummy));
   const Model model = loadUrdfString(xml, {}, kSource);
   const Inertia& arm = model.inertia(1);
   EXPECT_DOUBLE_EQ(arm.mass, 1.001);
@@ -137,21 +141,23 @@ TEST_F(UrdfRealWorld, SingularDummyInertiasOnWeldedLinksAreCheckedOnTheMergedBod
   // The same tensor on the moving body itself is refused, naming the repair.
   const std::string alone = robot(bareLink("base") + joint("j", "continuous", "base", "arm", kAxisZ) +
                                   link("arm", "1", "0 0 0", dummy));
+  EXPECT_THAT(
+      loadError(alone),
+      HasSubstr("real.urdf:" + std::to_string(lineOf(alone, "<link name=\"arm\"") + 1) +
+                ": <link 'arm'>: the body of link 'arm' has an inertia about its centre of mass that is "
+                "not positive definite (principal moments "));
   EXPECT_THAT(loadError(alone),
-              HasSubstr("real.urdf:" + std::to_string(lineOf(alone, "<link name=\"arm\"")) +
-                        ": <link 'arm'>: the body of link 'arm' has an inertia about its centre of mass that is "
-                        "not positive definite (principal moments "));
-  EXPECT_THAT(loadError(alone), HasSubstr("but joint 'j' (line 3) moves it; expected every principal moment > 0 "
-                                          "(or UrdfOptions::min_inertia, the least principal moment a moving body "
-                                          "gets)"));
+              HasSubstr("but joint 'j' (line 3) moves it; expected every principal moment > 0 "
+                        "(or UrdfOptions::min_inertia, the least principal moment a moving body "
+                        "gets)"));
 }
 
 // ---- (d) <limit> without lower and upper ----------------------------------------------------
 
 TEST_F(UrdfRealWorld, ALimitWithoutLowerAndUpperTakesUrdfsDefaultsOfZero) {
-  const std::string xml = robot(bareLink("base") +
-                                joint("j", "revolute", "base", "arm", R"(<limit effort="10" velocity="2"/>)") +
-                                link("arm", "1"));
+  const std::string xml =
+      robot(bareLink("base") + joint("j", "revolute", "base", "arm", R"(<limit effort="10" velocity="2"/>)") +
+            link("arm", "1"));
   const Model model = loadUrdfString(xml, {}, kSource);
   const JointLimits& limits = model.joint(1).limits;
   EXPECT_EQ(limits.lower, 0.0);
@@ -159,20 +165,21 @@ TEST_F(UrdfRealWorld, ALimitWithoutLowerAndUpperTakesUrdfsDefaultsOfZero) {
   EXPECT_EQ(limits.effort, 10.0);
   EXPECT_EQ(limits.velocity, 2.0);
 
-  const std::string lower_only = robot(
-      bareLink("base") +
-      joint("j", "revolute", "base", "arm", R"(<limit lower="0.5" effort="10" velocity="2"/>)") + link("arm", "1"));
-  EXPECT_THAT(loadError(lower_only), HasSubstr("real.urdf:3: <joint 'j'>: lower limit 0.5 is above upper limit 0 "
-                                               "(URDF's default for a missing one is 0); expected lower <= upper"));
+  const std::string lower_only =
+      robot(bareLink("base") +
+            joint("j", "revolute", "base", "arm", R"(<limit lower="0.5" effort="10" velocity="2"/>)") +
+            link("arm", "1"));
+  EXPECT_THAT(loadError(lower_only),
+              HasSubstr("real.urdf:3: <joint 'j'>: lower limit 0.5 is above upper limit 0 "
+                        "(URDF's default for a missing one is 0); expected lower <= upper"));
 }
 
 // ---- (e) a root link named world -------------------------------------------------------------
 
-const std::string kOnWorld = robot(bareLink("world") +
-                                   joint("world_joint", "fixed", "world", "base_link",
-                                         R"(<origin xyz="0 0 0.5"/>)") +
-                                   link("base_link", "3", "0 0 0.1") +
-                                   joint("j", "continuous", "base_link", "arm", kAxisZ) + link("arm", "1"));
+const std::string kOnWorld = robot(
+    bareLink("world") + joint("world_joint", "fixed", "world", "base_link", R"(<origin xyz="0 0 0.5"/>)") +
+    link("base_link", "3", "0 0 0.1") + joint("j", "continuous", "base_link", "arm", kAxisZ) +
+    link("arm", "1"));
 
 TEST_F(UrdfRealWorld, ARootLinkNamedWorldIsTheWorldUnderAFixedBase) {
   const Model model = loadUrdfString(kOnWorld, {}, kSource);
@@ -180,7 +187,8 @@ TEST_F(UrdfRealWorld, ARootLinkNamedWorldIsTheWorldUnderAFixedBase) {
   EXPECT_EQ(model.nbodies(), 2);
   EXPECT_EQ(model.frameId("world"), 0);  // the world's own frame, not a second one
   EXPECT_EQ(model.frames()[model.frameId("base_link").value()].body, 0);
-  EXPECT_TRUE(model.frames()[model.frameId("base_link").value()].placement.translation.isApprox(Vector3(0, 0, 0.5)));
+  EXPECT_TRUE(
+      model.frames()[model.frameId("base_link").value()].placement.translation.isApprox(Vector3(0, 0, 0.5)));
   EXPECT_TRUE(model.joint(1).placement.translation.isApprox(Vector3(0, 0, 0.5)));
 }
 
@@ -199,13 +207,15 @@ TEST_F(UrdfRealWorld, UnderAMovingBaseTheLinkWeldedToWorldIsTheBase) {
 }
 
 TEST_F(UrdfRealWorld, AWorldRootThatAMovingBaseCannotUseIsRefused) {
-  const std::string xml = robot(bareLink("world") + joint("j", "continuous", "world", "arm", kAxisZ) + link("arm", "1"));
+  const std::string xml =
+      robot(bareLink("world") + joint("j", "continuous", "world", "arm", kAxisZ) + link("arm", "1"));
   EXPECT_EQ(loadUrdfString(xml, {}, kSource).nv(), 1);  // fixed: a joint on the world
-  EXPECT_THAT(loadError(xml, {.root = RootJoint::FreeFlyer}),
-              HasSubstr("real.urdf:2: <link 'world'>: is the world (a root link named 'world' is URDF's name "
-                        "for it), which the floating base joint cannot move, and it has child joint 'j' "
-                        "(continuous); expected exactly one fixed joint from 'world' to the robot's base link, "
-                        "which the floating root joint then moves (or --base fixed)"));
+  EXPECT_THAT(
+      loadError(xml, {.root = RootJoint::FreeFlyer}),
+      HasSubstr("real.urdf:2: <link 'world'>: is the world (a root link named 'world' is URDF's name "
+                "for it), which the floating base joint cannot move, and it has child joint 'j' "
+                "(continuous); expected exactly one fixed joint from 'world' to the robot's base link, "
+                "which the floating root joint then moves (or --base fixed)"));
 }
 
 // ---- (f) mimic joints ------------------------------------------------------------------------
@@ -216,22 +226,25 @@ TEST_F(UrdfRealWorld, AMimicJointIsRefusedNamingItsLeader) {
             joint("finger2", "continuous", "hand", "f2",
                   R"(<axis xyz="0 0 1"/><mimic joint="finger1" multiplier="-1" offset="0"/>)") +
             link("f2", "0.1"));
-  EXPECT_THAT(loadError(xml),
-              HasSubstr("real.urdf:" + std::to_string(lineOf(xml, "<joint name=\"finger2\"")) +
-                        ": <joint 'finger2'>: <mimic> makes it follow joint 'finger1' (q = multiplier * q_leader "
-                        "+ offset), which freefloat does not support yet; expected independent joints: remove "
-                        "the <mimic> to load 'finger2' as a coordinate of its own"));
+  EXPECT_THAT(
+      loadError(xml),
+      HasSubstr("real.urdf:" + std::to_string(lineOf(xml, "<joint name=\"finger2\"")) +
+                ": <joint 'finger2'>: <mimic> makes it follow joint 'finger1' (q = multiplier * q_leader "
+                "+ offset), which freefloat does not support yet; expected independent joints: remove "
+                "the <mimic> to load 'finger2' as a coordinate of its own"));
 }
 
 // ---- (g) physically impossible moving bodies: errors, or repaired on request ----------------
 
 TEST_F(UrdfRealWorld, AMasslessMovingBodyIsAnErrorUnlessGivenAMinimumMass) {
-  const std::string xml = robot(bareLink("base") + joint("j", "continuous", "base", "arm", kAxisZ) +
-                                link("arm", "0", "0.1 0 0") + joint("weld", "fixed", "arm", "tip") + bareLink("tip"));
-  EXPECT_THAT(loadError(xml), HasSubstr("real.urdf:4: <link 'arm'>: the body of link 'arm' (with the welded link "
-                                        "'tip') has no mass, but joint 'j' (line 3) moves it; expected a mass > 0 kg "
-                                        "in the <inertial> of this link or of a link welded to it (or "
-                                        "UrdfOptions::min_mass, the least mass a moving body gets)"));
+  const std::string xml =
+      robot(bareLink("base") + joint("j", "continuous", "base", "arm", kAxisZ) + link("arm", "0", "0.1 0 0") +
+            joint("weld", "fixed", "arm", "tip") + bareLink("tip"));
+  EXPECT_THAT(loadError(xml),
+              HasSubstr("real.urdf:5: <link 'arm'>: the body of link 'arm' (with the welded link "
+                        "'tip') has no mass, but joint 'j' (line 3) moves it; expected a mass > 0 kg "
+                        "in the <inertial> of this link or of a link welded to it (or "
+                        "UrdfOptions::min_mass, the least mass a moving body gets)"));
   const Model model = loadUrdfString(xml, {.min_mass = 1e-3}, kSource);
   const Inertia& arm = model.inertia(1);
   EXPECT_DOUBLE_EQ(arm.mass, 1e-3);
@@ -243,24 +256,33 @@ TEST_F(UrdfRealWorld, AMasslessMovingBodyIsAnErrorUnlessGivenAMinimumMass) {
 TEST_F(UrdfRealWorld, APointMassMovingBodyIsAnErrorUnlessGivenAMinimumInertia) {
   const std::string xml = robot(bareLink("base") + joint("j", "continuous", "base", "arm", kAxisZ) +
                                 link("arm", "2", "0.1 0 0", "0 0 0 0 0 0"));
-  EXPECT_THAT(loadError(xml),
-              HasSubstr("<link 'arm'>: the body of link 'arm' has an inertia about its centre of mass that is not "
-                        "positive definite (principal moments 0, 0, 0 kg m^2)"));
+  EXPECT_THAT(
+      loadError(xml),
+      HasSubstr("<link 'arm'>: the body of link 'arm' has an inertia about its centre of mass that is not "
+                "positive definite (principal moments 0, 0, 0 kg m^2)"));
   const Model model = loadUrdfString(xml, {.min_inertia = 1e-5}, kSource);
   const Inertia& arm = model.inertia(1);
   EXPECT_DOUBLE_EQ(arm.mass, 2.0);
   EXPECT_TRUE(arm.centerOfMass().isApprox(Vector3(0.1, 0, 0), 1e-15));
   EXPECT_TRUE(arm.rotationalAboutCenterOfMass().isApprox(1e-5 * Matrix3::Identity(), 1e-12));
+
+  // A thin rod along x keeps its axes: only the zero moment about x is raised.
+  const std::string rod = robot(bareLink("base") + joint("j", "continuous", "base", "arm", kAxisZ) +
+                                link("arm", "2", "0 0 0", "0 0.01 0.01 0 0 0"));
+  const Model repaired = loadUrdfString(rod, {.min_inertia = 0.005}, kSource);
+  EXPECT_TRUE(repaired.inertia(1).rotational.isApprox(Vector3(0.005, 0.01, 0.01).asDiagonal().toDenseMatrix(),
+                                                      1e-14));
 }
 
 TEST_F(UrdfRealWorld, ATriangleViolatingBodyIsAnErrorUnlessBalanced) {
   const std::string xml = robot(bareLink("base") + joint("j", "continuous", "base", "arm", kAxisZ) +
                                 link("arm", "1", "0 0 0", "0.1 0.1 1 0 0 0"));
-  EXPECT_THAT(loadError(xml),
-              HasSubstr("real.urdf:4: <link 'arm'>: the body of link 'arm' has principal moments 0.1, 0.1, 1 kg m^2 "
-                        "about its centre of mass that violate the triangle inequality (1 > 0.1 + 0.1); expected "
-                        "each principal moment <= the sum of the other two (or UrdfOptions::balance_inertia, "
-                        "which replaces such moments by their mean)"));
+  EXPECT_THAT(
+      loadError(xml),
+      HasSubstr("real.urdf:5: <link 'arm'>: the body of link 'arm' has principal moments 0.1, 0.1, 1 kg m^2 "
+                "about its centre of mass that violate the triangle inequality (1 > 0.1 + 0.1); expected "
+                "each principal moment <= the sum of the other two (or UrdfOptions::balance_inertia, "
+                "which replaces such moments by their mean)"));
   const Model model = loadUrdfString(xml, {.balance_inertia = true}, kSource);
   EXPECT_TRUE(model.inertia(1).rotationalAboutCenterOfMass().isApprox(0.4 * Matrix3::Identity(), 1e-14));
 
@@ -268,7 +290,8 @@ TEST_F(UrdfRealWorld, ATriangleViolatingBodyIsAnErrorUnlessBalanced) {
   const std::string valid = robot(bareLink("base") + joint("j", "continuous", "base", "arm", kAxisZ) +
                                   link("arm", "1", "0.1 0.2 0", "0.1 0.2 0.25 0.01 0 0"));
   const Model plain = loadUrdfString(valid, {}, kSource);
-  const Model options = loadUrdfString(valid, {.min_mass = 1e-6, .min_inertia = 1e-9, .balance_inertia = true}, kSource);
+  const Model options =
+      loadUrdfString(valid, {.min_mass = 1e-6, .min_inertia = 1e-9, .balance_inertia = true}, kSource);
   EXPECT_EQ(plain.inertia(1).rotational, options.inertia(1).rotational);
   EXPECT_EQ(plain.inertia(1).first_moment, options.inertia(1).first_moment);
 }
@@ -308,10 +331,11 @@ std::string chain(int n, const std::string& type) {
   for (int i = 0; i < n; ++i) {
     const std::string me = std::to_string(i);
     if (i > 0)
-      xml += "<joint name=\"j" + me + "\" type=\"" + type + "\"><parent link=\"l" + std::to_string(i - 1) +
-             "\"/><child link=\"l" + me +
-             R"("/><origin xyz="0.1 0 0"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>)" +
-             "\n";
+      xml +=
+          "<joint name=\"j" + me + "\" type=\"" + type + "\"><parent link=\"l" + std::to_string(i - 1) +
+          "\"/><child link=\"l" + me +
+          R"("/><origin xyz="0.1 0 0"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>)" +
+          "\n";
     xml += "<link name=\"l" + me + "\">" + inertial + "</link>\n";
   }
   return xml + "</robot>\n";
@@ -346,8 +370,9 @@ TEST_F(UrdfRealWorld, AFileAboveTheLinkLimitIsRefusedWithTheLimit) {
   std::string xml = "<robot name=\"huge\">\n";
   for (int i = 0; i <= kMaxUrdfLinks; ++i) xml += "<link name=\"l" + std::to_string(i) + "\"/>\n";
   xml += "</robot>\n";
-  EXPECT_EQ(loadError(xml), "real.urdf:1: <robot 'huge'>: has 100001 links and 0 joints, more than freefloat's "
-                            "limit of 100000; expected at most 100000 links (kMaxUrdfLinks)");
+  EXPECT_EQ(loadError(xml),
+            "real.urdf:1: <robot 'huge'>: has 100001 links and 0 joints, more than freefloat's "
+            "limit of 100000; expected at most 100000 links (kMaxUrdfLinks)");
 }
 
 }  // namespace

@@ -15,8 +15,19 @@ enum class RootJoint {
   FreeFlyer,  ///< position + unit quaternion (the spatial SR, III.62)
 };
 
+/// The largest URDF the loader accepts, in links (and so in joints): far above any robot,
+/// low enough that a generated or corrupt file is refused before it costs minutes or gigabytes.
+inline constexpr int kMaxUrdfLinks = 100'000;
+
 struct UrdfOptions {
   RootJoint root = RootJoint::Fixed;
+  // Repairs of physically impossible moving bodies, MuJoCo's compiler options by other names.
+  // They apply to a moving body after the links welded to it are merged, and only change a
+  // body that needs it; left at their defaults, such a body is an error that names them.
+  double min_mass = 0.0;     ///< kg: a lighter body gets this mass (MuJoCo's boundmass)
+  double min_inertia = 0.0;  ///< kg m^2: each principal moment about the CoM at least this (boundinertia)
+  bool balance_inertia =
+      false;  ///< moments breaking the triangle inequality become their mean (balanceinertia)
 };
 
 /// A URDF that cannot be loaded. what() reads "FILE:LINE: <element 'name'>: problem; expected X".
@@ -26,7 +37,8 @@ class UrdfError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Loads a URDF file. The root joint, when planar or floating, is named "root".
+/// Loads a URDF file. The root joint, when planar or floating, is named "root". A root link
+/// named "world" is the world itself (docs/urdf.md).
 /// Bodies are the links moved by joints, depth first, children in the file's joint order (so q
 /// follows the file); a link on a fixed joint merges its inertia into its parent's body. Every
 /// link is a frame of its own name. Extensions inside <joint>: <freefloat:rotor inertia
