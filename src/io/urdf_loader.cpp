@@ -594,6 +594,7 @@ class UrdfScanner {
     link_names.reserve(scan_.links.size());
     for (const auto& l : scan_.links) link_names.push_back(l.name);
     const std::size_t errors_before = diag_.count();
+    int suggestions = 0;
 
     for (std::size_t ji = 0; ji < scan_.joints.size(); ++ji) {
       const JointRecord& j = scan_.joints[ji];
@@ -602,9 +603,12 @@ class UrdfScanner {
       for (const auto& [role, name, line] :
            {std::tuple{"parent", &j.parent, j.parent_line}, std::tuple{"child", &j.child, j.child_line}}) {
         if (name->empty() || scan_.link_index.contains(*name)) continue;
+        // A suggestion scans every link name: only for the first few, or a file of many
+        // broken joints would cost links × joints.
+        constexpr int kSuggested = 20;
         diag_.error({line, label},
                     std::string(role) + " link " + inQuotes(*name) + " does not exist" +
-                        didYouMean(*name, link_names),
+                        (suggestions++ < kSuggested ? didYouMean(*name, link_names) : std::string()),
                     "the name of a <link> in this file");
         known = false;
       }

@@ -5,9 +5,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <sstream>
 #include <string>
 
 #include "freefloat/io/urdf_loader.hpp"
+#include "freefloat/io/urdf_writer.hpp"
 
 namespace freefloat {
 namespace {
@@ -70,8 +73,8 @@ Matrix3 steiner(double m, const Vector3& c) {
 // ---- (a) zero-mass inertials on welded links and on the fixed root ----------------------------
 
 TEST_F(UrdfRealWorld, AZeroMassInertialOnAWeldedLinkOrTheFixedRootLoads) {
-  // UR and Panda style: a massless base_link, a massless "base" frame welded to it, a massless
-  // tool0 at the end; the arm's bodies are unchanged by them.
+  // As in many ROS files: a massless base_link, a massless "base" frame welded to it, a
+  // massless tool0 at the end; the arm's body is unchanged by them.
   const std::string xml =
       robot(link("base_link", "0", "0 0 0", "0 0 0 0 0 0") +
             joint("base_weld", "fixed", "base_link", "base") + link("base", "0", "0 0 0", "0 0 0 0 0 0") +
@@ -206,6 +209,21 @@ TEST_F(UrdfRealWorld, UnderAMovingBaseTheLinkWeldedToWorldIsTheBase) {
   }
 }
 
+TEST_F(UrdfRealWorld, AModelFromAWorldRootSurvivesExport) {
+  // With the identity on world's fixed joint, export and load give the same bodies and frames.
+  const std::string xml = robot(bareLink("world") + joint("world_joint", "fixed", "world", "base_link") +
+                                link("base_link", "3", "0 0 0.1") +
+                                joint("j", "continuous", "base_link", "arm", kAxisZ) + link("arm", "1"));
+  for (const RootJoint root : {RootJoint::Fixed, RootJoint::FreeFlyer}) {
+    const Model model = loadUrdfString(xml, {.root = root}, kSource);
+    const Model again = loadUrdfString(toUrdf(model), {.root = urdfRootJoint(model)}, kSource);
+    ASSERT_EQ(again.nbodies(), model.nbodies());
+    EXPECT_EQ(again.nv(), model.nv());
+    EXPECT_DOUBLE_EQ(again.totalMass(), model.totalMass());
+    for (const char* frame : {"base_link", "arm"}) EXPECT_TRUE(again.frameId(frame).has_value()) << frame;
+  }
+}
+
 TEST_F(UrdfRealWorld, AWorldRootThatAMovingBaseCannotUseIsRefused) {
   const std::string xml =
       robot(bareLink("world") + joint("j", "continuous", "world", "arm", kAxisZ) + link("arm", "1"));
@@ -294,6 +312,15 @@ TEST_F(UrdfRealWorld, ATriangleViolatingBodyIsAnErrorUnlessBalanced) {
       loadUrdfString(valid, {.min_mass = 1e-6, .min_inertia = 1e-9, .balance_inertia = true}, kSource);
   EXPECT_EQ(plain.inertia(1).rotational, options.inertia(1).rotational);
   EXPECT_EQ(plain.inertia(1).first_moment, options.inertia(1).first_moment);
+}
+
+TEST_F(UrdfRealWorld, EveryImpossibleBodyIsReportedTogether) {
+  const std::string xml =
+      robot(bareLink("base") + joint("j1", "continuous", "base", "a", kAxisZ) + link("a", "0") +
+            joint("j2", "continuous", "a", "b", kAxisZ) + link("b", "1", "0 0 0", "0.1 0.1 1 0 0 0"));
+  const std::string message = loadError(xml);
+  EXPECT_THAT(message, HasSubstr("<link 'a'>: the body of link 'a' has no mass"));
+  EXPECT_THAT(message, HasSubstr("\nreal.urdf:9: <link 'b'>: the body of link 'b' has principal moments"));
 }
 
 TEST_F(UrdfRealWorld, NegativeRepairOptionsAreRefused) {

@@ -24,10 +24,12 @@ struct UrdfOptions {
   // Repairs of physically impossible moving bodies, MuJoCo's compiler options by other names.
   // They apply to a moving body after the links welded to it are merged, and only change a
   // body that needs it; left at their defaults, such a body is an error that names them.
-  double min_mass = 0.0;     ///< kg: a lighter body gets this mass (MuJoCo's boundmass)
-  double min_inertia = 0.0;  ///< kg m^2: each principal moment about the CoM at least this (boundinertia)
-  bool balance_inertia =
-      false;  ///< moments breaking the triangle inequality become their mean (balanceinertia)
+  /// kg: a lighter body gets this mass (MuJoCo's boundmass).
+  double min_mass = 0.0;
+  /// kg m^2: each principal moment about the CoM is at least this (boundinertia).
+  double min_inertia = 0.0;
+  /// Principal moments breaking the triangle inequality become their mean (balanceinertia).
+  bool balance_inertia = false;
 };
 
 /// A URDF that cannot be loaded. what() reads "FILE:LINE: <element 'name'>: problem; expected X".
