@@ -18,7 +18,7 @@ namespace freefloat::apps {
 
 struct EvalOptions {
   std::string model_path;
-  RootJoint root = RootJoint::Fixed;
+  UrdfOptions loader;  ///< --base and the inertia repairs
   std::optional<std::vector<double>> q, v, tau;
   std::optional<Vector3> gravity;
   bool json = false;
