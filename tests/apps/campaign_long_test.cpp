@@ -5,10 +5,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "campaign_files.hpp"
 #include "command_runner.hpp"
@@ -78,9 +81,27 @@ TEST(CampaignPhysics, TheLabRunsRegulatorsHoldTheCentreOfMass) {
   const nlohmann::json j = test::runLab(dir, "");
   ASSERT_EQ(j["runs"].size(), 3u);
   EXPECT_EQ(j["duration"], 20);
-  for (const auto& run : j["runs"])
-    for (const char* k : {"rms_fx", "rms_fy", "rms_tz", "rms_com_speed"})
-      EXPECT_GT(run[k].get<double>(), 0.0) << k;
+  // docs/campaign.md's table of the 20 s runs is what this run prints, to the two significant
+  // digits it shows (a row "| 20 s, NAME | Fx | Fy | τz | CoM speed | drift |" per variant).
+  std::ifstream doc(std::string(FREEFLOAT_SOURCE_DIR) + "/docs/campaign.md");
+  std::vector<std::vector<double>> documented;
+  for (std::string line; std::getline(doc, line);) {
+    if (line.rfind("| 20 s, ", 0) != 0) continue;
+    std::stringstream cells(line.substr(line.find('|', 1) + 1));
+    std::vector<double> row;
+    for (std::string cell; std::getline(cells, cell, '|');)
+      if (cell.find_first_not_of(' ') != std::string::npos) row.push_back(std::stod(cell));
+    documented.push_back(row);
+  }
+  ASSERT_EQ(documented.size(), 3u) << "docs/campaign.md: the 20 s rows of the lab table";
+  for (std::size_t r = 0; r < 3; ++r) {
+    const auto& run = j["runs"][r];
+    const std::array<const char*, 5> keys{"rms_fx", "rms_fy", "rms_tz", "rms_com_speed", "com_drift_final"};
+    ASSERT_EQ(documented[r].size(), keys.size()) << r;
+    for (std::size_t k = 0; k < keys.size(); ++k)  // two digits: within 5 % of the value
+      EXPECT_NEAR(documented[r][k], run[keys[k]].get<double>(), 0.05 * run[keys[k]].get<double>())
+          << "docs/campaign.md, 20 s, " << run["name"] << ": " << keys[k];
+  }
   const double pure = j["runs"][0]["com_drift_final"].get<double>();
   EXPECT_GT(pure, 0.5);  // the leaked weight has pushed it by a metre in 20 s
   EXPECT_LT(j["runs"][1]["com_drift_final"].get<double>(), 0.5 * pure);
