@@ -1,6 +1,5 @@
 // `freefloat campaign planar`: the 55-set planar campaign (Chapter IV), in parallel over the
 // cores, with its tables, summary and figures (docs/campaign.md).
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -20,6 +19,7 @@
 #include "freefloat/experiment/planar_lab.hpp"
 #include "freefloat/experiment/planar_report.hpp"
 #include "freefloat/experiment/spatial_report.hpp"
+#include "progress.hpp"
 
 namespace freefloat::apps {
 
@@ -67,6 +67,8 @@ Options:
   --jobs N               Threads (default: the number of cores)
   --out DIR              Where to write (default: campaign-planar)
   --no-figures           Write the figures' data and scripts but do not run gnuplot
+  --quiet                No progress (on a terminal, a line rewritten in place; otherwise
+                         a line to stderr every 10 s)
   -h, --help             Show this help
 )";
 
@@ -85,6 +87,8 @@ Options:
   --jobs N               Threads (default: the number of cores)
   --out DIR              Where to write (default: campaign-planar-lab)
   --no-figures           Write the figure's data and script but do not run gnuplot
+  --quiet                No progress (on a terminal, a line rewritten in place; otherwise
+                         a line to stderr every 10 s)
   -h, --help             Show this help
 )";
 
@@ -103,6 +107,8 @@ Options:
   --jobs N               Threads (default: the number of cores)
   --out DIR              Where to write (default: campaign-spatial)
   --no-figures           Write the figures' data and scripts but do not run gnuplot
+  --quiet                No progress (on a terminal, a line rewritten in place; otherwise
+                         a line to stderr every 10 s)
   -h, --help             Show this help
 )";
 
@@ -149,6 +155,8 @@ CampaignOptions parseCampaignArguments(ArgumentCursor& cursor, const std::string
       o.out = cursor.value();
     else if (n == "--no-figures")
       o.report.figures = false;
+    else if (n == "--quiet")
+      o.quiet = true;
     else
       throw UsageError("unknown option '" + n + "' (see freefloat campaign " + campaign + " --help)");
   }
@@ -174,7 +182,11 @@ int labCommand(ArgumentCursor& cursor) {
   const PlanarLab lab = loadPlanarLab(o.file, o.overrides);
   requireGnuplot(o.report);
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<LabRun> runs = runPlanarLab(lab, o.jobs);
+  std::vector<LabRun> runs;
+  {
+    ProgressLine progress("campaign planar-lab", "simulated s", o.quiet);
+    runs = runPlanarLab(lab, o.jobs, [&progress](double done, double total) { progress(done, total); });
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   writePlanarLabReport(lab, runs, o.out, o.report.figures);
   std::ifstream table(std::filesystem::path(o.out) / "lab.md");
@@ -191,7 +203,12 @@ int spatialCommand(ArgumentCursor& cursor) {
   }
   const SpatialCampaign campaign = loadSpatialCampaign(o.file, o.overrides);
   requireGnuplot(o.report);
-  const SpatialOutcome outcome = runSpatialCampaign(campaign, o.jobs);
+  SpatialOutcome outcome;
+  {
+    ProgressLine progress("campaign spatial", "sets", o.quiet);
+    outcome =
+        runSpatialCampaign(campaign, o.jobs, [&progress](int done, int total) { progress(done, total); });
+  }
   writeSpatialReport(campaign, outcome, o.out, o.report);
   std::ifstream summary(std::filesystem::path(o.out) / "summary.md");
   std::cout << summary.rdbuf() << "\nwritten to " << o.out << "/ (" << std::setprecision(4)
@@ -232,21 +249,13 @@ int campaignCommand(std::span<const std::string> args) {
       campaign.figure_high = campaign.sets.back().number;
     }
     requireGnuplot(o.report);
-    const bool tty = isatty(STDERR_FILENO) != 0;
-    const auto start = std::chrono::steady_clock::now();
-    const auto progress = [&](int done, int total) {
-      if (!tty) return;
-      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      const double eta = done > 0 ? elapsed * (total - done) / done : 0.0;
-      const int width = 30, filled = width * done / total;
-      std::cerr << "\r[" << std::string(static_cast<std::size_t>(filled), '#')
-                << std::string(static_cast<std::size_t>(width - filled), '.') << "] " << done << "/" << total
-                << " sets, " << std::fixed << std::setprecision(0) << elapsed << " s, ETA " << eta << " s   "
-                << std::flush;
-      if (done == total) std::cerr << "\n";
-    };
     const std::array<int, 2> keep{campaign.figure_low, campaign.figure_high};
-    const CampaignOutcome outcome = runPlanarCampaign(campaign, o.jobs, keep, progress);
+    CampaignOutcome outcome;
+    {
+      ProgressLine progress("campaign planar", "sets", o.quiet);
+      outcome = runPlanarCampaign(campaign, o.jobs, keep,
+                                  [&progress](int done, int total) { progress(done, total); });
+    }
     writePlanarReport(campaign, outcome, o.out, o.report);
     std::ifstream summary(std::filesystem::path(o.out) / "summary.md");
     std::cout << summary.rdbuf() << "\nwritten to " << o.out << "/ (" << std::setprecision(4)

@@ -32,6 +32,7 @@ struct ScenarioOptions {
   std::vector<std::string> sets;
   std::optional<std::string> log, output;
   bool json = false;
+  bool quiet = false;  ///< run: no progress line
 };
 ScenarioOptions parseScenarioArguments(std::span<const std::string> args, ScenarioCommand command);
 
@@ -45,6 +46,7 @@ struct CampaignOptions {
   int jobs = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
   ReportOptions report;
   bool help = false;
+  bool quiet = false;  ///< no progress line
 };
 /// `campaign` is planar, planar-lab or spatial; the cursor stands after it.
 CampaignOptions parseCampaignArguments(ArgumentCursor& cursor, const std::string& campaign);

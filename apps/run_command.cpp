@@ -1,6 +1,5 @@
 // `freefloat run` and `freefloat validate`: a scenario file, checked; and run, with progress
-// on a terminal, a summary, and the log it asks for.
-#include <unistd.h>
+// (on a terminal, or every 10 s to stderr), a summary, and the log it asks for.
 
 #include <cstdio>
 #include <iomanip>
@@ -14,6 +13,7 @@
 #include "freefloat/io/scenario.hpp"
 #include "freefloat/io/urdf_writer.hpp"
 #include "freefloat/sim/simulation.hpp"
+#include "progress.hpp"
 
 namespace freefloat::apps {
 
@@ -35,6 +35,8 @@ Options:
                          A plant file (models/*.yaml) runs as a scenario: inputs 0, 1 s
   --log FILE             Log to FILE (instead of the file's log.file)
   --json                 Print the summary as one JSON object
+  --quiet                No progress (on a terminal, a line rewritten in place; otherwise
+                         a line to stderr every 10 s)
   -h, --help             Show this help
 )";
 
@@ -100,6 +102,8 @@ ScenarioOptions parseScenarioArguments(std::span<const std::string> args, Scenar
       o.sets.push_back("inputs." + name + ".excitation.constant=" + item.substr(eq + 1));
     } else if (run && arg == "--log") {
       o.log = cursor.value();
+    } else if (run && arg == "--quiet") {
+      o.quiet = true;
     } else if (run && arg == "--json") {
       o.json = true;
     } else if (command == ScenarioCommand::ExportUrdf && (arg == "--output" || arg == "-o")) {
@@ -125,32 +129,6 @@ bool wantsHelp(std::span<const std::string> args) {
   return std::any_of(args.begin(), args.end(),
                      [](const std::string& a) { return a == "-h" || a == "--help"; });
 }
-
-// Progress on a terminal only: a line rewritten in place at most five times a second.
-class Progress {
- public:
-  explicit Progress(double duration) : duration_(duration), on_(isatty(STDERR_FILENO) != 0) {}
-  void operator()(double t) {
-    if (!on_) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last_ < std::chrono::milliseconds(200) && t < duration_) return;
-    last_ = now;
-    const double wall = std::chrono::duration<double>(now - start_).count();
-    const double rate = wall > 0.0 ? t / wall : 0.0;
-    std::fprintf(stderr, "\r  t = %8.3f / %.3f s   %7.1f x real time   ETA %6.1f s ", t, duration_, rate,
-                 rate > 0.0 ? (duration_ - t) / rate : 0.0);
-  }
-  ~Progress() {
-    if (on_) std::fprintf(stderr, "\n");
-  }
-  Progress(const Progress&) = delete;
-  Progress& operator=(const Progress&) = delete;
-
- private:
-  double duration_;
-  bool on_;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_{};
-};
 
 }  // namespace
 
@@ -224,8 +202,8 @@ int runScenarioCommand(std::span<const std::string> args) {
     if (!log_file.empty()) sim.openLog(log_file, s.run.log.period, s.run.log.signals);
     RunSummary summary;
     try {
-      Progress progress(s.run.simulation.duration);
-      summary = sim.run([&progress](double t) { progress(t); });
+      ProgressLine progress("run", "simulated s", o.quiet);
+      summary = sim.run([&](double t) { progress(t, s.run.simulation.duration); });
     } catch (const SimulationError& e) {
       std::cerr << "freefloat run: the run diverged " << e.what() << "\n";
       if (!log_file.empty()) std::cerr << "the log up to then is kept in " << log_file << ".partial\n";

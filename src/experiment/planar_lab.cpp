@@ -52,7 +52,8 @@ PlanarLab loadPlanarLab(const fs::path& file, std::span<const std::string> overr
 
 namespace {
 
-LabRun runVariant(const PlanarLab& lab, const LabVariant& variant) {
+LabRun runVariant(const PlanarLab& lab, const LabVariant& variant,
+                  const std::function<void(double)>& advanced) {
   std::vector<std::string> overrides = variant.overrides;
   overrides.push_back("simulation.duration=" + std::to_string(lab.duration));
   Scenario s = loadScenario(lab.scenario, overrides);
@@ -107,6 +108,7 @@ LabRun runVariant(const PlanarLab& lab, const LabVariant& variant) {
     run.platform_travel_max = std::max(run.platform_travel_max, std::hypot(tree.value(px), tree.value(py)));
     if (tick++ % stride == 0)
       rows.insert(rows.end(), {t, tree.value(fx), tree.value(fy), tree.value(tz), com.x(), com.y(), speed});
+    if (advanced) advanced(period);
   });
   if (n == 0) throw std::runtime_error("lab: the run is no longer than the force controller's tare");
   // The series as the RMS values: tared (the tare window's rows against the final tare).
@@ -123,14 +125,24 @@ LabRun runVariant(const PlanarLab& lab, const LabVariant& variant) {
 
 }  // namespace
 
-std::vector<LabRun> runPlanarLab(const PlanarLab& lab, int jobs) {
+std::vector<LabRun> runPlanarLab(const PlanarLab& lab, int jobs,
+                                 const std::function<void(double, double)>& progress) {
   std::vector<LabRun> runs(lab.variants.size());
+  const double total = lab.duration * static_cast<double>(runs.size());
+  double simulated = 0.0;
+  std::mutex simulated_mutex;
+  const std::function<void(double)> advanced = [&](double seconds) {
+    if (!progress) return;
+    const std::lock_guard lock(simulated_mutex);
+    simulated += seconds;
+    progress(std::min(simulated, total), total);
+  };
   std::atomic<std::size_t> next{0};
   std::mutex mutex;
   std::exception_ptr failure;
   const auto worker = [&] {
     for (std::size_t i = next++; i < runs.size(); i = next++) try {
-        runs[i] = runVariant(lab, lab.variants[i]);
+        runs[i] = runVariant(lab, lab.variants[i], advanced);
       } catch (...) {
         const std::lock_guard lock(mutex);
         if (!failure) failure = std::current_exception();

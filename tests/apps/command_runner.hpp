@@ -13,8 +13,9 @@ struct CommandResult {
   std::string out;  // stdout and stderr together
 };
 
-inline CommandResult runFreefloat(const std::string& args) {
-  const std::string cmd = std::string(FREEFLOAT_BINARY) + " " + args + " 2>&1";
+/// `environment` is prefixed to the command as the shell takes it ("NAME=VALUE ").
+inline CommandResult runFreefloat(const std::string& args, const std::string& environment = "") {
+  const std::string cmd = environment + std::string(FREEFLOAT_BINARY) + " " + args + " 2>&1";
   CommandResult r;
   // The CLI is run as a user would, through the shell (for the 2>&1).
   FILE* pipe = popen(cmd.c_str(), "r");  // NOLINT(bugprone-command-processor)

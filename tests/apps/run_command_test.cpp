@@ -145,6 +145,21 @@ TEST(ValidateCommand, ShippedScenariosAreValidAndABadOneSaysWhere) {
   EXPECT_THAT(dir.out, HasSubstr("is a directory; expected a configuration file"));
 }
 
+TEST(RunCommand, ProgressOffATerminalIsAPeriodicLineAndQuietSilencesIt) {
+  // Not a terminal here (the output is piped): a line per FREEFLOAT_PROGRESS_SECONDS to stderr.
+  const std::string run =
+      "run " + scenario("planar_testbed.yaml") + " --set simulation.duration=0.3 --set log.file=";
+  const CommandResult r = runFreefloat(run, "FREEFLOAT_PROGRESS_SECONDS=0 ");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("run: 0.3 / 0.3 simulated s, "));  // the last, always shown once any was
+  EXPECT_THAT(r.out, HasSubstr("run: 0.001 / 0.3 simulated s, "));
+  const CommandResult quiet = runFreefloat(run + " --quiet", "FREEFLOAT_PROGRESS_SECONDS=0 ");
+  ASSERT_EQ(quiet.status, 0) << quiet.out;
+  EXPECT_THAT(quiet.out, ::testing::Not(HasSubstr("simulated s, ")));
+  // The default period, 10 s, says nothing of a run this short.
+  EXPECT_THAT(runFreefloat(run).out, ::testing::Not(HasSubstr("simulated s, ")));
+}
+
 TEST(RunCommand, AMalformedSetIsAUsageError) {
   for (const char* bad :
        {"simulation.duration", "=5", "simulation..duration=5", "simulation.=5", "simulation.duration=[1"}) {

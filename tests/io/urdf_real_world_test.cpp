@@ -12,7 +12,9 @@
 #include "freefloat/io/urdf_loader.hpp"
 #include "freefloat/io/urdf_writer.hpp"
 
-namespace freefloat {
+// Its own namespace: the io_tests unity build joins this file with urdf_loader_test.cpp, whose
+// helpers (robot, link, joint, loadError) have the same names and other signatures.
+namespace freefloat::real_world_test {
 namespace {
 
 using ::testing::HasSubstr;
@@ -403,4 +405,4 @@ TEST_F(UrdfRealWorld, AFileAboveTheLinkLimitIsRefusedWithTheLimit) {
 }
 
 }  // namespace
-}  // namespace freefloat
+}  // namespace freefloat::real_world_test

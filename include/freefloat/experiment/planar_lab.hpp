@@ -4,6 +4,7 @@
 // each reported as RMS interface forces and torque (as the sensor read them), RMS CoM speed,
 // and how far the SR's centre of mass drifted. The long-run drift study is the same at 600 s.
 #include <filesystem>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -38,8 +39,10 @@ struct LabRun {
   MatrixX series;  ///< every 10 ms: t, Fx, Fy, τz (measured, tared), CoM x, y, CoM speed
 };
 
-/// Runs every variant (one thread each, up to `jobs`).
-std::vector<LabRun> runPlanarLab(const PlanarLab& lab, int jobs);
+/// Runs every variant (one thread each, up to `jobs`). `progress(done, total)`, in simulated
+/// seconds summed over the variants, is called from the workers at every control tick.
+std::vector<LabRun> runPlanarLab(const PlanarLab& lab, int jobs,
+                                 const std::function<void(double, double)>& progress = {});
 
 /// lab.md, lab.json, lab_series_K.csv and a gnuplot figure (like Figures 4.7-4.10), written
 /// to DIR.partial and moved to DIR when whole.
