@@ -11,6 +11,8 @@
 #include <mutex>
 #include <string>
 
+#include "freefloat/io/number_text.hpp"
+
 namespace freefloat::apps {
 
 class ProgressLine {
@@ -19,8 +21,11 @@ class ProgressLine {
   /// "simulated s").
   ProgressLine(std::string what, std::string unit, bool quiet)
       : what_(std::move(what)), unit_(std::move(unit)), quiet_(quiet), tty_(isatty(STDERR_FILENO) != 0) {
-    if (const char* p = std::getenv("FREEFLOAT_PROGRESS_SECONDS"); p != nullptr && !tty_)
-      period_ = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(std::atof(p)));
+    // A period in seconds, decimal and >= 0; anything else keeps the default.
+    double seconds = 0.0;
+    if (const char* p = std::getenv("FREEFLOAT_PROGRESS_SECONDS");
+        p != nullptr && !tty_ && parseDecimal(p, seconds) == NumberStatus::Ok && seconds >= 0.0)
+      period_ = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
   }
   ProgressLine(const ProgressLine&) = delete;
   ProgressLine& operator=(const ProgressLine&) = delete;
