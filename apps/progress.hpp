@@ -20,13 +20,11 @@ class ProgressLine {
   /// `what` names the work ("campaign planar"), `unit` what done and total count ("sets",
   /// "simulated s").
   ProgressLine(std::string what, std::string unit, bool quiet)
-      : what_(std::move(what)), unit_(std::move(unit)), quiet_(quiet), tty_(isatty(STDERR_FILENO) != 0) {
-    // A period in seconds, decimal and >= 0; anything else keeps the default.
-    double seconds = 0.0;
-    if (const char* p = std::getenv("FREEFLOAT_PROGRESS_SECONDS");
-        p != nullptr && !tty_ && parseDecimal(p, seconds) == NumberStatus::Ok && seconds >= 0.0)
-      period_ = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
-  }
+      : what_(std::move(what)),
+        unit_(std::move(unit)),
+        quiet_(quiet),
+        tty_(isatty(STDERR_FILENO) != 0),
+        period_(periodFor(tty_)) {}
   ProgressLine(const ProgressLine&) = delete;
   ProgressLine& operator=(const ProgressLine&) = delete;
   ~ProgressLine() {
@@ -53,8 +51,20 @@ class ProgressLine {
 
  private:
   using Clock = std::chrono::steady_clock;
+  // 0.2 s on a terminal; off one 10 s, or FREEFLOAT_PROGRESS_SECONDS (decimal, >= 0).
+  static Clock::duration periodFor(bool tty) {
+    if (tty) return std::chrono::milliseconds(200);
+    double seconds = 0.0;
+    if (const char* p = std::getenv("FREEFLOAT_PROGRESS_SECONDS");
+        p != nullptr && parseDecimal(p, seconds) == NumberStatus::Ok && seconds >= 0.0)
+      return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+    return std::chrono::seconds(10);
+  }
   std::string what_, unit_;
-  bool quiet_, tty_, shown_ = false, finished_ = false;
+  bool quiet_ = false;
+  bool tty_ = false;
+  bool shown_ = false;
+  bool finished_ = false;
   Clock::duration period_ =
       tty_ ? Clock::duration(std::chrono::milliseconds(200)) : Clock::duration(std::chrono::seconds(10));
   std::mutex mutex_;
