@@ -77,8 +77,8 @@ constexpr const char* kLabHelp = R"(Usage: freefloat campaign planar-lab [OPTION
 Runs the thesis's hardware experiment in simulation (experiments/planar_lab.yaml:
 scenarios/planar_lab.yaml with sensor noise, bias, quantisation, latency, encoder resolution
 and a misaligned platform) once per controller variant, and writes lab.md, lab.json, the
-series and lab_figure.svg to DIR: RMS forces and torque as read, RMS CoM speed, CoM drift,
-beside the thesis's hardware table. --set duration=600 is the long-run drift study. Exit 0,
+series and lab_figure.svg to DIR: RMS forces and torque as read (tared as the force
+controller tares), RMS CoM speed, CoM drift, beside the thesis's hardware table. --set duration=600 is the long-run drift study. Exit 0,
 1 on an error, 2 on a bad command line.
 
 Options:
