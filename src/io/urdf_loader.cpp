@@ -148,10 +148,21 @@ class UrdfScanner {
  private:
   // ---- numbers -----------------------------------------------------------------------
 
+  // Physical ranges, far beyond any robot but short of where double arithmetic overflows in
+  // the dynamics (m·r², ½ v·M v): a mass or length past them is a typo or a corrupt file, and
+  // would surface later as a NaN. Limits and efforts are not bounded: files write 1e16 for "none".
+  static constexpr double kMaxMass = 1e9;      // kg
+  static constexpr double kMaxInertia = 1e12;  // kg m^2
+  static constexpr double kMaxLength = 1e6;    // m, an origin's offset
+  static constexpr const char* kPastPhysical =
+      " (a physical range: masses <= 1e9 kg, inertias <= 1e12 kg m^2, "
+      "offsets <= 1e6 m)";
+
   /// One number from attribute `attr` of `e`; nullopt (and an error if required or bad)
   /// when it is missing or wrong. `what` names it in messages ("mass", "ixx").
   std::optional<double> number(const XMLElement& e, const char* attr, Sign sign, const Where& where,
-                               std::string_view what, std::string_view expected, bool required = true) {
+                               std::string_view what, std::string_view expected, bool required = true,
+                               double max_abs = std::numeric_limits<double>::infinity()) {
     const char* text = e.Attribute(attr);
     if (text == nullptr) {
       if (required)
@@ -182,12 +193,17 @@ class UrdfScanner {
       diag_.error(where, shown + " is zero", expected);
       return std::nullopt;
     }
+    if (std::abs(x) > max_abs) {
+      diag_.error(where, shown + " is past " + io_detail::formatNumber(max_abs) + kPastPhysical, expected);
+      return std::nullopt;
+    }
     return x;
   }
 
   /// Three numbers "x y z" from attribute `attr`; nullopt when missing or wrong.
   std::optional<Vector3> vector3(const XMLElement& e, const char* attr, const Where& where,
-                                 std::string_view what, std::string_view expected, bool required = false) {
+                                 std::string_view what, std::string_view expected, bool required = false,
+                                 double max_abs = std::numeric_limits<double>::infinity()) {
     const char* text = e.Attribute(attr);
     if (text == nullptr) {
       if (required)
@@ -214,13 +230,20 @@ class UrdfScanner {
         return std::nullopt;
       }
     }
+    if (v.cwiseAbs().maxCoeff() > max_abs) {
+      diag_.error(where,
+                  std::string(what) + " " + inQuotes(text) + " is past " + io_detail::formatNumber(max_abs) +
+                      kPastPhysical,
+                  expected);
+      return std::nullopt;
+    }
     return v;
   }
 
   void origin(const XMLElement* e, const Where& owner) {
     if (e == nullptr) return;
     const Where where{e->GetLineNum(), owner.element};
-    vector3(*e, "xyz", where, "origin xyz", "three numbers x y z in m");
+    vector3(*e, "xyz", where, "origin xyz", "three numbers x y z in m", false, kMaxLength);
     vector3(*e, "rpy", where, "origin rpy", "three numbers roll pitch yaw in rad");
   }
 
@@ -305,7 +328,8 @@ class UrdfScanner {
     // needs is checked on the body, after its welded links are merged.
     constexpr std::string_view kMass = "a mass >= 0 kg";
     if (const XMLElement* mass = e.FirstChildElement("mass"))
-      number(*mass, "value", Sign::NonNegative, {mass->GetLineNum(), link.element}, "mass", kMass);
+      number(*mass, "value", Sign::NonNegative, {mass->GetLineNum(), link.element}, "mass", kMass, true,
+             kMaxMass);
     else
       diag_.error(where, "<inertial> has no <mass>", "<mass value=\"...\"/> with " + std::string(kMass));
 
@@ -318,12 +342,12 @@ class UrdfScanner {
     const Where at{inertia->GetLineNum(), link.element};
     constexpr std::string_view kMoment = "a principal-axis moment of inertia >= 0 kg m^2";
     constexpr std::string_view kProduct = "a product of inertia in kg m^2";
-    number(*inertia, "ixx", Sign::NonNegative, at, "ixx", kMoment);
-    number(*inertia, "iyy", Sign::NonNegative, at, "iyy", kMoment);
-    number(*inertia, "izz", Sign::NonNegative, at, "izz", kMoment);
-    number(*inertia, "ixy", Sign::Any, at, "ixy", kProduct);
-    number(*inertia, "ixz", Sign::Any, at, "ixz", kProduct);
-    number(*inertia, "iyz", Sign::Any, at, "iyz", kProduct);
+    number(*inertia, "ixx", Sign::NonNegative, at, "ixx", kMoment, true, kMaxInertia);
+    number(*inertia, "iyy", Sign::NonNegative, at, "iyy", kMoment, true, kMaxInertia);
+    number(*inertia, "izz", Sign::NonNegative, at, "izz", kMoment, true, kMaxInertia);
+    number(*inertia, "ixy", Sign::Any, at, "ixy", kProduct, true, kMaxInertia);
+    number(*inertia, "ixz", Sign::Any, at, "ixz", kProduct, true, kMaxInertia);
+    number(*inertia, "iyz", Sign::Any, at, "iyz", kProduct, true, kMaxInertia);
     // Positive definiteness and the triangle inequality are checked on the merged body: a
     // welded link's singular or dummy tensor is harmless when the body it joins is physical.
   }

@@ -240,6 +240,20 @@ TEST_F(UrdfRealWorld, AWorldRootThatAMovingBaseCannotUseIsRefused) {
 
 // ---- (f) mimic joints ------------------------------------------------------------------------
 
+TEST_F(UrdfRealWorld, MassesInertiasAndOffsetsPastAPhysicalRangeAreErrorsNotNaN) {
+  // Finite numbers whose products overflow in the dynamics (m r², ½ vᵀ M v): refused at their line.
+  const std::string xml = robot(link("base", "1e308") + link("arm", "1", "1e300 0 0", "1e13 1 1 0 0 0") +
+                                joint("j", "continuous", "base", "arm", kAxisZ));
+  const std::string e = loadError(xml, {.root = RootJoint::FreeFlyer});
+  EXPECT_THAT(e, HasSubstr(kSource + ":" + std::to_string(lineOf(xml, "mass value=\"1e308\"")) +
+                           ": <link 'base'>: mass 1e308 is past 1e+09 (a physical range"));
+  EXPECT_THAT(e, HasSubstr("origin xyz '1e300 0 0' is past 1e+06"));
+  EXPECT_THAT(e, HasSubstr("ixx 1e13 is past 1e+12"));
+  // At the ranges' edge, a (very) large body still loads.
+  EXPECT_NO_THROW((void)loadUrdfString(robot(link("base", "1e9", "1e6 0 0", "1e12 1e12 1e12 0 0 0")),
+                                       {.root = RootJoint::FreeFlyer}, kSource));
+}
+
 TEST_F(UrdfRealWorld, AMimicJointIsRefusedNamingItsLeader) {
   const std::string xml =
       robot(bareLink("hand") + joint("finger1", "continuous", "hand", "f1", kAxisZ) + link("f1", "0.1") +
