@@ -108,8 +108,10 @@ LabRun runVariant(const PlanarLab& lab, const LabVariant& variant,
     run.platform_travel_max = std::max(run.platform_travel_max, std::hypot(tree.value(px), tree.value(py)));
     if (tick++ % stride == 0)
       rows.insert(rows.end(), {t, tree.value(fx), tree.value(fy), tree.value(tz), com.x(), com.y(), speed});
-    if (advanced) advanced(period);
+    // Reported every 100 ticks, not every tick: the workers share the report's lock.
+    if (advanced && tick % 100 == 0) advanced(100.0 * period);
   });
+  if (advanced) advanced(static_cast<double>(tick % 100) * period);
   if (n == 0) throw std::runtime_error("lab: the run is no longer than the force controller's tare");
   // The series as the RMS values: tared (the tare window's rows against the final tare).
   for (std::size_t r = 0; r < rows.size(); r += 7)

@@ -76,10 +76,7 @@ double reduction(double against, double value) {
 void writeTables(const PlanarCampaign& c, const CampaignOutcome& o, const fs::path& dir) {
   {
     TextFile csv(dir / "sets.csv");
-    csv << "set,name,group,scenario";
-    for (std::size_t k = 0; k < kMetricKeys.size(); ++k)
-      csv << "," << kMetricKeys[k] << "[" << kMetricUnits[k] << "]";
-    csv << "\n";
+    csv << "set,name,group,scenario" << experiment_detail::unitColumns(kMetricKeys, kMetricUnits) << "\n";
     for (std::size_t i = 0; i < o.sets.size(); ++i)
       for (std::size_t s = 0; s < kCompared.size(); ++s) {
         const ExcitationSet& set = c.sets[i];

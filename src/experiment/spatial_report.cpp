@@ -30,10 +30,8 @@ const SpatialSetOutcome& figureSet(const SpatialCampaign& c, const SpatialOutcom
 
 void writeSets(const SpatialCampaign& c, const SpatialOutcome& o, const fs::path& dir) {
   TextFile f(dir / "sets.csv");
-  f << "set,name,run";
-  for (std::size_t k = 0; k < kSpatialMetricKeys.size(); ++k)
-    f << "," << kSpatialMetricKeys[k] << "[" << kSpatialMetricUnits[k] << "]";
-  f << ",peak_speed_ratio,peak_torque_ratio,peak_position_ratio\n";
+  f << "set,name,run" << experiment_detail::unitColumns(kSpatialMetricKeys, kSpatialMetricUnits)
+    << ",peak_speed_ratio,peak_torque_ratio,peak_position_ratio\n";
   for (std::size_t s = 0; s < o.sets.size(); ++s)
     for (std::size_t r = 0; r < kEmulations.size(); ++r) {
       f << c.sets[s].number << "," << c.sets[s].name << "," << runKey(kEmulations[r]);

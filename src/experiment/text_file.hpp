@@ -6,11 +6,22 @@
 // Every CSV freefloat writes has one dialect (docs/properties.md): a header of `name[unit]`
 // (units in SI, spaces as dots: `kg.m^2/s`), the time column first as `time[s]`, commas, no
 // negative zero.
+#include <array>
+#include <cstddef>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <string>
 
 namespace freefloat::experiment_detail {
+
+/// ",key[unit]" for each metric: the CSV header columns of the campaigns' per-set tables.
+template <std::size_t N>
+std::string unitColumns(const std::array<const char*, N>& keys, const std::array<const char*, N>& units) {
+  std::string out;
+  for (std::size_t k = 0; k < N; ++k) out += std::string(",") + keys[k] + "[" + units[k] + "]";
+  return out;
+}
 
 class TextFile {
  public:

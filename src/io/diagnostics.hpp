@@ -129,9 +129,6 @@ std::string didYouMean(std::string_view name, const Names& candidates, std::stri
 
 using freefloat::NumberStatus;
 
-/// The shared decimal reading (freefloat/io/number_text.hpp).
-inline NumberStatus parseNumber(std::string_view text, double& value) { return parseDecimal(text, value); }
-
 /// Splits a blank-separated list ("0 0.1 0") into its words.
 inline std::vector<std::string_view> splitWords(std::string_view text) {
   std::vector<std::string_view> words;

@@ -170,7 +170,7 @@ class UrdfScanner {
       return std::nullopt;
     }
     double x = 0.0;
-    switch (io_detail::parseNumber(text, x)) {
+    switch (parseDecimal(text, x)) {
       case NumberStatus::NotANumber:
         diag_.error(where, std::string(what) + " " + inQuotes(text) + " is not a number", expected);
         return std::nullopt;
@@ -220,7 +220,7 @@ class UrdfScanner {
     }
     Vector3 v;
     for (int i = 0; i < 3; ++i) {
-      const NumberStatus s = io_detail::parseNumber(words[i], v[i]);
+      const NumberStatus s = parseDecimal(words[i], v[i]);
       if (s != NumberStatus::Ok) {
         diag_.error(where,
                     std::string(what) + " " + inQuotes(text) + " is not three numbers (" +

@@ -52,8 +52,9 @@ inline void expectCampaignFiles(const std::filesystem::path& dir) {
 
 /// summary.json agrees with sets.csv: each run's mean and sample standard deviation over the
 /// sets are those of its rows, and reduction_pct is 100 (1 − FF-ASR / HIL-ASR-MT) of the means.
-/// sets.csv has three significant digits (%.2e), so each value is off by at most 5e-3 of itself,
-/// and so are their mean and (to first order, for sets that differ) their spread: 1e-2 covers it.
+/// sets.csv has nine significant digits, so each value is off by at most 5e-9 of itself; their
+/// mean by as much of the mean, their sample spread by at most √(n/(n−1)) 5e-9 of the largest
+/// value: 1e-8 covers both.
 inline void expectSummaryMatchesSets(const std::filesystem::path& dir) {
   std::ifstream sets(dir / "sets.csv");
   std::string line;
@@ -83,9 +84,9 @@ inline void expectSummaryMatchesSets(const std::filesystem::path& dir) {
       double mean = 0.0, scale = 0.0, var = 0.0;
       for (const auto& v : values) mean += v[q] / n, scale = std::max(scale, std::abs(v[q]));
       for (const auto& v : values) var += (v[q] - mean) * (v[q] - mean) / (n - 1.0);
-      EXPECT_NEAR(j[run][keys[q]]["mean"].get<double>(), mean, 1e-2 * std::abs(mean))
+      EXPECT_NEAR(j[run][keys[q]]["mean"].get<double>(), mean, 1e-8 * std::abs(mean))
           << run << " " << keys[q];
-      EXPECT_NEAR(j[run][keys[q]]["std"].get<double>(), std::sqrt(var), 1e-2 * scale)
+      EXPECT_NEAR(j[run][keys[q]]["std"].get<double>(), std::sqrt(var), 1e-8 * scale)
           << run << " " << keys[q];
     }
   }
