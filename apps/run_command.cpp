@@ -25,7 +25,10 @@ Runs a scenario (docs/scenario.md): its plant integrated over its duration with 
 every signal published to the property tree (docs/properties.md), the chosen ones logged to
 CSV. On a terminal it shows the simulated time, the rate and the time left; at the end it
 prints a summary. A run that diverges stops naming the time and the signal (exit 1), and its
-log up to there is kept as LOG.partial.
+log up to there is kept as LOG.partial. So does one that crosses a limit (a joint on its end
+stop, the sensor past its overload, an input held at its saturation for
+simulation.saturation_time), unless simulation.on_limit is warn: then it runs on and prints a
+WARNING line per limit to stderr at the end.
 
 Options:
   --set KEY.PATH=VALUE   Override a value of the file (repeatable), e.g. --set simulation.duration=2
@@ -57,6 +60,22 @@ first comment says which root to load it with (--base in freefloat eval).
 )";
 
 // The scenario's controllers, ticked by the run loop on what the instruments read.
+nlohmann::json limitEventsJson(const std::vector<LimitEvent>& events) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const LimitEvent& e : events)
+    out.push_back({{"kind", toString(e.kind)},
+                   {"signal", e.signal},
+                   {"unit", e.unit},
+                   {"limit_name", e.limit_name},
+                   {"limit", e.limit},
+                   {"time", e.time},
+                   {"value", e.value},
+                   {"worst", e.worst},
+                   {"seconds", e.seconds},
+                   {"message", e.summary()}});
+  return out;
+}
+
 void addControllers(Simulation& sim, const Scenario& s) {
   for (const ControllerSpec& spec : s.controllers)
     sim.addController(makeController(spec, sim.controlContext()));
@@ -204,11 +223,20 @@ int runScenarioCommand(std::span<const std::string> args) {
     try {
       ProgressLine progress("run", "simulated s", o.quiet);
       summary = sim.run([&](double t) { progress(t, s.run.simulation.duration); });
+    } catch (const LimitError& e) {
+      std::cerr << "freefloat run: stopped at a limit " << e.what()
+                << "; simulation.on_limit: warn runs on and reports every limit crossed\n";
+      if (!log_file.empty()) std::cerr << "the log up to then is kept in " << log_file << ".partial\n";
+      return kFailure;
     } catch (const SimulationError& e) {
       std::cerr << "freefloat run: the run diverged " << e.what() << "\n";
       if (!log_file.empty()) std::cerr << "the log up to then is kept in " << log_file << ".partial\n";
       return kFailure;
     }
+    // simulation.on_limit: warn: the run is complete, but not a valid emulation where it crossed
+    // (--json carries them as limit_events).
+    if (!o.json)
+      for (const LimitEvent& e : summary.limit_events) std::cerr << "WARNING: " << e.summary() << "\n";
     PropertyTree& tree = sim.properties();
     const auto value = [&tree](const char* path) { return tree.value(tree.resolve(path)); };
     if (o.json) {
@@ -220,7 +248,8 @@ int runScenarioCommand(std::span<const std::string> args) {
                          {"steps", summary.integrator.steps},
                          {"function_evaluations", summary.integrator.function_evaluations},
                          {"log", log_file},
-                         {"log_rows", summary.log_rows}};
+                         {"log_rows", summary.log_rows},
+                         {"limit_events", limitEventsJson(summary.limit_events)}};
       nlohmann::json final_values = nlohmann::json::object();
       for (int k = 0; k < tree.size(); ++k) final_values[tree.path({k})] = tree.value({k});
       out["final"] = final_values;

@@ -174,6 +174,7 @@ SrTrajectory simulate(const PlanarCampaign& c, const ExcitationSet& set, PlanarR
   spec.simulation.duration = c.duration;
   spec.simulation.control_period = c.control_period;
   spec.simulation.integrator = c.integrator;
+  spec.simulation.on_limit = SimulationSpec::OnLimit::Warn;  // every run completes; the report warns
   Simulation sim(description, spec, idealInstruments(description));
   const ControlContext context = sim.controlContext();
   if (!hil && !set.targets.empty())
@@ -192,11 +193,12 @@ SrTrajectory simulate(const PlanarCampaign& c, const ExcitationSet& set, PlanarR
   const long ticks = std::lround(c.duration / c.control_period) + 1;
   Plant probe(description);  // the recorder's own plant: the loop's is busy
   SrRecorder recorder(c, probe, free, ticks);
-  sim.run([&](double t) {
+  const RunSummary summary = sim.run([&](double t) {
     probe.setInput(sim.plant().input());
     recorder.record(t, probe, sim.q(), sim.v());
   });
   SrTrajectory out = recorder.finish();
+  out.limit_events = summary.limit_events;
   if (free && rates_out) *rates_out = recorder.reference(c, out);
   return out;
 }
@@ -227,6 +229,9 @@ CampaignOutcome runPlanarCampaign(const PlanarCampaign& campaign, int jobs, std:
     for (PlanarRun r : {PlanarRun::Ff, PlanarRun::FfCom, PlanarRun::Ff2})
       runs.push_back(simulate(campaign, set, r));
     for (std::size_t k = 0; k < kComparedRuns.size(); ++k) o.metrics[k] = compare(runs[k + 2], at);
+    for (std::size_t k = 0; k < runs.size(); ++k)
+      for (const LimitEvent& e : runs[k].limit_events)
+        o.warnings.push_back(std::string(runKey(kPlanarRuns[k])) + ": " + e.summary());
     o.simulated = static_cast<double>(runs.size()) * campaign.duration;
     if (std::find(keep.begin(), keep.end(), set.number) != keep.end()) o.runs = std::move(runs);
   };

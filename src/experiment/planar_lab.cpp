@@ -58,6 +58,7 @@ LabRun runVariant(const PlanarLab& lab, const LabVariant& variant,
   overrides.push_back("simulation.duration=" + std::to_string(lab.duration));
   Scenario s = loadScenario(lab.scenario, overrides);
   s.run.log.file.clear();
+  s.run.simulation.on_limit = SimulationSpec::OnLimit::Warn;  // every run completes; the report warns
   Simulation sim(s.plant, s.run, s.instruments);
   for (const ControllerSpec& spec : s.controllers)
     sim.addController(makeController(spec, sim.controlContext()));
@@ -87,7 +88,7 @@ LabRun runVariant(const PlanarLab& lab, const LabVariant& variant,
   double sum_fx = 0, sum_fy = 0, sum_tz = 0, sum_v = 0;
   long n = 0, tick = 0;
   Vector2 start = Vector2::Zero();
-  sim.run([&](double t) {
+  const RunSummary summary = sim.run([&](double t) {
     const Vector2 com(tree.value(cx), tree.value(cy));
     if (tick == 0) start = com;
     const double speed = std::hypot(tree.value(vx), tree.value(vy));
@@ -113,6 +114,7 @@ LabRun runVariant(const PlanarLab& lab, const LabVariant& variant,
   });
   if (advanced) advanced(static_cast<double>(tick % 100) * period);
   if (n == 0) throw std::runtime_error("lab: the run is no longer than the force controller's tare");
+  for (const LimitEvent& e : summary.limit_events) run.warnings.push_back(e.summary());
   // The series as the RMS values: tared (the tare window's rows against the final tare).
   for (std::size_t r = 0; r < rows.size(); r += 7)
     for (int c = 0; c < 3; ++c) rows[r + 1 + static_cast<std::size_t>(c)] -= tare[c];
@@ -181,6 +183,8 @@ void writePlanarLabReport(const PlanarLab& lab, const std::vector<LabRun>& runs,
          << r.platform_travel_max << " |\n";
     md << "| thesis hardware, pure FF | 0.233 | 0.332 | 0.022 | 0.290 | | | |\n"
        << "| thesis hardware, FF + CoM regulator | 0.255 | 0.404 | 0.024 | 0.158 | | | |\n";
+    for (const LabRun& r : runs)
+      for (const std::string& w : r.warnings) md << "\nWARNING: " << r.name << ": " << w << "\n";
     md.close();
   }
   nlohmann::ordered_json j;
@@ -195,7 +199,8 @@ void writePlanarLabReport(const PlanarLab& lab, const std::vector<LabRun>& runs,
                          {"rms_com_speed", r.rms_com_speed},
                          {"com_drift_final", r.com_drift_final},
                          {"com_drift_max", r.com_drift_max},
-                         {"platform_travel_max", r.platform_travel_max}});
+                         {"platform_travel_max", r.platform_travel_max},
+                         {"warnings", r.warnings}});
   TextFile json(partial / "lab.json");
   json << j.dump(2) << "\n";
   json.close();

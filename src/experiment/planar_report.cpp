@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "limit_warnings.hpp"
 #include "text_file.hpp"
 
 extern char** environ;
@@ -31,6 +32,7 @@ std::size_t setIndex(const PlanarCampaign& c, int number) {
 
 namespace fs = std::filesystem;
 using experiment_detail::replaceDirectory;
+using experiment_detail::SetWarnings;
 using experiment_detail::TextFile;
 
 constexpr auto kCompared = kComparedRuns;
@@ -108,6 +110,13 @@ void writeTables(const PlanarCampaign& c, const CampaignOutcome& o, const fs::pa
   table("table_ff2", "Force feedback, III.35 against type 2 (ours)", 2, 4);
 }
 
+std::vector<SetWarnings> setWarnings(const PlanarCampaign& c, const CampaignOutcome& o) {
+  std::vector<SetWarnings> out;
+  for (std::size_t i = 0; i < o.sets.size(); ++i)
+    out.push_back({c.sets[i].number, c.sets[i].name, &o.sets[i].warnings});
+  return out;
+}
+
 void writeSummary(const PlanarCampaign& c, const CampaignOutcome& o, const fs::path& dir) {
   std::array<Stats, kCompared.size()> s;
   for (std::size_t k = 0; k < s.size(); ++k) s[k] = stats(o, k);
@@ -133,6 +142,7 @@ void writeSummary(const PlanarCampaign& c, const CampaignOutcome& o, const fs::p
   j["hil_at_reduction_pct"] = red_at;
   j["ff2_reduction_pct"] = red_ff2;
   j["thesis_reduction_pct"] = red_thesis;
+  j["warnings"] = experiment_detail::warningsJson(setWarnings(c, o));
   TextFile json(dir / "summary.json");
   json << j.dump(2) << "\n";
   json.close();
@@ -169,6 +179,7 @@ void writeSummary(const PlanarCampaign& c, const CampaignOutcome& o, const fs::p
   row("FF-COM-ASR", s[1].mean, s[3].mean);
   row("FF2-ASR", s[1].mean, s[4].mean);
   row("thesis FF-ASR", kThesisHilMtMean, kThesisFfMean);
+  experiment_detail::writeWarnings(md, setWarnings(c, o));
   md.close();
 }
 

@@ -196,6 +196,7 @@ SpatialTrajectory runSpatial(const SpatialCampaign& c, const ExcitationSet& set,
   spec.simulation.duration = c.duration;
   spec.simulation.control_period = c.control_period;
   spec.simulation.integrator = c.integrator;
+  spec.simulation.on_limit = SimulationSpec::OnLimit::Warn;  // every run completes; the report warns
   Simulation sim(description, spec, idealInstruments(description));
   const ControlContext context = sim.controlContext();
   if (!set.targets.empty())
@@ -227,7 +228,7 @@ SpatialTrajectory runSpatial(const SpatialCampaign& c, const ExcitationSet& set,
           watched.push_back({joint.idx_q, joint.idx_v, k, joint.limits});
     }
   double speed = 0.0, torque = 0.0, position = 0.0;
-  sim.run([&](double t) {
+  const RunSummary summary = sim.run([&](double t) {
     recorder.record(t, sim.q(), sim.v());
     for (const Watched& w : watched) {
       const double middle = 0.5 * (w.limits.upper + w.limits.lower),
@@ -242,6 +243,7 @@ SpatialTrajectory runSpatial(const SpatialCampaign& c, const ExcitationSet& set,
   out.peak_speed_ratio = speed;
   out.peak_torque_ratio = torque;
   out.peak_position_ratio = position;
+  out.limit_events = summary.limit_events;
   return out;
 }
 
@@ -263,6 +265,9 @@ SpatialOutcome runSpatialCampaign(const SpatialCampaign& campaign, int jobs,
       o.peak_position_ratio[k] = runs[k + 1].peak_position_ratio;
     }
     o.free_motion = motion(runs[0]);
+    for (std::size_t k = 0; k < runs.size(); ++k)
+      for (const LimitEvent& e : runs[k].limit_events)
+        o.warnings.push_back(std::string(runKey(kSpatialRuns[k])) + ": " + e.summary());
     o.simulated = static_cast<double>(runs.size()) * campaign.duration;
     if (set.number == campaign.figure_set) o.runs = std::move(runs);
   };

@@ -3,7 +3,9 @@
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string_view>
 
+#include "limit_warnings.hpp"
 #include "text_file.hpp"
 
 namespace freefloat {
@@ -64,14 +66,19 @@ void writeSummary(const SpatialCampaign& c, const SpatialOutcome& o, const fs::p
   for (const auto& [name, peak] : peaks)
     md << "| peak RP " << name << " / limit | – | – | " << scientific3((fig.*peak)[0]) << " | "
        << scientific3((fig.*peak)[1]) << " |\n";
-  // A platform at a limit no longer does what the law asks: say so, for every set.
+  // A platform at a limit no longer does what the law asks: say so, for every set. Its speed
+  // and torque here; its position is an end stop, a limit event with its time (below).
   for (std::size_t s = 0; s < o.sets.size(); ++s)
     for (const auto& [name, peak] : peaks)
       for (std::size_t r = 0; r < kEmulations.size(); ++r)
-        if ((o.sets[s].*peak)[r] >= 1.0)
+        if (std::string_view(name) != "position" && (o.sets[s].*peak)[r] >= 1.0)
           md << "\nWARNING: set " << c.sets[s].number << " (" << c.sets[s].name << "), "
              << runKey(kEmulations[r]) << ": the platform reached its " << name << " limit ("
              << scientific3((o.sets[s].*peak)[r]) << " of it); the emulation is not valid there.\n";
+  std::vector<experiment_detail::SetWarnings> warnings;
+  for (std::size_t s = 0; s < o.sets.size(); ++s)
+    warnings.push_back({c.sets[s].number, c.sets[s].name, &o.sets[s].warnings});
+  experiment_detail::writeWarnings(md, warnings);
   if (o.sets.size() > 1) {
     md << "\nMean over all " << o.sets.size() << " sets:\n\n| metric | FF-TJ | FF-OS |\n|---|---|---|\n";
     for (std::size_t k = 0; k < kSpatialMetricKeys.size(); ++k) {
@@ -116,6 +123,7 @@ void writeSummary(const SpatialCampaign& c, const SpatialOutcome& o, const fs::p
   }
   j["simulated_seconds"] = o.simulated;
   j["wall_seconds"] = o.wall;
+  j["warnings"] = experiment_detail::warningsJson(warnings);
   TextFile js(dir / "summary.json");
   js << j.dump(2) << "\n";
   js.close();

@@ -217,8 +217,8 @@ ComposedUrdf readParts(const ConfigReader& r, const std::string& robot_name, Sce
 
 // Returns the plant's input names, from the Plant built to check the description.
 std::vector<std::string> readPlant(const ConfigReader& r, Scenario& s) {
-  r.expectKeys({"urdf", "parts", "name", "root", "gravity", "coulomb_width", "platform_tilt", "motors",
-                "drives", "thrusters", "sensor", "bodies", "space_robot"});
+  r.expectKeys({"urdf", "parts", "name", "root", "gravity", "coulomb_width", "platform_tilt", "limit_stops",
+                "motors", "drives", "thrusters", "sensor", "bodies", "space_robot"});
   if (auto root = r.optional("root")) s.root = parseRootJoint(root->choice({"fixed", "planar", "floating"}));
   // `urdf: ~` drops an included single URDF, so that a file can compose its plant instead.
   if (r.has("urdf") && r.has("parts"))
@@ -267,6 +267,12 @@ std::vector<std::string> readPlant(const ConfigReader& r, Scenario& s) {
     if (auto x = w->optional("linear")) d.coulomb_width_linear = x->nonNegative("m/s");
   }
   if (auto t = r.optional("platform_tilt")) d.platform_tilt = vector3(*t);
+  if (auto stops = r.optional("limit_stops")) {
+    stops->expectKeys({"enabled", "time_constant", "damping_ratio"});
+    if (auto x = stops->optional("enabled")) d.limit_stops.enabled = x->choice({"true", "false"}) == "true";
+    if (auto x = stops->optional("time_constant")) d.limit_stops.time_constant = x->positive("s");
+    if (auto x = stops->optional("damping_ratio")) d.limit_stops.damping_ratio = x->nonNegative("");
+  }
   if (auto sr = r.optional("space_robot")) {
     const auto id = model.bodyId(sr->string());
     if (!id || *id == 0) throw unknownName(*sr, "moving body", sr->string(), bodyNames(model), urdf_name);
@@ -365,7 +371,8 @@ void readInitialState(const ConfigReader& r, Scenario& s) {
 }
 
 void readSimulation(const ConfigReader& r, SimulationSpec& sim) {
-  r.expectKeys({"duration", "control_period", "integrator", "step", "rtol", "atol", "hmax", "max_energy"});
+  r.expectKeys({"duration", "control_period", "integrator", "step", "rtol", "atol", "hmax", "max_energy",
+                "on_limit", "saturation_time"});
   if (auto x = r.optional("duration")) sim.duration = x->positive("s");
   if (auto x = r.optional("control_period")) sim.control_period = x->positive("s");
   if (auto x = r.optional("integrator"))
@@ -375,6 +382,10 @@ void readSimulation(const ConfigReader& r, SimulationSpec& sim) {
   if (auto x = r.optional("atol")) sim.integrator.atol = x->positive("");
   if (auto x = r.optional("hmax")) sim.integrator.hmax = x->positive("s");
   if (auto x = r.optional("max_energy")) sim.max_energy = x->positive("J");
+  if (auto x = r.optional("on_limit"))
+    sim.on_limit =
+        x->choice({"stop", "warn"}) == "stop" ? SimulationSpec::OnLimit::Stop : SimulationSpec::OnLimit::Warn;
+  if (auto x = r.optional("saturation_time")) sim.saturation_time = x->positive("s");
   if (sim.duration < sim.control_period)
     throw r.error("duration is shorter than one control period", "duration ≥ control_period");
 }

@@ -87,6 +87,9 @@ Plant::Plant(PlantDescription description) : desc_(tilted(std::move(description)
       coulomb_width_[j.idx_v] =
           j.type == JointType::Prismatic ? desc_.coulomb_width_linear : desc_.coulomb_width_rotary;
   }
+  if (!(desc_.limit_stops.time_constant > 0.0) || !(desc_.limit_stops.damping_ratio >= 0.0))
+    throw PlantError("limit stops: expected time_constant > 0 and damping_ratio >= 0");
+  stops_ = makeLimitStops(model, data_, desc_.limit_stops);
   u_ = VectorX::Zero(nu());
   tau_ = VectorX::Zero(model.nv());
   tau_drive_ = VectorX::Zero(model.nv());
@@ -124,6 +127,7 @@ Force Plant::thrusterWrench() const {
 
 void Plant::acceleration(double /*t*/, ConstVectorRef q, ConstVectorRef v, Eigen::Ref<VectorX> qdd) {
   passiveJointForces(desc_.model, q, v, tau_, coulomb_width_);
+  addLimitStopForces(stops_, q, v, tau_);
   driveForces(v, tau_drive_);
   tau_ += tau_drive_;
   if (thruster_body_ >= 0) {
@@ -166,6 +170,7 @@ void Plant::stiffApproximation(ConstVectorRef q, ConstVectorRef v, Eigen::Ref<Ma
     d[dof] += N * N * (C * C / drive.motor.resistance + drive.motor.viscous_friction) +
               coulombSlope(N * drive.motor.coulomb_friction, v[dof], coulomb_width_[dof]);
   }
+  addLimitStopStiffness(stops_, q, k, d);
 }
 
 Transform Plant::sensorFrame(ConstVectorRef q) {

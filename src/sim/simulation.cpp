@@ -125,6 +125,8 @@ Simulation::Simulation(PlantDescription plant, RunSpec spec,
   kinetic_ = tree_.add("/energy/kinetic", "J");
   potential_ = tree_.add("/energy/potential", "J");
   total_ = tree_.add("/energy/total", "J");
+  limits_.emplace(plant_, spec_);
+  commanded_ = VectorX::Zero(plant_.nu());
 }
 
 ControlContext Simulation::controlContext() const {
@@ -234,6 +236,7 @@ RunSummary Simulation::run(const std::function<void(double)>& progress) {
           for (std::size_t k = 0; k < out.size(); ++k)
             u_[out[k]] = additive ? u_[out[k]] + command[k] : command[k];
         }
+      commanded_ = u_;
       for (std::size_t k = 0; k < spec_.inputs.size(); ++k) {
         const InputSpec& in = spec_.inputs[k];
         u_[static_cast<Eigen::Index>(k)] = std::clamp(u_[static_cast<Eigen::Index>(k)], in.min, in.max);
@@ -251,7 +254,10 @@ RunSummary Simulation::run(const std::function<void(double)>& progress) {
       throw SimulationError("at t = " + std::to_string(t) + " s: /energy/total = " +
                                 std::to_string(tree_.value(total_)) + " J is past simulation.max_energy",
                             t);
+    const int crossed = limits_->check(t, q_, v_, commanded_);
     if (log_) log_->sample(t);
+    if (crossed > 0 && spec_.simulation.on_limit == SimulationSpec::OnLimit::Stop)
+      throw LimitError(limits_->events()[limits_->events().size() - static_cast<std::size_t>(crossed)]);
     if (progress) progress(t);
     if (n == ticks) break;
     try {
@@ -270,6 +276,7 @@ RunSummary Simulation::run(const std::function<void(double)>& progress) {
   summary.ticks = ticks;
   summary.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   summary.integrator = integrator_->stats();
+  summary.limit_events = limits_->events();
   return summary;
 }
 

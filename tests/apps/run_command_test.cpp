@@ -80,7 +80,7 @@ TEST(RunCommand, ADivergingRunNamesTimeAndSignalAndKeepsItsLog) {
   const CommandResult r =
       runFreefloat("run " + scenario("planar_testbed.yaml") +
                    " --set 'simulation={integrator: rk4, step: 0.005, control_period: 0.005}'"
-                   " --set log.period=0.005 --log " +
+                   " --set simulation.on_limit=warn --set log.period=0.005 --log " +
                    log.string());
   EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_THAT(r.out, HasSubstr("the run diverged at t = "));
@@ -95,6 +95,41 @@ TEST(RunCommand, ADivergingRunNamesTimeAndSignalAndKeepsItsLog) {
   const auto fields = [](const std::string& s) { return std::count(s.begin(), s.end(), ','); };
   for (const auto& row : rows) EXPECT_EQ(fields(row), fields(rows[0]));
   std::filesystem::remove(log.string() + ".partial");
+}
+
+TEST(RunCommand, AnUnstableEmulationStopsAtTheSensorsOverloadAndKeepsItsLog) {
+  // The lab's torque loop at the campaign's kp 4 goes unstable with the sensor's one-sample
+  // latency (docs/campaign.md): the interface torque grows past the Mini40's 12 N m overload.
+  const auto log = std::filesystem::temp_directory_path() / "freefloat_run_overload.csv";
+  std::filesystem::remove(log.string() + ".partial");
+  const std::string unstable = "run " + scenario("planar_lab.yaml") +
+                               " --set controller.force_feedback.torque.kp=4 --duration 1 --quiet";
+  const CommandResult r = runFreefloat(unstable + " --log " + log.string());
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("stopped at a limit at t = "));
+  EXPECT_THAT(r.out, HasSubstr(": /ft/wrench/tz = "));
+  EXPECT_THAT(r.out, HasSubstr("is past its overload (sensor joint ft_rz's effort) -12 N m"));
+  EXPECT_THAT(r.out, HasSubstr("kept in " + log.string() + ".partial"));
+  // The log holds the tick that crossed: its last row is at the time the message names.
+  const auto rows = lines(log.string() + ".partial");
+  ASSERT_GT(rows.size(), 2u);
+  const std::string at = r.out.substr(r.out.find("at t = ") + 7);
+  EXPECT_EQ(std::stod(rows.back().substr(0, rows.back().find(','))), std::stod(at.substr(0, at.find(' '))));
+  std::filesystem::remove(log.string() + ".partial");
+
+  // Under on_limit: warn the same run completes, exit 0, and says what it crossed.
+  const CommandResult warned = runFreefloat(unstable + " --set simulation.on_limit=warn --set log.file=");
+  EXPECT_EQ(warned.status, 0) << warned.out;
+  EXPECT_THAT(warned.out, HasSubstr("WARNING: at t = "));
+  EXPECT_THAT(warned.out, HasSubstr("s past it in all"));
+  const CommandResult json =
+      runFreefloat(unstable + " --set simulation.on_limit=warn --set log.file= --json");
+  const auto events = nlohmann::json::parse(json.out)["limit_events"];
+  ASSERT_FALSE(events.empty()) << json.out;
+  EXPECT_EQ(events[0]["kind"], "sensor_overload");
+  EXPECT_EQ(events[0]["signal"], "/ft/wrench/tz");
+  EXPECT_EQ(events[0]["limit"], -12.0);
+  EXPECT_LT(events[0]["worst"].get<double>(), -12.0);
 }
 
 TEST(RunCommand, EnergyPastItsBoundStopsTheRun) {

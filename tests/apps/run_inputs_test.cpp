@@ -98,6 +98,8 @@ TEST(RunInputs, ADivergingRunStopsWithTimeAndSignalAndKeepsItsLog) {
   const CommandResult r = runFreefloat(
       "run " + modelFile("planar_testbed.yaml") +
       " --set 'simulation={integrator: rk4, step: 5e-3, control_period: 5e-3}' --set log.period=5e-3"
+      " --set simulation.on_limit=warn"  // the sensor's overload comes first; the divergence is the point
+                                         // here
       " --input V:sr_joint1=3 --duration 10 --log " +
       csv.string());
   EXPECT_EQ(r.status, 1) << r.out;

@@ -91,6 +91,21 @@ TEST(Scenario, OverridesReplaceMergeAndCreateValues) {
   EXPECT_NEAR(m.inertia(*m.bodyId("sr_link2")).mass, 0.21, 1e-15);
 }
 
+TEST(Scenario, LimitKeysReachThePlantAndTheRun) {
+  const Scenario shipped = loadScenario(source("scenarios/planar_testbed.yaml"));
+  EXPECT_TRUE(shipped.plant.limit_stops.enabled);
+  EXPECT_EQ(shipped.run.simulation.on_limit, SimulationSpec::OnLimit::Stop);
+  const std::vector<std::string> sets{"plant.limit_stops={time_constant: 0.01, damping_ratio: 0.5}",
+                                      "simulation.on_limit=warn", "simulation.saturation_time=2"};
+  const Scenario s = loadScenario(source("scenarios/planar_testbed.yaml"), sets);
+  EXPECT_EQ(s.plant.limit_stops.time_constant, 0.01);
+  EXPECT_EQ(s.plant.limit_stops.damping_ratio, 0.5);
+  EXPECT_EQ(s.run.simulation.on_limit, SimulationSpec::OnLimit::Warn);
+  EXPECT_EQ(s.run.simulation.saturation_time, 2.0);
+  EXPECT_FALSE(loadScenario(source("scenarios/planar_testbed.yaml"), {{"plant.limit_stops.enabled=false"}})
+                   .plant.limit_stops.enabled);
+}
+
 // `~` drops a value an included file set, in a file or on the command line.
 TEST(Scenario, NullDropsAnIncludedValue) {
   const Scenario lab = loadScenario(source("scenarios/planar_lab.yaml"));
@@ -194,6 +209,10 @@ TEST(ScenarioErrors, RangeViolations) {
                 "expected a value > 0 kg"));
   EXPECT_THAT(errorOf(kBase, {"plant.motors.mx28_12v.resistance=0"}),
               HasSubstr("plant.motors.mx28_12v.resistance: 0 ohm is out of range; expected a value > 0 ohm"));
+  EXPECT_THAT(errorOf(kBase, {"simulation.on_limit=halt"}),
+              HasSubstr("simulation.on_limit: 'halt' is not a valid choice; expected one of stop, warn"));
+  EXPECT_THAT(errorOf(kBase, {"plant.limit_stops.time_constant=0"}),
+              HasSubstr("plant.limit_stops.time_constant: 0 s is out of range; expected a value > 0 s"));
   EXPECT_THAT(
       errorOf(kBase, {"plant.drives.sr_wheel.gearhead.efficiency=1.2"}),
       HasSubstr("plant.drives.sr_wheel.gearhead.efficiency: 1.2  is out of range; expected a value (0, 1]"));

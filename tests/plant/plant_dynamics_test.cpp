@@ -137,8 +137,9 @@ std::string readFile(const std::string& path) {
 TEST(PlantDynamics, WithoutFrictionOrInputsThePlanarSpaceRobotKeepsItsEnergy) {
   Model model = loadUrdfString(withoutFriction(readFile(test::modelPath("space_robot_planar.urdf"))),
                                {RootJoint::Planar}, "space_robot_planar.urdf");
-  // No drives (an open circuit: no current, no back-EMF braking), no thrusters.
-  Plant plant(PlantDescription{.model = std::move(model)});
+  // No drives (an open circuit: no current, no back-EMF braking), no thrusters, and no end
+  // stops: the arm swings through ±150° in 20 s, and a stop's damper takes energy.
+  Plant plant(PlantDescription{.model = std::move(model), .limit_stops = {.enabled = false}});
   VectorX q = plant.model().neutralConfiguration(), v(plant.model().nv());
   v << 0.02, -0.01, 0.05, 30.0, 0.4, -0.6, 0.8, -1.0;  // the wheel spinning, the arm swinging
   auto none = [](double, VectorX& u) { u.setZero(); };

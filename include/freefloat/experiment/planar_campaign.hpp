@@ -17,6 +17,7 @@
 #include "freefloat/experiment/excitation_sets.hpp"
 #include "freefloat/integrate/integrator.hpp"
 #include "freefloat/plant/plant.hpp"
+#include "freefloat/sim/limit_monitor.hpp"
 
 namespace freefloat {
 
@@ -61,10 +62,11 @@ const char* runKey(PlanarRun run);
 /// The SR's trajectory as the metrics see it, one row per control tick.
 struct SrTrajectory {
   std::vector<double> t;
-  MatrixX pose;      ///< x, y (m), ψ (rad, unwrapped) of the base frame b
-  MatrixX joints;    ///< the sr_joints' angles
-  MatrixX momentum;  ///< p_x, p_y (kg m/s), h_z about the lab origin (kg m²/s)
-  MatrixX wrench;    ///< the sensor's true F_x, F_y, τ_z (testbed runs; empty otherwise)
+  MatrixX pose;                          ///< x, y (m), ψ (rad, unwrapped) of the base frame b
+  MatrixX joints;                        ///< the sr_joints' angles
+  MatrixX momentum;                      ///< p_x, p_y (kg m/s), h_z about the lab origin (kg m²/s)
+  MatrixX wrench;                        ///< the sensor's true F_x, F_y, τ_z (testbed runs; empty otherwise)
+  std::vector<LimitEvent> limit_events;  ///< limits the run crossed (it runs on: on_limit warn)
 };
 
 /// RMS errors against AT (Tables 4.1-4.2): Δp_x, Δp_y, Δh_z; Δr = √(Δx² + Δy²) of the RMS
@@ -85,6 +87,9 @@ struct SetOutcome {
   std::array<PlanarMetrics, kComparedRuns.size()> metrics;  ///< in kComparedRuns order
   std::vector<SrTrajectory> runs;  ///< all of kPlanarRuns, for the sets kept for figures
   double simulated = 0.0;          ///< s, all runs of the set
+  /// "RUN: " + LimitEvent::summary() of every limit a run of the set crossed: that run is
+  /// not a valid emulation there (the report's WARNING lines).
+  std::vector<std::string> warnings;
 };
 
 struct CampaignOutcome {

@@ -37,6 +37,8 @@ struct LabRun {
   double com_drift_final = 0, com_drift_max = 0;  ///< m from where it started
   double platform_travel_max = 0;                 ///< m, |(x, y)| of the platform
   MatrixX series;  ///< every 10 ms: t, Fx, Fy, τz (measured, tared), CoM x, y, CoM speed
+  /// LimitEvent::summary() of every limit the run crossed (the report's WARNING lines).
+  std::vector<std::string> warnings;
 };
 
 /// Runs every variant (one thread each, up to `jobs`). `progress(done, total)`, in simulated

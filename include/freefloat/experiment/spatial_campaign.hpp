@@ -13,6 +13,7 @@
 #include "freefloat/control/spatial_force_feedback.hpp"
 #include "freefloat/experiment/excitation_sets.hpp"
 #include "freefloat/integrate/integrator.hpp"
+#include "freefloat/sim/limit_monitor.hpp"
 
 namespace freefloat {
 
@@ -64,6 +65,7 @@ struct SpatialTrajectory {
   /// Testbed runs, over the RP's joints: the largest |q̇|/velocity limit, |τ|/effort limit, and
   /// distance from the middle of the range / half the range (1: at a position limit).
   double peak_speed_ratio = 0.0, peak_torque_ratio = 0.0, peak_position_ratio = 0.0;
+  std::vector<LimitEvent> limit_events;  ///< limits the run crossed (it runs on: on_limit warn)
 };
 
 /// RMS error norms against the reference: √Σ RMS² over the axes (Section IV's spatial numbers).
@@ -98,6 +100,8 @@ struct SpatialSetOutcome {
   std::array<double, 2> peak_speed_ratio{}, peak_torque_ratio{}, peak_position_ratio{};
   std::vector<SpatialTrajectory> runs;  ///< FREE, FF-TJ, FF-OS, for the figure set
   double simulated = 0.0;
+  /// "RUN: " + LimitEvent::summary() of every limit a run of the set crossed.
+  std::vector<std::string> warnings;
 };
 
 struct SpatialOutcome {

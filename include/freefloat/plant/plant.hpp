@@ -9,6 +9,7 @@
 #include "freefloat/actuation/dc_motor.hpp"
 #include "freefloat/actuation/thrusters.hpp"
 #include "freefloat/multibody/data.hpp"
+#include "freefloat/plant/limit_stops.hpp"
 #include "freefloat/plant/second_order_system.hpp"
 
 namespace freefloat {
@@ -47,6 +48,8 @@ struct PlantDescription {
   /// explicit integrator's step (docs/plant.md has the study behind these defaults).
   double coulomb_width_rotary = 0.01;
   double coulomb_width_linear = 1e-3;
+  /// The joints' <limit> bounds as end stops (limit_stops.hpp); the sensor's are not stops.
+  LimitStopOptions limit_stops;
 };
 
 /// The sensor's true reading: the spring-damper wrench, ATI order [Fx Fy Fz Tx Ty Tz].
@@ -73,15 +76,16 @@ class Plant final : public SecondOrderSystem {
   void setInput(ConstVectorRef u);
   [[nodiscard]] const VectorX& input() const { return u_; }
 
-  /// q̈ under the held input: drives, passive joint forces (sensor springs, friction),
-  /// thrusters and gravity, by ABA with the exact rotor model.
+  /// q̈ under the held input: drives, passive joint forces (sensor springs, friction, end
+  /// stops), thrusters and gravity, by ABA with the exact rotor model.
   void acceleration(double t, ConstVectorRef q, ConstVectorRef v, Eigen::Ref<VectorX> qdd) override;
 
   /// III.42 as the thesis writes it: x = [q; v] (nq + nv), ẋ = [q̇; q̈] under input u.
   void dynamics(ConstVectorRef x, ConstVectorRef u, Eigen::Ref<VectorX> xdot);
 
   /// M(q), and the diagonal stiffness and damping of the sensor springs, viscous friction,
-  /// the drives' back-EMF (C²N²/R) and the Coulomb slope at v: the W matrix of ROS2.
+  /// the drives' back-EMF (C²N²/R), the Coulomb slope at v and the engaged end stops: the W
+  /// matrix of ROS2.
   void stiffApproximation(ConstVectorRef q, ConstVectorRef v, Eigen::Ref<MatrixX> M, Eigen::Ref<VectorX> k,
                           Eigen::Ref<VectorX> d) override;
 
@@ -92,6 +96,9 @@ class Plant final : public SecondOrderSystem {
 
   /// External wrench of the thrusters on their body (body coordinates) under the held input.
   [[nodiscard]] Force thrusterWrench() const;
+
+  /// The joints' end stops (empty when description().limit_stops.enabled is false).
+  [[nodiscard]] std::span<const LimitStop> limitStops() const { return stops_; }
 
   [[nodiscard]] bool hasSensor() const { return !sensor_dofs_.empty(); }
   /// The sensor's true reading at (q, v): the wrench the SR side applies to the sensor,
@@ -122,6 +129,7 @@ class Plant final : public SecondOrderSystem {
   int thruster_body_ = -1;
   std::vector<int> sensor_dofs_;  // velocity index of each sensor joint, base to tip
   std::vector<int> sensor_bodies_;
+  std::vector<LimitStop> stops_;
   VectorX u_, tau_, tau_drive_;
   std::vector<Force> external_;
 };

@@ -31,6 +31,11 @@ struct SimulationSpec {
   IntegratorOptions integrator{.kind = IntegratorKind::Rosenbrock2, .step = 1e-3};
   /// J: a run whose total energy leaves [−max_energy, max_energy] stops as diverged.
   double max_energy = std::numeric_limits<double>::infinity();
+  /// What a limit event does (sim/limit_monitor.hpp): a joint on its end stop, the sensor
+  /// past its overload, an input held at its saturation for saturation_time.
+  enum class OnLimit { Stop, Warn };
+  OnLimit on_limit = OnLimit::Stop;
+  double saturation_time = 0.5;  ///< s
 };
 
 struct LogSpec {

@@ -13,6 +13,7 @@
 #include "freefloat/plant/instruments.hpp"
 #include "freefloat/plant/plant.hpp"
 #include "freefloat/sim/csv_logger.hpp"
+#include "freefloat/sim/limit_monitor.hpp"
 #include "freefloat/sim/property_tree.hpp"
 #include "freefloat/sim/run_spec.hpp"
 
@@ -28,6 +29,19 @@ class SimulationError : public std::runtime_error {
   double time_;
 };
 
+/// A run stopped at a limit event (simulation.on_limit: stop): valid numbers, but not an
+/// emulation any more. event() says which limit.
+class LimitError : public SimulationError {
+ public:
+  explicit LimitError(LimitEvent event)
+      : SimulationError(event.message() + " (simulation.on_limit: stop)", event.time),
+        event_(std::move(event)) {}
+  [[nodiscard]] const LimitEvent& event() const { return event_; }
+
+ private:
+  LimitEvent event_;
+};
+
 /// What a finished run reports.
 struct RunSummary {
   double simulated = 0.0;  ///< s
@@ -35,6 +49,8 @@ struct RunSummary {
   long ticks = 0;
   IntegratorStats integrator;
   long log_rows = 0;
+  /// Limits crossed (simulation.on_limit: warn), in the order first crossed.
+  std::vector<LimitEvent> limit_events;
 };
 
 class Simulation {
@@ -63,7 +79,8 @@ class Simulation {
 
   /// Runs from t = 0 to the spec's duration. `progress(t)` is called about every control tick
   /// (the caller throttles). Throws SimulationError when the run diverges, after logging the
-  /// last good tick; the log then stays at FILE.partial.
+  /// last good tick, and LimitError at a limit event under on_limit: stop, after logging the
+  /// tick that crossed; the log then stays at FILE.partial.
   RunSummary run(const std::function<void(double)>& progress = {});
 
   /// The current state (after run(): the final one).
@@ -86,6 +103,8 @@ class Simulation {
   std::vector<std::unique_ptr<Controller>> controllers_;
   std::vector<PropertyBlock> controller_blocks_;
   std::vector<double> command_;
+  std::optional<LimitMonitor> limits_;
+  VectorX commanded_;  // the inputs before their saturation, this tick
   Wrench6 truth_ = Wrench6::Zero();
   VectorX qdd_;
   Measurement measurement_;
