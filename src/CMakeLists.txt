@@ -9,6 +9,7 @@ add_library(freefloat_multibody
   multibody/forward_dynamics.cpp
   multibody/jacobian.cpp
   multibody/kinematics.cpp
+  multibody/mimic.cpp
   multibody/model.cpp
   multibody/model_builder.cpp
   multibody/body_scaling.cpp

@@ -32,6 +32,7 @@ freefloat_test(multibody_tests
   multibody/kinematics_test.cpp
   multibody/conservation_test.cpp
   multibody/analytic_test.cpp
+  multibody/mimic_test.cpp
   multibody/sin_cos_test.cpp)
 freefloat_test(io_tests
   io/urdf_loader_test.cpp

@@ -4,6 +4,7 @@
 #include <Eigen/LU>
 
 #include "joint_motion.hpp"
+#include "mimic_projection.hpp"
 #include "rotor.hpp"
 
 namespace freefloat {
@@ -22,6 +23,10 @@ inline void subtractOuter(Matrix6& IA, const Vector6& u, double inv_d) {
 
 const VectorX& aba(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v, ConstVectorRef tau,
                    std::span<const Force> external) {
+  // A follower couples its leader's column to another branch (or to itself, twice): no
+  // articulated-body recursion over the tree holds that. The reduced M and bias instead.
+  if (model.hasMimic()) [[unlikely]]
+    return detail::reducedForwardDynamics(model, data, q, v, tau, external);
   const int n = model.nbodies();
   const bool has_external = !external.empty();
   data.v[0] = Motion::Zero();

@@ -4,6 +4,8 @@
 
 #include "freefloat/multibody/jacobian.hpp"
 
+#include "mimic_projection.hpp"
+
 namespace freefloat {
 
 double subtreeMass(const Model& model, int root) {
@@ -32,6 +34,18 @@ Vector3 centerOfMass(const Model& model, const Data& data, int root) {
 
 const Eigen::Matrix<double, 3, Eigen::Dynamic>& centerOfMassJacobian(const Model& model, Data& data,
                                                                      ConstVectorRef q) {
+  if (model.hasMimic()) [[unlikely]] {  // J_com,full G
+    Data& full = detail::expandConfiguration(model, data, q);
+    centerOfMassJacobian(model.independentModel(), full, data.q_independent);
+    detail::copyBodies(full, data);
+    detail::projectColumns(model, full.J, data.J);
+    data.com = full.com;
+    const MimicMap& map = model.mimicMap();
+    data.Jcom.setZero();
+    for (std::size_t k = 0; k < map.v_index.size(); ++k)
+      data.Jcom.col(map.v_index[k]) += map.v_factor[k] * full.Jcom.col(static_cast<Eigen::Index>(k));
+    return data.Jcom;
+  }
   computeJointJacobians(model, data, q);
   // Subtree mass and first moment (world) of each body; a joint moves its whole subtree.
   for (int i = 1; i < model.nbodies(); ++i) {

@@ -2,6 +2,8 @@
 
 #include <Eigen/Geometry>
 
+#include "freefloat/multibody/mimic.hpp"
+
 namespace freefloat {
 
 namespace {
@@ -111,9 +113,11 @@ VectorX randomConfiguration(const Model& model, std::mt19937& rng) {
     switch (j.type) {
       case JointType::Revolute:
       case JointType::Prismatic: {
+        if (j.isMimic()) break;  // it follows its leader, whose range its limits narrowed
+        const JointLimits limits = model.hasMimic() ? coupledLimits(model, i) : j.limits;
         const double span = j.type == JointType::Revolute ? M_PI : 1.0;
-        const double lo = std::isfinite(j.limits.lower) ? j.limits.lower : -span;
-        const double hi = std::isfinite(j.limits.upper) ? j.limits.upper : span;
+        const double lo = std::isfinite(limits.lower) ? limits.lower : -span;
+        const double hi = std::isfinite(limits.upper) ? limits.upper : span;
         q[j.idx_q] = lo + 0.5 * (unit(rng) + 1.0) * (hi - lo);
         break;
       }

@@ -5,6 +5,7 @@
 #include "freefloat/multibody/rnea.hpp"
 
 #include "joint_motion.hpp"
+#include "mimic_projection.hpp"
 #include "sin_cos.hpp"
 
 namespace freefloat {
@@ -71,6 +72,15 @@ inline void addRotorInertia(double J, const Vector3& a, Matrix3& I) {
 }  // namespace
 
 const MatrixX& crba(const Model& model, Data& data, ConstVectorRef q) {
+  if (model.hasMimic()) [[unlikely]] {  // M = Gᵀ M_full G, the joints' axes J_full G
+    Data& full = detail::expandConfiguration(model, data, q);
+    crba(model.independentModel(), full, data.q_independent);
+    detail::copyBodies(full, data);
+    data.Ic = full.Ic;
+    detail::projectMatrix(model, full.M, data.M);
+    detail::projectColumns(model, full.J, data.J);
+    return data.M;
+  }
   const int n = model.nbodies();
   detail::sinCosArray(q.data(), model.nq(), data.sin_q.data(), data.cos_q.data());
   // Outbound: world placements, each body's inertia and joint axes in world coordinates.

@@ -34,6 +34,13 @@ Data::Data(const Model& model) {
   fext_zero.assign(n, Force::Zero());
   Jframe = Matrix6X::Zero(6, nv);
   Jcom = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, nv);
+  if (model.hasMimic()) {
+    const Model& full = model.independentModel();
+    independent.emplace_back(full);
+    q_independent = full.neutralConfiguration();
+    v_independent = VectorX::Zero(full.nv());
+    a_independent = VectorX::Zero(full.nv());
+  }
 }
 
 }  // namespace freefloat

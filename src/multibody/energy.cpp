@@ -1,10 +1,20 @@
 #include "freefloat/multibody/energy.hpp"
 
+#include "freefloat/multibody/mimic.hpp"
+
+#include "mimic_projection.hpp"
 #include "rotor.hpp"
 
 namespace freefloat {
 
 double kineticEnergy(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v) {
+  if (model.hasMimic()) [[unlikely]] {  // ½ vᵀ Gᵀ M G v: the bodies move the same
+    Data& full = detail::expandConfiguration(model, data, q);
+    expandVelocity(model, v, data.v_independent);
+    const double T = kineticEnergy(model.independentModel(), full, data.q_independent, data.v_independent);
+    detail::copyBodies(full, data);
+    return T;
+  }
   forwardKinematics(model, data, q, v);
   double T = 0.0;
   for (int i = 1; i < model.nbodies(); ++i) {
@@ -22,6 +32,12 @@ double kineticEnergy(const Model& model, Data& data, ConstVectorRef q, ConstVect
 }
 
 double potentialEnergy(const Model& model, Data& data, ConstVectorRef q) {
+  if (model.hasMimic()) [[unlikely]] {  // a follower's spring stretches by its own q
+    Data& full = detail::expandConfiguration(model, data, q);
+    const double V = potentialEnergy(model.independentModel(), full, data.q_independent);
+    detail::copyBodies(full, data);
+    return V;
+  }
   forwardKinematics(model, data, q);
   double V = 0.0;
   for (int i = 1; i < model.nbodies(); ++i) {

@@ -45,8 +45,16 @@ std::optional<int> Model::jointId(std::string_view name) const {
   if (name.empty()) return std::nullopt;  // the world's placeholder joint (index 0) is unnamed
   return find(joint_index_, name);
 }
+Model Model::withGravity(const Vector3& gravity) const {
+  Model m = *this;
+  m.gravity_ = gravity;
+  if (independent_) m.independent_ = std::make_shared<const Model>(independent_->withGravity(gravity));
+  return m;
+}
+
 Model Model::withInertia(int body, const Inertia& inertia) const {
   Model m = *this;
+  if (independent_) m.independent_ = std::make_shared<const Model>(independent_->withInertia(body, inertia));
   m.total_mass_ += inertia.mass - inertias_.at(body).mass;
   m.inertias_.at(body) = inertia;
   return m;

@@ -1,6 +1,11 @@
 #include "freefloat/multibody/model_builder.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <sstream>
 #include <vector>
+
+#include "freefloat/multibody/mimic.hpp"
 
 namespace freefloat {
 
@@ -17,6 +22,27 @@ int dofCount(JointType t, bool position) {
   }
   return 0;
 }
+/// A number as a file would write it (12 significant digits), for messages.
+std::string shown(double x) {
+  std::ostringstream os;
+  os.precision(12);
+  os << x;
+  return os.str();
+}
+
+void checkMimicSpec(const JointSpec& spec) {
+  const MimicSpec& m = *spec.mimic;
+  const std::string who = "joint '" + spec.name + "' (mimic of '" + m.leader + "')";
+  if (spec.type != JointType::Revolute && spec.type != JointType::Prismatic)
+    throw ModelError(who + ": a " + std::string(toString(spec.type)) +
+                     " joint cannot mimic; expected a revolute or prismatic joint");
+  if (!std::isfinite(m.multiplier) || m.multiplier == 0.0)
+    throw ModelError(who + ": multiplier " + shown(m.multiplier) +
+                     "; expected a finite, non-zero number (0 would weld it: make it fixed)");
+  if (!std::isfinite(m.offset))
+    throw ModelError(who + ": offset " + shown(m.offset) + "; expected a finite number");
+}
+
 }  // namespace
 
 ModelBuilder::ModelBuilder(std::string name) : name_(std::move(name)) {
@@ -41,6 +67,7 @@ int ModelBuilder::addBody(const std::string& name, int parent, const JointSpec& 
     throw ModelError("joint '" + spec.name + "': compliance needs a revolute or prismatic joint");
   if (spec.rotor_inertia != 0.0 && (spec.type == JointType::Planar || spec.type == JointType::FreeFlyer))
     throw ModelError("joint '" + spec.name + "': a rotor needs a revolute or prismatic joint");
+  if (spec.mimic) checkMimicSpec(spec);
   spec.placement = p.X_BF * spec.placement;
   nodes_.push_back(Node{name, p.body, spec, inertia});
   ids_.push_back(Weld{static_cast<int>(nodes_.size()) - 1, Transform::Identity()});
@@ -79,14 +106,14 @@ void ModelBuilder::addFrame(const std::string& name, int body, const Transform& 
   frames_.push_back(Frame{name, p.body, p.X_BF * X_BF});
 }
 
-Model ModelBuilder::build() const {
+Model ModelBuilder::buildTree(std::vector<int>& order) const {
   const int n = static_cast<int>(nodes_.size());
   std::vector<std::vector<int>> children(n);
   for (int i = 1; i < n; ++i) children[nodes_[i].parent].push_back(i);
 
   // Depth-first order, children in insertion order: a subtree is then contiguous. An explicit
   // stack, not recursion: a 20 000-link chain would overflow the call stack.
-  std::vector<int> order;         // new index → node
+  order.clear();                  // new index → node
   std::vector<int> index(n, -1);  // node → new index
   order.reserve(n);
   std::vector<int> stack = {0};
@@ -169,6 +196,107 @@ Model ModelBuilder::build() const {
   m.frames_ = frames_;
   for (Frame& f : m.frames_) f.body = index[f.body];
   m.indexNames();
+  return m;
+}
+
+Model ModelBuilder::build() const {
+  std::vector<int> order;
+  Model full = buildTree(order);
+  const int n = full.nbodies();
+  std::vector<const MimicSpec*> declared(n, nullptr);  // by joint index
+  for (int k = 1; k < n; ++k)
+    if (const auto& m = nodes_[order[k]].joint.mimic) declared[k] = &*m;
+  if (std::none_of(declared.begin(), declared.end(), [](const MimicSpec* m) { return m != nullptr; }))
+    return full;
+
+  // Resolve each follower to its root leader: q_k = m_k q_l + c_k and q_l = m_l q_r + c_l give
+  // q_k = (m_k m_l) q_r + (m_k c_l + c_k). A loop of followers has no root: refused.
+  Model m = full;
+  for (int k = 1; k < n; ++k) {
+    if (!declared[k]) continue;
+    const Joint& follower = full.joint(k);
+    JointMimic resolved{k, 1.0, 0.0};
+    std::string path = "'" + follower.name + "'";
+    std::vector<int> chain = {k};
+    while (declared[resolved.leader]) {
+      const MimicSpec& spec = *declared[resolved.leader];
+      const std::string& who = full.joint(resolved.leader).name;
+      const auto leader = full.jointId(spec.leader);
+      if (!leader)
+        throw ModelError("joint '" + who + "': mimics joint '" + spec.leader +
+                         "', which does not exist; expected the name of a revolute or prismatic joint");
+      if (*leader == resolved.leader)
+        throw ModelError("joint '" + who + "': mimics itself; expected another joint");
+      resolved.offset = resolved.multiplier * spec.offset + resolved.offset;
+      resolved.multiplier *= spec.multiplier;
+      resolved.leader = *leader;
+      path += " -> '" + full.joint(*leader).name + "'";
+      if (std::find(chain.begin(), chain.end(), *leader) != chain.end())
+        throw ModelError("joint '" + follower.name + "': its mimic chain " + path +
+                         " loops and never reaches an independent joint");
+      chain.push_back(*leader);
+    }
+    const Joint& leader = full.joint(resolved.leader);
+    if (leader.type != follower.type)
+      throw ModelError("joint '" + follower.name + "' (" + std::string(toString(follower.type)) +
+                       "): cannot mimic '" + leader.name + "' (" + std::string(toString(leader.type)) +
+                       "); expected a leader of the same type, so that the multiplier is a pure number");
+    m.joints_[k].mimic = resolved;
+  }
+
+  // The reduced coordinates: followers have none; everything else keeps its order.
+  int iq = 0, iv = 0;
+  for (int k = 1; k < n; ++k) {
+    Joint& j = m.joints_[k];
+    if (j.mimic) j.nq = j.nv = 0;
+    j.idx_q = iq;
+    j.idx_v = iv;
+    iq += j.nq;
+    iv += j.nv;
+  }
+  m.nq_ = iq;
+  m.nv_ = iv;
+  m.parent_dof_.assign(iv, -1);
+  m.dof_body_.assign(iv, 0);
+  for (int k = 1; k < n; ++k) {
+    const Joint& j = m.joints_[k];
+    int above = -1;
+    for (int p = j.parent; p > 0 && above < 0; p = m.joints_[p].parent)
+      if (m.joints_[p].nv > 0) above = m.joints_[p].idx_v + m.joints_[p].nv - 1;
+    for (int d = 0; d < j.nv; ++d) {
+      m.parent_dof_[j.idx_v + d] = d == 0 ? above : j.idx_v + d - 1;
+      m.dof_body_[j.idx_v + d] = k;
+    }
+  }
+
+  MimicMap& map = m.mimic_map_;
+  for (int k = 1; k < n; ++k) {
+    const Joint& j = m.joints_[k];
+    const Joint& source = j.mimic ? m.joints_[j.mimic->leader] : j;
+    const double factor = j.mimic ? j.mimic->multiplier : 1.0, offset = j.mimic ? j.mimic->offset : 0.0;
+    for (int d = 0; d < full.joint(k).nq; ++d) {
+      map.q_index.push_back(source.idx_q + d);
+      map.q_factor.push_back(factor);
+      map.q_offset.push_back(offset);
+    }
+    for (int d = 0; d < full.joint(k).nv; ++d) {
+      map.v_index.push_back(source.idx_v + d);
+      map.v_factor.push_back(factor);
+    }
+  }
+  m.independent_ = std::make_shared<const Model>(std::move(full));
+
+  // A follower's position limits bound its leader (docs/mimic.md): they must leave it room.
+  for (int k = 1; k < n; ++k) {
+    const Joint& j = m.joints_[k];
+    if (!j.mimic) continue;
+    const JointLimits limits = coupledLimits(m, j.mimic->leader);
+    if (limits.lower > limits.upper)
+      throw ModelError("joint '" + j.name + "': its limits [" + shown(j.limits.lower) + ", " +
+                       shown(j.limits.upper) + "] at multiplier " + shown(j.mimic->multiplier) +
+                       " and offset " + shown(j.mimic->offset) + " leave leader '" +
+                       m.joints_[j.mimic->leader].name + "' no position within its own limits");
+  }
   return m;
 }
 

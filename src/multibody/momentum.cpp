@@ -1,11 +1,22 @@
 #include "freefloat/multibody/momentum.hpp"
 
+#include "freefloat/multibody/mimic.hpp"
+
+#include "mimic_projection.hpp"
 #include "rotor.hpp"
 
 namespace freefloat {
 
 Force momentum(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v, int root,
                const Vector3& point) {
+  if (model.hasMimic()) [[unlikely]] {
+    Data& full = detail::expandConfiguration(model, data, q);
+    expandVelocity(model, v, data.v_independent);
+    const Force h =
+        momentum(model.independentModel(), full, data.q_independent, data.v_independent, root, point);
+    detail::copyBodies(full, data);
+    return h;
+  }
   forwardKinematics(model, data, q, v);
   Force h_O;  // spatial momentum about the world origin, world coordinates
   const int first = std::max(root, 1);

@@ -1,12 +1,24 @@
 #include "freefloat/multibody/rnea.hpp"
 
+#include "freefloat/multibody/mimic.hpp"
+
 #include "joint_motion.hpp"
+#include "mimic_projection.hpp"
 #include "rotor.hpp"
 
 namespace freefloat {
 
 const VectorX& rnea(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v, ConstVectorRef a,
                     const RneaOptions& options) {
+  if (model.hasMimic()) [[unlikely]] {  // τ = Gᵀ τ_full (virtual work)
+    Data& full = detail::expandConfiguration(model, data, q);
+    expandVelocity(model, v, data.v_independent);
+    expandVelocity(model, a, data.a_independent);
+    rnea(model.independentModel(), full, data.q_independent, data.v_independent, data.a_independent, options);
+    detail::copyBodies(full, data);
+    projectForce(model, full.tau, data.tau);
+    return data.tau;
+  }
   const Vector3 gravity = options.gravity ? *options.gravity : model.gravity();
   const bool has_external = !options.external.empty();
   data.v[0] = options.base_velocity;

@@ -4,6 +4,7 @@ freefloat_test(integrate_tests
   accuracy_test.cpp
   dormand_prince_test.cpp
   conservation_test.cpp
+  mimic_conservation_test.cpp
   stiff_test.cpp)
 target_link_libraries(integrate_tests PRIVATE freefloat_integrate)
 # Its own executable: it replaces the global operator new to count allocations.

@@ -135,7 +135,7 @@ TEST(AlgorithmsAgree, RnaWithBaseMotionEqualsAFloatingBaseWithThatMotion) {
   for (int i = 2; i < floating.nbodies(); ++i) {
     const Joint& j = floating.joint(i);
     JointSpec s{j.name, j.type,          j.placement,  j.axis,       j.armature, 0,
-                0,      j.rotor_inertia, j.gear_ratio, j.compliance, j.limits};
+                0,      j.rotor_inertia, j.gear_ratio, j.compliance, j.limits,   {}};
     id[static_cast<std::size_t>(i)] =
         b.addBody(floating.bodyName(i), id[static_cast<std::size_t>(j.parent)], s, floating.inertia(i));
   }

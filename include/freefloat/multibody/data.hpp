@@ -49,6 +49,12 @@ struct Data {
   Vector3 com = Vector3::Zero();                  ///< centre of mass of the whole tree, world
   Matrix6X Jframe;                                ///< (6 × nv) scratch for frame Jacobians
   Eigen::Matrix<double, 3, Eigen::Dynamic> Jcom;  ///< (3 × nv) centre-of-mass Jacobian
+
+  /// For a model with mimic joints: the workspace of model.independentModel(), which the
+  /// algorithms run on before projecting onto the model's coordinates (docs/mimic.md), and the
+  /// expanded q, v, a. Empty otherwise; a vector (of one) so that Data copies deeply.
+  std::vector<Data> independent;
+  VectorX q_independent, v_independent, a_independent;
 };
 
 }  // namespace freefloat

@@ -33,6 +33,14 @@ struct JointLimits {
   double velocity = std::numeric_limits<double>::infinity(), effort = std::numeric_limits<double>::infinity();
 };
 
+/// A mimic joint's coupling to its leader (URDF <mimic>): q = multiplier · q_leader + offset,
+/// so q̇ = multiplier · q̇_leader. The follower has no coordinate of its own (docs/mimic.md).
+struct JointMimic {
+  int leader = 0;  ///< joint index of the leader, an independent 1-DOF joint (chains resolved)
+  double multiplier = 1.0;
+  double offset = 0.0;  ///< rad, or m for a prismatic joint
+};
+
 /// A joint connecting a parent body to its child body. Joint i moves body i.
 struct Joint {
   std::string name;
@@ -52,8 +60,11 @@ struct Joint {
   double gear_ratio = 1.0;                    ///< N: rotor rate / joint rate (rad/m for a prismatic drive)
   std::optional<JointCompliance> compliance;  ///< set for the sensor's passive joints
   JointLimits limits;
+  /// Set for a mimic joint, whose nq = nv = 0: it moves with its leader.
+  std::optional<JointMimic> mimic;
 
   [[nodiscard]] bool hasRotor() const { return rotor_inertia != 0.0; }
+  [[nodiscard]] bool isMimic() const { return mimic.has_value(); }
   [[nodiscard]] bool isOneDof() const { return nv == 1; }
 };
 

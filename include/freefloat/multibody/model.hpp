@@ -1,6 +1,7 @@
 #pragma once
 // The immutable description of a kinematic tree: bodies, joints, inertias, drives, frames.
 // Built once by a ModelBuilder or a loader; algorithms take it by const reference.
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -21,6 +22,14 @@ struct Frame {
 };
 
 class ModelBuilder;
+
+/// How the coordinates of a model's independent tree follow its own (mimic joints):
+/// entry k of the independent q is q_factor[k] · q[q_index[k]] + q_offset[k], entry k of
+/// its v is v_factor[k] · v[v_index[k]]. The velocity map is the matrix G of v_full = G v.
+struct MimicMap {
+  std::vector<int> q_index, v_index;
+  std::vector<double> q_factor, q_offset, v_factor;
+};
 
 /// Body 0 is the world. Body i (1 ≤ i < nbodies) is moved by joint i from its parent
 /// body parent(i) < i; bodies are in depth-first order, so a subtree is a contiguous range.
@@ -61,12 +70,16 @@ class Model {
   /// The configuration with every joint at zero (identity quaternion for a free-flyer).
   [[nodiscard]] VectorX neutralConfiguration() const;
 
+  /// True when some joint mimics another: its coordinate is then not in q and v.
+  [[nodiscard]] bool hasMimic() const { return independent_ != nullptr; }
+  /// The same bodies and joints with every mimic joint given its own coordinate: the tree the
+  /// algorithms run on for a mimic model before projecting through G. *this without mimic.
+  [[nodiscard]] const Model& independentModel() const { return independent_ ? *independent_ : *this; }
+  /// The map from this model's coordinates to independentModel()'s (empty without mimic).
+  [[nodiscard]] const MimicMap& mimicMap() const { return mimic_map_; }
+
   /// A copy of this model under another gravity (world coordinates, m/s²).
-  [[nodiscard]] Model withGravity(const Vector3& gravity) const {
-    Model m = *this;
-    m.gravity_ = gravity;
-    return m;
-  }
+  [[nodiscard]] Model withGravity(const Vector3& gravity) const;
 
   /// A copy of this model with body i's inertia replaced (i ≥ 1): a model error (MSR) or an
   /// identified value. The total mass follows.
@@ -95,6 +108,8 @@ class Model {
   Vector3 gravity_{0.0, 0.0, -9.81};
   double total_mass_ = 0.0;
   bool has_rotors_ = false;
+  std::shared_ptr<const Model> independent_;  // immutable, so copies may share it
+  MimicMap mimic_map_;
 };
 
 }  // namespace freefloat

@@ -12,6 +12,14 @@ class ModelError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Makes a joint follow another (URDF <mimic>): q = multiplier · q_leader + offset. The joint
+/// keeps its body and placement; only its coordinate goes (docs/mimic.md).
+struct MimicSpec {
+  std::string leader;  ///< the leader's joint name; it may be declared after the follower
+  double multiplier = 1.0;
+  double offset = 0.0;
+};
+
 /// What a body's joint is: kind, placement in the parent, axis, drive, passive terms.
 struct JointSpec {
   std::string name;
@@ -25,6 +33,7 @@ struct JointSpec {
   double gear_ratio = 1.0;
   std::optional<JointCompliance> compliance;
   JointLimits limits;
+  std::optional<MimicSpec> mimic;  ///< revolute or prismatic, following a joint of its own type
 };
 
 class ModelBuilder {
@@ -51,7 +60,8 @@ class ModelBuilder {
   void setBodyInertia(int id, const Inertia& inertia);
 
   /// Checks and freezes the tree: bodies reordered depth-first (children in insertion
-  /// order), indices assigned. Throws ModelError naming the offending body or joint.
+  /// order), indices assigned, mimic joints resolved to their root leader and reduced out of
+  /// q and v. Throws ModelError naming the offending body or joint.
   [[nodiscard]] Model build() const;
 
  private:
@@ -61,6 +71,7 @@ class ModelBuilder {
     JointSpec joint;
     Inertia inertia;  // in the node's own frame
   };
+  [[nodiscard]] Model buildTree(std::vector<int>& order) const;  // every joint independent
   struct Weld {  // a fixed body: builder id → (moving body, X_BF)
     int body;
     Transform X_BF;
