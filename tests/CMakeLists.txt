@@ -36,6 +36,7 @@ freefloat_test(multibody_tests
   multibody/sin_cos_test.cpp)
 freefloat_test(io_tests
   io/urdf_loader_test.cpp
+  io/urdf_mimic_test.cpp
   io/urdf_real_world_test.cpp
   io/urdf_writer_test.cpp)
 freefloat_test(scenario_tests

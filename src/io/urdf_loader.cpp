@@ -59,6 +59,13 @@ struct LinkRecord {
   int parent_joint = -1;                    // index into UrdfScan::joints, −1 while none
 };
 
+/// A joint's <mimic>: its leader as written, URDF's defaults multiplier 1 and offset 0.
+struct MimicRecord {
+  std::string leader;
+  double multiplier = 1.0, offset = 0.0;
+  int line = 0;
+};
+
 struct JointRecord {
   std::string name;
   int line = 0;
@@ -67,6 +74,7 @@ struct JointRecord {
   std::string parent, child;
   int parent_line = 0, child_line = 0;
   JointExtensions extensions;
+  std::optional<MimicRecord> mimic;
 };
 
 /// What the checking pass learnt: names, lines, file order, the extensions and the root.
@@ -142,6 +150,7 @@ class UrdfScanner {
       tree_known_ = false;
     }
     if (tree_known_) checkTree();
+    checkMimics();
     return std::move(scan_);
   }
 
@@ -397,22 +406,112 @@ class UrdfScanner {
         else
           extension(*c, where, joint);
       } else if (tag == "mimic") {
-        // Refused rather than approximated: following the leader exactly needs the leader's
-        // column to carry the follower's motion, which the tree's one-joint-per-body
-        // coordinates cannot express yet.
-        const char* leader = c->Attribute("joint");
-        const std::string who = leader != nullptr ? inQuotes(leader) : std::string("(no joint attribute)");
-        diag_.error({c->GetLineNum(), where.element},
-                    "<mimic> makes it follow joint " + who +
-                        " (q = multiplier * q_leader + offset), which freefloat does not support yet",
-                    "independent joints: remove the <mimic> to load " + inQuotes(joint.name) +
-                        " as a coordinate of its own");
+        mimic(*c, where, joint);
       } else {
         checkTypo(*c, kJointChildren, where);
       }
     }
     scan_.joint_index.emplace(joint.name, static_cast<int>(scan_.joints.size()));
     scan_.joints.push_back(std::move(joint));
+  }
+
+  /// <mimic joint="leader" multiplier="m" offset="c"/>: its numbers here, its leader once every
+  /// joint is known (checkMimics).
+  void mimic(const XMLElement& e, const Where& joint, JointRecord& record) {
+    const Where where{e.GetLineNum(), joint.element};
+    if (record.mimic) {
+      diag_.error(where,
+                  "has a second <mimic> (the first is on line " + std::to_string(record.mimic->line) + ")",
+                  "at most one <mimic> per joint");
+      return;
+    }
+    MimicRecord m;
+    m.line = e.GetLineNum();
+    const char* leader = e.Attribute("joint");
+    if (leader == nullptr || *leader == '\0') {
+      diag_.error(where, "<mimic> has no joint attribute",
+                  "<mimic joint=\"...\"/> naming the joint it follows");
+      return;
+    }
+    m.leader = leader;
+    const auto multiplier = number(e, "multiplier", Sign::NonZero, where, "mimic multiplier",
+                                   "a non-zero multiplier m of q = m * q_leader + offset (a zero one "
+                                   "would weld the joint: make it fixed)",
+                                   false);
+    const auto offset = number(e, "offset", Sign::Any, where, "mimic offset",
+                               "an offset c of q = multiplier * q_leader + c (rad, or m)", false);
+    if ((e.Attribute("multiplier") != nullptr && !multiplier) ||
+        (e.Attribute("offset") != nullptr && !offset))
+      return;
+    m.multiplier = multiplier.value_or(1.0);
+    m.offset = offset.value_or(0.0);
+    if (!isMoving(record.kind)) {
+      if (record.kind == UrdfJointKind::Fixed)
+        diag_.error(where, "<mimic> is on a fixed joint",
+                    "<mimic> on a revolute, continuous or prismatic joint");
+      return;
+    }
+    record.mimic = m;
+  }
+
+  /// Each <mimic>'s leader: an existing moving joint of the follower's kind, other than itself,
+  /// and a chain of followers that ends at an independent joint.
+  void checkMimics() {
+    std::vector<std::string> joint_names;
+    for (const JointRecord& j : scan_.joints) joint_names.push_back(j.name);
+    const auto family = [](UrdfJointKind k) {  // continuous and revolute joints both turn
+      return k == UrdfJointKind::Prismatic ? std::string("prismatic") : std::string("revolute");
+    };
+    for (const JointRecord& j : scan_.joints) {
+      if (!j.mimic) continue;
+      const Where where{j.mimic->line, elementLabel("joint", j.name)};
+      const auto it = scan_.joint_index.find(j.mimic->leader);
+      if (it == scan_.joint_index.end()) {
+        diag_.error(where,
+                    "<mimic> names joint " + inQuotes(j.mimic->leader) + ", which does not exist" +
+                        didYouMean(j.mimic->leader, joint_names),
+                    "the name of a revolute, continuous or prismatic <joint> in this file");
+        continue;
+      }
+      const JointRecord& leader = scan_.joints[it->second];
+      if (leader.name == j.name) {
+        diag_.error(where, "<mimic> names the joint itself", "another joint to follow");
+        continue;
+      }
+      if (!isMoving(leader.kind)) {
+        diag_.error(where,
+                    "<mimic> names joint " + inQuotes(leader.name) + " (line " + std::to_string(leader.line) +
+                        "), which is " + leader.type + ", so it has no coordinate to follow",
+                    "a revolute, continuous or prismatic leader");
+        continue;
+      }
+      if (family(leader.kind) != family(j.kind)) {
+        diag_.error(where,
+                    "<mimic> makes a " + j.type + " joint follow " + inQuotes(leader.name) + " (line " +
+                        std::to_string(leader.line) + "), which is " + leader.type +
+                        ": the multiplier would mix radians and metres",
+                    "a leader of the same kind (revolute or continuous for a turning joint, prismatic for a "
+                    "sliding one)");
+        continue;
+      }
+      // A follower of a follower resolves to the root leader; a loop never does.
+      std::vector<int> chain = {scan_.joint_index.at(j.name)};
+      std::string path = inQuotes(j.name);
+      for (int k = it->second;;) {
+        path += " -> " + inQuotes(scan_.joints[k].name);
+        if (std::find(chain.begin(), chain.end(), k) != chain.end()) {
+          diag_.error(where, "<mimic> joints follow each other in a loop (" + path + ")",
+                      "a chain of <mimic> that ends at a joint without <mimic>");
+          break;
+        }
+        chain.push_back(k);
+        const auto& next = scan_.joints[k].mimic;
+        if (!next) break;
+        const auto n = scan_.joint_index.find(next->leader);
+        if (n == scan_.joint_index.end() || n->second == k) break;  // reported at its own line
+        k = n->second;
+      }
+    }
   }
 
   void jointType(const XMLElement& e, const Where& where, JointRecord& joint) {
@@ -834,7 +933,8 @@ Inertia linkInertia(const urdf::Link& link) {
   return Inertia::fromCenterOfMass(in.mass, X_LC.translation, R * I_C * R.transpose());
 }
 
-JointSpec jointSpec(const urdf::Joint& j, const JointExtensions& x) {
+JointSpec jointSpec(const urdf::Joint& j, const JointRecord& record) {
+  const JointExtensions& x = record.extensions;
   JointSpec spec;
   spec.name = j.name;
   spec.type = j.type == urdf::Joint::PRISMATIC ? JointType::Prismatic : JointType::Revolute;
@@ -856,6 +956,8 @@ JointSpec jointSpec(const urdf::Joint& j, const JointExtensions& x) {
   spec.gear_ratio = x.gear_ratio;
   spec.armature = x.armature;
   spec.compliance = x.compliance;
+  if (record.mimic)
+    spec.mimic = MimicSpec{record.mimic->leader, record.mimic->multiplier, record.mimic->offset};
   return spec;
 }
 
@@ -1026,8 +1128,8 @@ Model buildModel(const urdf::ModelInterface& urdf_model, const UrdfScan& scan, c
         case urdf::Joint::REVOLUTE:
         case urdf::Joint::CONTINUOUS:
         case urdf::Joint::PRISMATIC:
-          child_id = builder.addBody(child_link.name, parent_id, jointSpec(j, record.extensions),
-                                     linkInertia(child_link));
+          child_id =
+              builder.addBody(child_link.name, parent_id, jointSpec(j, record), linkInertia(child_link));
           body_of.push_back(static_cast<int>(bodies.size()));
           bodies.push_back({child_id,
                             child,

@@ -191,7 +191,7 @@ class Writer {
     for (int b = 1; b < model_.nbodies(); ++b) {
       const Joint& j = model_.joint(b);
       const bool root_joint = b == 1 && root_ != RootJoint::Fixed;
-      if (!root_joint && !j.isOneDof())
+      if (!root_joint && !j.isOneDof() && !j.isMimic())
         fail("joint " + quotedName(j.name) + " is " + std::string(toString(j.type)) +
              " below the root; a URDF tree can hold only revolute, continuous, prismatic and fixed "
              "joints (a planar or floating root joint is the loader's choice)");
@@ -362,6 +362,9 @@ class Writer {
               xmlNumber(c.damping) + "\" rest=\"" + xmlNumber(finite(c.rest, what + " compliance rest")) +
               "\"/>\n";
     }
+    if (j.mimic)  // resolved to the root leader: the same coupling, whatever chain declared it
+      out_ += "    <mimic joint=\"" + xmlEscaped(model_.joint(j.mimic->leader).name) + "\" multiplier=\"" +
+              xmlNumber(j.mimic->multiplier) + "\" offset=\"" + xmlNumber(j.mimic->offset) + "\"/>\n";
     out_ += "  </joint>\n";
   }
 

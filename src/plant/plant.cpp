@@ -16,9 +16,13 @@ int oneDofJoint(const Model& model, const std::string& name, const char* role) {
   const auto id = model.jointId(name);
   if (!id)
     throw PlantError(std::string(role) + " '" + name + "': no such joint in model '" + model.name() + "'");
-  if (!model.joint(*id).isOneDof())
+  const Joint& j = model.joint(*id);
+  if (j.isMimic())  // no coordinate of its own: its drive or spring acts through the leader
+    throw PlantError(std::string(role) + " '" + name + "': a mimic of '" + model.joint(j.mimic->leader).name +
+                     "' has no coordinate of its own; expected an independent joint (the leader)");
+  if (!j.isOneDof())
     throw PlantError(std::string(role) + " '" + name + "': expected a revolute or prismatic joint, got " +
-                     std::string(toString(model.joint(*id).type)));
+                     std::string(toString(j.type)));
   return *id;
 }
 

@@ -254,18 +254,25 @@ TEST_F(UrdfRealWorld, MassesInertiasAndOffsetsPastAPhysicalRangeAreErrorsNotNaN)
                                        {.root = RootJoint::FreeFlyer}, kSource));
 }
 
-TEST_F(UrdfRealWorld, AMimicJointIsRefusedNamingItsLeader) {
+TEST_F(UrdfRealWorld, AGripperWithMimicFingersLoadsWithOneCoordinate) {
+  // Panda's and Robotiq's pattern: one finger driven, the other <mimic> of it on a sibling
+  // branch (tests/io/urdf_mimic_test.cpp has the rest: chains, errors, round trips).
   const std::string xml =
-      robot(bareLink("hand") + joint("finger1", "continuous", "hand", "f1", kAxisZ) + link("f1", "0.1") +
-            joint("finger2", "continuous", "hand", "f2",
-                  R"(<axis xyz="0 0 1"/><mimic joint="finger1" multiplier="-1" offset="0"/>)") +
+      robot(bareLink("hand") +
+            joint("finger1", "prismatic", "hand", "f1",
+                  kAxisZ + R"(<limit lower="0" upper="0.04" effort="20" velocity="0.2"/>)") +
+            link("f1", "0.1") +
+            joint("finger2", "prismatic", "hand", "f2",
+                  R"(<axis xyz="0 0 -1"/><limit lower="0" upper="0.04" effort="20" velocity="0.2"/>)"
+                  R"(<mimic joint="finger1"/>)") +
             link("f2", "0.1"));
-  EXPECT_THAT(
-      loadError(xml),
-      HasSubstr("real.urdf:" + std::to_string(lineOf(xml, "<joint name=\"finger2\"")) +
-                ": <joint 'finger2'>: <mimic> makes it follow joint 'finger1' (q = multiplier * q_leader "
-                "+ offset), which freefloat does not support yet; expected independent joints: remove "
-                "the <mimic> to load 'finger2' as a coordinate of its own"));
+  const Model model = loadUrdfString(xml, {}, kSource);
+  EXPECT_EQ(model.nq(), 1);
+  const Joint& f2 = model.joint(*model.jointId("finger2"));
+  ASSERT_TRUE(f2.isMimic());
+  EXPECT_EQ(f2.mimic->leader, *model.jointId("finger1"));
+  EXPECT_EQ(f2.mimic->multiplier, 1.0);  // URDF's defaults
+  EXPECT_EQ(f2.mimic->offset, 0.0);
 }
 
 // ---- (g) physically impossible moving bodies: errors, or repaired on request ----------------

@@ -7,6 +7,7 @@
 #include "freefloat/multibody/body_scaling.hpp"
 #include "freefloat/multibody/center_of_mass.hpp"
 #include "freefloat/multibody/configuration.hpp"
+#include "freefloat/multibody/model_builder.hpp"
 #include "freefloat/multibody/passive_forces.hpp"
 #include "freefloat/multibody/rnea.hpp"
 #include "plant_support.hpp"
@@ -45,6 +46,55 @@ TEST(Plant, RejectsADescriptionThatDoesNotFitTheModel) {
   d = planarSpaceRobotDescription();
   d.thruster_body = "sr_basket";
   expectError(d, "thrusters: no body 'sr_basket'");
+}
+
+/// Two fingers on a fixed hand, the second a mimic (multiplier −1) of the first: a gripper.
+PlantDescription mimicGripperDescription() {
+  ModelBuilder b("mimic_gripper");
+  const Inertia I = Inertia::fromCenterOfMass(0.1, Vector3(0.0, 0.0, 0.03), 1e-4 * Matrix3::Identity());
+  JointSpec f1{.name = "finger1", .axis = Vector3::UnitX()};
+  f1.placement.translation = Vector3(0.0, 0.02, 0.05);
+  f1.viscous_friction = 0.01;
+  b.addBody("f1", 0, f1, I);
+  JointSpec f2{.name = "finger2", .axis = Vector3::UnitX()};
+  f2.placement.translation = Vector3(0.0, -0.02, 0.05);
+  f2.viscous_friction = 0.03;
+  f2.mimic = MimicSpec{"finger1", -1.0, 0.0};
+  b.addBody("f2", 0, f2, I);
+  PlantDescription d{.model = b.build()};
+  DcDrive drive;
+  drive.motor.torque_constant = 0.02;
+  drive.motor.resistance = 1.5;
+  d.drives.push_back({"finger1", drive});
+  return d;
+}
+
+TEST(Plant, DrivesAMimicGripperThroughItsLeaderOnly) {
+  PlantDescription refused = mimicGripperDescription();
+  refused.drives[0].joint = "finger2";
+  try {
+    Plant p(std::move(refused));
+    ADD_FAILURE() << "a drive on a mimic joint was accepted";
+  } catch (const PlantError& e) {
+    EXPECT_STREQ(
+        e.what(),
+        "drive 'finger2': a mimic of 'finger1' has no coordinate of its own; expected an independent "
+        "joint (the leader)");
+  }
+  Plant plant(mimicGripperDescription());
+  const Model& model = plant.model();
+  ASSERT_EQ(model.nv(), 1);
+  const VectorX q = VectorX::Constant(1, 0.3), v = VectorX::Constant(1, -0.7);
+  plant.setInput(VectorX::Constant(1, 2.0));
+  VectorX qdd(1), tau(1), tau_drive(1);
+  plant.acceleration(0.0, q, v, qdd);
+  // RNEA(q, v, q̈) = drive + friction, the follower's damping reaching the leader as m² d.
+  std::vector<double> widths = {plant.coulombWidth(0)};
+  passiveJointForces(model, q, v, tau, widths);
+  EXPECT_NEAR(tau[0], -(0.01 + 0.03) * v[0], 1e-15);
+  plant.driveForces(v, tau_drive);
+  Data data(model);
+  EXPECT_NEAR(rnea(model, data, q, v, qdd)[0], tau[0] + tau_drive[0], 1e-12);
 }
 
 TEST(Plant, InputsAreVoltagesPerDriveThenThrusts) {
