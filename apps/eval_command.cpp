@@ -177,7 +177,11 @@ nlohmann::json jointsJson(const Model& model) {
                      {"nv", j.nv},
                      {"parent", model.bodyName(j.parent)},
                      {"child", model.bodyName(i)}};
-    if (j.nv == 1) e["axis"] = {j.axis.x(), j.axis.y(), j.axis.z()};
+    if (j.nv == 1 || j.isMimic()) e["axis"] = {j.axis.x(), j.axis.y(), j.axis.z()};
+    if (j.mimic)
+      e["mimic"] = {{"leader", model.joint(j.mimic->leader).name},
+                    {"multiplier", j.mimic->multiplier},
+                    {"offset", j.mimic->offset}};
     if (j.compliance)
       e["compliance"] = {{"stiffness", j.compliance->stiffness},
                          {"damping", j.compliance->damping},
@@ -205,6 +209,9 @@ void printSummary(const Model& model, const Vector3& com) {
   for (int i = 1; i < model.nbodies(); ++i) {
     const Joint& j = model.joint(i);
     std::ostringstream extra;
+    if (j.mimic)
+      extra << "mimic of " << model.joint(j.mimic->leader).name << " (" << j.mimic->multiplier << " q + "
+            << j.mimic->offset << ") ";
     if (j.hasRotor()) extra << "rotor J=" << j.rotor_inertia << " N=" << j.gear_ratio << " ";
     if (j.armature != 0.0) extra << "armature " << j.armature << " ";
     if (j.compliance)
@@ -212,9 +219,11 @@ void printSummary(const Model& model, const Vector3& com) {
     if (j.viscous_friction != 0.0 || j.coulomb_friction != 0.0)
       extra << "friction " << j.viscous_friction << "/" << j.coulomb_friction;
     const std::string qs =
-        std::to_string(j.idx_q) + (j.nq > 1 ? ".." + std::to_string(j.idx_q + j.nq - 1) : "");
+        j.nq == 0 ? "-"
+                  : std::to_string(j.idx_q) + (j.nq > 1 ? ".." + std::to_string(j.idx_q + j.nq - 1) : "");
     const std::string vs =
-        std::to_string(j.idx_v) + (j.nv > 1 ? ".." + std::to_string(j.idx_v + j.nv - 1) : "");
+        j.nv == 0 ? "-"
+                  : std::to_string(j.idx_v) + (j.nv > 1 ? ".." + std::to_string(j.idx_v + j.nv - 1) : "");
     std::cout << std::setw(4) << i << std::setw(20) << j.name << std::setw(11) << toString(j.type)
               << std::setw(8) << qs << std::setw(8) << vs << std::setw(18) << model.bodyName(j.parent)
               << std::setw(18) << model.bodyName(i) << std::setw(10) << model.inertia(i).mass << extra.str()

@@ -39,6 +39,10 @@ ConfigError unknownName(const ConfigReader& entry, const std::string& what, cons
 int oneDofJoint(const Model& m, const ConfigReader& entry, const std::string& name, const std::string& urdf) {
   const auto id = m.jointId(name);
   if (!id) throw unknownName(entry, "joint", name, jointNames(m), urdf);
+  if (const Joint& j = m.joint(*id); j.isMimic())
+    throw entry.error("joint '" + name + "' is a mimic of '" + m.joint(j.mimic->leader).name +
+                          "' and has no coordinate of its own",
+                      "an independent revolute or prismatic joint (the leader)");
   if (!m.joint(*id).isOneDof())
     throw entry.error("joint '" + name + "' is " + std::string(toString(m.joint(*id).type)),
                       "a revolute or prismatic joint");
@@ -356,6 +360,10 @@ void readInitialState(const ConfigReader& r, Scenario& s) {
       const auto id = m.jointId(name);
       if (!id) throw unknownName(entry, "joint", name, jointNames(m), s.urdf.filename().string());
       const Joint& j = m.joint(*id);
+      if (j.isMimic())
+        throw entry.error("joint '" + name + "' is a mimic of '" + m.joint(j.mimic->leader).name +
+                              "' and has no coordinate of its own",
+                          "the leader's " + std::string(part));
       const int n = is_q ? j.nq : j.nv;
       const std::vector<double> x = n == 1 ? std::vector<double>{entry.number()} : entry.numbers(n);
       for (int k = 0; k < n; ++k)

@@ -163,10 +163,14 @@ class Composer {
     const std::string_view tag = e.Name();
     if (tag != "link" && tag != "joint") return;
     e.SetAttribute("name", (prefix + e.Attribute("name")).c_str());
-    if (tag == "joint")
-      for (const char* end : {"parent", "child"})
-        if (XMLElement* ref = e.FirstChildElement(end))
-          ref->SetAttribute("link", (prefix + ref->Attribute("link")).c_str());
+    if (tag != "joint") return;
+    for (const char* end : {"parent", "child"})
+      if (XMLElement* ref = e.FirstChildElement(end))
+        ref->SetAttribute("link", (prefix + ref->Attribute("link")).c_str());
+    // A <mimic>'s leader is in the same part: it gets the same prefix.
+    if (XMLElement* mimic = e.FirstChildElement("mimic");
+        mimic != nullptr && mimic->Attribute("joint") != nullptr)
+      mimic->SetAttribute("joint", (prefix + mimic->Attribute("joint")).c_str());
   }
 
   void claimLink(std::size_t k, const std::string& name, const std::string& key) {

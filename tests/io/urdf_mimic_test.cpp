@@ -5,8 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
+#include "freefloat/io/urdf_compose.hpp"
 #include "freefloat/io/urdf_loader.hpp"
 #include "freefloat/io/urdf_writer.hpp"
 #include "freefloat/multibody/jacobian.hpp"
@@ -129,6 +132,20 @@ TEST(UrdfMimic, LoadWriteLoadKeepsTheCoupling) {
     EXPECT_EQ(a.limits.upper, b.limits.upper);
   }
   EXPECT_EQ(toUrdf(again), written);
+}
+
+TEST(UrdfMimic, AComposedPartsPrefixReachesItsMimicsLeader) {
+  const auto path = std::filesystem::temp_directory_path() / "freefloat_mimic_gripper_part.urdf";
+  std::ofstream(path) << gripperXml(kFinger2, kTip);
+  const std::vector<UrdfPart> parts = {{.urdf = path}, {.urdf = path, .prefix = "right_", .parent = "hand"}};
+  const ComposedUrdf composed = composeUrdf(parts);
+  std::filesystem::remove(path);
+  const Model& model = composed.model;
+  EXPECT_EQ(model.nq(), 2);
+  const Joint& f2 = model.joint(*model.jointId("right_finger2"));
+  ASSERT_TRUE(f2.isMimic());
+  EXPECT_EQ(model.joint(f2.mimic->leader).name, "right_finger1");
+  EXPECT_EQ(model.joint(model.joint(*model.jointId("finger2")).mimic->leader).name, "finger1");
 }
 
 struct MimicErrorCase {

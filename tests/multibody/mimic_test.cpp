@@ -29,7 +29,7 @@ using test::Follower;
 using test::followersOf;
 using test::gripper;
 
-constexpr double kEps = std::numeric_limits<double>::epsilon();
+constexpr double kMimicEps = std::numeric_limits<double>::epsilon();
 
 /// G (nv_full × nv) from the declared couplings, by joint names: independent of MimicMap.
 MatrixX velocityMapByHand(const Model& reduced, const Model& full, Coupling coupling) {
@@ -88,16 +88,16 @@ TEST_P(Mimic, CoordinatesCountOnlyIndependentJoints) {
     EXPECT_EQ(j.nq, 0);
     EXPECT_EQ(j.nv, 0);
     EXPECT_EQ(j.mimic->leader, *model.jointId(f.leader)) << f.name;
-    EXPECT_NEAR(j.mimic->multiplier, f.multiplier, 4 * kEps) << f.name;
-    EXPECT_NEAR(j.mimic->offset, f.offset, 4 * kEps) << f.name;
+    EXPECT_NEAR(j.mimic->multiplier, f.multiplier, 4 * kMimicEps) << f.name;
+    EXPECT_NEAR(j.mimic->offset, f.offset, 4 * kMimicEps) << f.name;
   }
-  EXPECT_LT((mimicVelocityMap(model) - G).norm(), 4 * kEps);
+  EXPECT_LT((mimicVelocityMap(model) - G).norm(), 4 * kMimicEps);
   EXPECT_EQ(model.independentModel().nv(), twin.nv());
   std::mt19937 rng(3);
   const VectorX q = randomConfiguration(model, rng);
   VectorX q_full(twin.nq());
   expandConfiguration(model, q, q_full);
-  EXPECT_LT((q_full - expand(q)).norm(), 8 * kEps);
+  EXPECT_LT((q_full - expand(q)).norm(), 8 * kMimicEps);
 }
 
 TEST_P(Mimic, KinematicsAreTheTwinsAtTheExpandedState) {
@@ -119,7 +119,7 @@ TEST_P(Mimic, KinematicsAreTheTwinsAtTheExpandedState) {
 
 // The algebra is exact: the only differences are the rounding of sums over a few dozen
 // terms, so 1e-12 relative holds with orders to spare.
-constexpr double kExact = 1e-12;
+constexpr double kMimicExact = 1e-12;
 
 TEST_P(Mimic, ReducedDynamicsAreTheProjectionOfTheTwins) {
   Data data(model), twin_data(twin);
@@ -131,20 +131,20 @@ TEST_P(Mimic, ReducedDynamicsAreTheProjectionOfTheTwins) {
     const VectorX q_full = expand(q), v_full = G * v;
 
     const MatrixX M_r = G.transpose() * crba(twin, twin_data, q_full) * G;
-    EXPECT_LT(test::relativeError(crba(model, data, q), M_r), kExact);
-    EXPECT_LT(test::relativeError(massMatrixByNe0Columns(model, data, q), M_r), kExact);
+    EXPECT_LT(test::relativeError(crba(model, data, q), M_r), kMimicExact);
+    EXPECT_LT(test::relativeError(massMatrixByNe0Columns(model, data, q), M_r), kMimicExact);
 
     const VectorX tau_r = G.transpose() * rnea(twin, twin_data, q_full, v_full, G * a);
-    EXPECT_LT(test::relativeError(rnea(model, data, q, v, a), tau_r), kExact);
+    EXPECT_LT(test::relativeError(rnea(model, data, q, v, a), tau_r), kMimicExact);
     const VectorX h_r = G.transpose() * nonLinearEffects(twin, twin_data, q_full, v_full);
-    EXPECT_LT(test::relativeError(nonLinearEffects(model, data, q, v), h_r), kExact);
+    EXPECT_LT(test::relativeError(nonLinearEffects(model, data, q, v), h_r), kMimicExact);
     EXPECT_LT(test::relativeError(generalizedGravity(model, data, q),
                                   G.transpose() * generalizedGravity(twin, twin_data, q_full)),
-              kExact);
+              kMimicExact);
 
     const VectorX qdd = M_r.llt().solve(tau - h_r);
-    EXPECT_LT(test::relativeError(aba(model, data, q, v, tau), qdd), kExact);
-    EXPECT_LT(test::relativeError(forwardDynamicsCholesky(model, data, q, v, tau), qdd), kExact);
+    EXPECT_LT(test::relativeError(aba(model, data, q, v, tau), qdd), kMimicExact);
+    EXPECT_LT(test::relativeError(forwardDynamicsCholesky(model, data, q, v, tau), qdd), kMimicExact);
     // ABA's bodies accelerate as the twin's at G q̈ (with gravity as the world's acceleration).
     aba(model, data, q, v, tau);
     const VectorX tau_full = rnea(twin, twin_data, q_full, v_full, G * qdd);
@@ -157,13 +157,14 @@ TEST_P(Mimic, ReducedDynamicsAreTheProjectionOfTheTwins) {
     for (Force& f : f_ext) f = Force(Vector6(test::randomVector(6, rng)));
     const VectorX h_ext = G.transpose() * rnea(twin, twin_data, q_full, v_full, VectorX::Zero(twin.nv()),
                                                RneaOptions{.external = f_ext});
-    EXPECT_LT(test::relativeError(aba(model, data, q, v, tau, f_ext), M_r.llt().solve(tau - h_ext)), kExact);
+    EXPECT_LT(test::relativeError(aba(model, data, q, v, tau, f_ext), M_r.llt().solve(tau - h_ext)),
+              kMimicExact);
 
     // Passive forces at the follower's own q and q̇, onto the leader by m (damping m² d).
     VectorX p(model.nv()), p_full(twin.nv());
     passiveJointForces(model, q, v, p, 0.01);
     passiveJointForces(twin, q_full, v_full, p_full, 0.01);
-    EXPECT_LT(test::relativeError(p, G.transpose() * p_full), kExact);
+    EXPECT_LT(test::relativeError(p, G.transpose() * p_full), kMimicExact);
   }
 }
 
@@ -173,19 +174,19 @@ TEST_P(Mimic, EnergyAndMomentumAreTheTwins) {
   const VectorX q = randomConfiguration(model, rng);
   const VectorX v = test::randomVector(model.nv(), rng);
   const double T = kineticEnergy(model, data, q, v);
-  EXPECT_NEAR(T, kineticEnergy(twin, twin_data, expand(q), G * v), kExact * std::max(1.0, T));
-  EXPECT_NEAR(T, 0.5 * v.dot(crba(model, data, q) * v), kExact * std::max(1.0, T));
+  EXPECT_NEAR(T, kineticEnergy(twin, twin_data, expand(q), G * v), kMimicExact * std::max(1.0, T));
+  EXPECT_NEAR(T, 0.5 * v.dot(crba(model, data, q) * v), kMimicExact * std::max(1.0, T));
   const double V = potentialEnergy(model, data, q);
-  EXPECT_NEAR(V, potentialEnergy(twin, twin_data, expand(q)), kExact * std::max(1.0, std::abs(V)));
+  EXPECT_NEAR(V, potentialEnergy(twin, twin_data, expand(q)), kMimicExact * std::max(1.0, std::abs(V)));
   const Force h = momentum(model, data, q, v, 0, Vector3(0.1, -0.2, 0.3));
   const Force h_twin = momentum(twin, twin_data, expand(q), G * v, 0, Vector3(0.1, -0.2, 0.3));
-  EXPECT_LT((h.vector() - h_twin.vector()).norm(), kExact * std::max(1.0, h_twin.vector().norm()));
+  EXPECT_LT((h.vector() - h_twin.vector()).norm(), kMimicExact * std::max(1.0, h_twin.vector().norm()));
 }
 
 // Central differences: truncation h²/6·|x'''| and rounding ε/h, both ~1e-11 at h = 1e-5 for
 // O(1) kinematics and energies; 1e-7 leaves orders of margin (kinematics_test.cpp's bound).
-constexpr double kStep = 1e-5;
-constexpr double kFd = 1e-7;
+constexpr double kMimicStep = 1e-5;
+constexpr double kMimicFd = 1e-7;
 
 TEST_P(Mimic, PowerBalanceOfTheReducedDynamics) {
   // d/dt (T + V) = vᵀ τ along q̈ = FD(q, v, τ): T and V come from the bodies' motion (the
@@ -214,9 +215,9 @@ TEST_P(Mimic, PowerBalanceOfTheReducedDynamics) {
     // O(h²) with the state's jerk (large on light fingers): Richardson's step halving cancels
     // it, leaving O(h⁴) and the rounding ε E / h ≲ 1e-9 at h = 1e-4.
     const auto rate = [&](double h) { return (energy(h) - energy(-h)) / (2.0 * h); };
-    const double h = 10 * kStep;
+    const double h = 10 * kMimicStep;
     const double power = (4.0 * rate(0.5 * h) - rate(h)) / 3.0;
-    EXPECT_NEAR(power, v.dot(tau), kFd * std::max(1.0, std::abs(v.dot(tau)))) << "trial " << trial;
+    EXPECT_NEAR(power, v.dot(tau), kMimicFd * std::max(1.0, std::abs(v.dot(tau)))) << "trial " << trial;
   }
 }
 
@@ -226,8 +227,8 @@ TEST_P(Mimic, JacobiansMatchFiniteDifferencesWithTheFollowersMoving) {
   const VectorX q = randomConfiguration(model, rng);
   const VectorX v = test::randomVector(model.nv(), rng);
   VectorX qp(model.nq()), qm(model.nq());
-  integrate(model, q, v, kStep, qp);
-  integrate(model, q, v, -kStep, qm);
+  integrate(model, q, v, kMimicStep, qp);
+  integrate(model, q, v, -kMimicStep, qm);
   computeJointJacobians(model, data, q);
   Matrix6X J(6, model.nv());
   for (int frame = 1; frame < static_cast<int>(model.frames().size()); ++frame) {
@@ -237,16 +238,16 @@ TEST_P(Mimic, JacobiansMatchFiniteDifferencesWithTheFollowersMoving) {
     const Transform Xp = framePlacement(model, data, frame);
     forwardKinematics(model, data, qm);
     const Transform Xm = framePlacement(model, data, frame);
-    const Vector3 linear = (Xp.translation - Xm.translation) / (2.0 * kStep);
+    const Vector3 linear = (Xp.translation - Xm.translation) / (2.0 * kMimicStep);
     const Eigen::AngleAxisd turn(Xp.rotation * Xm.rotation.transpose());
-    const Vector3 angular = turn.angle() * turn.axis() / (2.0 * kStep);
-    EXPECT_LT((twist.tail<3>() - linear).norm(), kFd) << model.frames()[frame].name;
-    EXPECT_LT((twist.head<3>() - angular).norm(), kFd) << model.frames()[frame].name;
+    const Vector3 angular = turn.angle() * turn.axis() / (2.0 * kMimicStep);
+    EXPECT_LT((twist.tail<3>() - linear).norm(), kMimicFd) << model.frames()[frame].name;
+    EXPECT_LT((twist.head<3>() - angular).norm(), kMimicFd) << model.frames()[frame].name;
     computeJointJacobians(model, data, q);  // frameJacobian reads the axes at q
   }
   const Vector3 com_rate = centerOfMassJacobian(model, data, q) * v;
-  const Vector3 fd = (centerOfMass(model, data, qp) - centerOfMass(model, data, qm)) / (2.0 * kStep);
-  EXPECT_LT((com_rate - fd).norm(), kFd);
+  const Vector3 fd = (centerOfMass(model, data, qp) - centerOfMass(model, data, qm)) / (2.0 * kMimicStep);
+  EXPECT_LT((com_rate - fd).norm(), kMimicFd);
   // The linear momentum is the mass times the centre of mass's rate.
   EXPECT_LT((momentum(model, data, q, v).linear - model.totalMass() * com_rate).norm(), 1e-12);
 }

@@ -13,16 +13,21 @@
 #include "freefloat/multibody/momentum.hpp"
 #include "freefloat/multibody/passive_forces.hpp"
 #include "freefloat/multibody/rnea.hpp"
+#include "mimic_models.hpp"
 #include "test_support.hpp"
 
 namespace freefloat {
 namespace {
 
 TEST(NoAllocation, EveryAlgorithmRunsOnPreallocatedData) {
-  for (const auto& options : test::agreementTrees()) {
-    const Model model = randomTree(options);
+  std::vector<Model> models;
+  for (const auto& options : test::agreementTrees()) models.push_back(randomTree(options));
+  // Mimic joints' paths (the independent tree's workspace, the projections) included.
+  models.push_back(test::gripper(test::Coupling::All, JointType::FreeFlyer, true));
+  for (std::size_t m = 0; m < models.size(); ++m) {
+    const Model& model = models[m];
     Data data(model);
-    std::mt19937 rng(options.seed);
+    std::mt19937 rng(static_cast<unsigned>(m) + 1);
     const VectorX q = randomConfiguration(model, rng);
     const VectorX v = test::randomVector(model.nv(), rng);
     const VectorX tau = test::randomVector(model.nv(), rng);
@@ -55,7 +60,7 @@ TEST(NoAllocation, EveryAlgorithmRunsOnPreallocatedData) {
     difference(model, q, q_next, out);
     configurationRate(model, q, v, q_next);
     const long after = test::allocationCount();
-    EXPECT_EQ(after - before, 0) << "allocations on tree seed " << options.seed;
+    EXPECT_EQ(after - before, 0) << "allocations on model " << m << " (" << model.name() << ")";
   }
 }
 
