@@ -2,6 +2,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -148,6 +149,35 @@ TEST(EvalCommand, ABadBaseAndANonUnitQuaternionAreUsageErrors) {
                    " --base floating --q 0,0,0,0,0,0,2,0,0,0,0,0,0");
   EXPECT_EQ(r.status, 2);
   EXPECT_THAT(r.out, HasSubstr("expected a unit quaternion"));
+}
+
+TEST(EvalCommand, AMimicGripperHasOneCoordinateAndItsClosedFormDynamics) {
+  // Two fingers at ±q about x, each 0.1 kg with its CoM 0.02 m out and 1e-4 kg m² about it:
+  // M = 2 (1e-4 + 0.1 · 0.02²) = 2.8e-4, g(q) = ∂(2 m g 0.02 cos q)/∂q = −0.03924 sin q.
+  const auto path = std::filesystem::temp_directory_path() / "freefloat_eval_mimic.urdf";
+  const std::string finger =
+      R"(<inertial><origin xyz="0 0 0.02"/><mass value="0.1"/>)"
+      R"(<inertia ixx="1e-4" ixy="0" ixz="0" iyy="1e-4" iyz="0" izz="1e-4"/></inertial>)";
+  std::ofstream(path) << R"(<robot name="gripper"><link name="hand"/>
+<joint name="finger1" type="continuous"><parent link="hand"/><child link="f1"/><origin xyz="0 0.02 0.05"/><axis xyz="1 0 0"/></joint>
+<link name="f1">)" + finger + R"(</link>
+<joint name="finger2" type="continuous"><parent link="hand"/><child link="f2"/><origin xyz="0 -0.02 0.05"/><axis xyz="1 0 0"/>
+<mimic joint="finger1" multiplier="-1"/></joint>
+<link name="f2">)" + finger + R"(</link></robot>
+)";
+  CommandResult r = runFreefloat("eval " + path.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("nq = 1, nv = 1"));
+  EXPECT_THAT(r.out, HasSubstr("mimic of finger1 (-1 q + 0)"));
+  r = runFreefloat("eval " + path.string() + " --q 0.3 --json");
+  std::filesystem::remove(path);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["joints"][1]["mimic"]["leader"], "finger1");
+  EXPECT_EQ(j["joints"][1]["mimic"]["multiplier"], -1.0);
+  EXPECT_EQ(j["joints"][1]["nv"], 0);
+  EXPECT_NEAR(matrix(j["M"])(0, 0), 2.8e-4, 1e-18);
+  EXPECT_NEAR(vector(j["nle"])[0], -2 * 0.1 * 9.81 * 0.02 * std::sin(0.3), 1e-15);
 }
 
 TEST(EvalCommand, RepairOptionsLoadAMasslessArm) {
