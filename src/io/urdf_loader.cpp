@@ -458,7 +458,9 @@ class UrdfScanner {
   /// and a chain of followers that ends at an independent joint.
   void checkMimics() {
     std::vector<std::string> joint_names;
+    joint_names.reserve(scan_.joints.size());
     for (const JointRecord& j : scan_.joints) joint_names.push_back(j.name);
+    int suggestions = 0;
     const auto family = [](UrdfJointKind k) {  // continuous and revolute joints both turn
       return k == UrdfJointKind::Prismatic ? std::string("prismatic") : std::string("revolute");
     };
@@ -467,10 +469,13 @@ class UrdfScanner {
       const Where where{j.mimic->line, elementLabel("joint", j.name)};
       const auto it = scan_.joint_index.find(j.mimic->leader);
       if (it == scan_.joint_index.end()) {
-        diag_.error(where,
-                    "<mimic> names joint " + inQuotes(j.mimic->leader) + ", which does not exist" +
-                        didYouMean(j.mimic->leader, joint_names),
-                    "the name of a revolute, continuous or prismatic <joint> in this file");
+        // A suggestion scans every joint name: only for the first few (as for missing links).
+        constexpr int kSuggested = 20;
+        diag_.error(
+            where,
+            "<mimic> names joint " + inQuotes(j.mimic->leader) + ", which does not exist" +
+                (suggestions++ < kSuggested ? didYouMean(j.mimic->leader, joint_names) : std::string()),
+            "the name of a revolute, continuous or prismatic <joint> in this file");
         continue;
       }
       const JointRecord& leader = scan_.joints[it->second];
