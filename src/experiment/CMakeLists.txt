@@ -1,5 +1,6 @@
 # Layer experiment: excitation sets, the campaigns, metrics and reports (docs/architecture.md).
 add_library(freefloat_experiment
+  envelope.cpp
   excitation_sets.cpp
   planar_campaign.cpp
   planar_campaign_file.cpp
