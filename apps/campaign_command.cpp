@@ -54,7 +54,7 @@ HIL-ASR-MT), force feedback (FF-ASR), force feedback with the centre-of-mass reg
 (FF-COM-ASR) and type-2 force feedback (FF2-ASR, ours), each compared with AT. Writes to DIR:
 sets.csv, table_hil.md, table_ff.md, table_ff2.md (Tables 4.1-4.2), summary.md and
 summary.json (averages, standard deviations, reductions beside the thesis's), figures/
-(Figures 4.1-4.6 as SVG, with their data and gnuplot scripts).
+(Figures 4.1-4.6 as SVG or PDF, with their data and gnuplot scripts).
 The numbers do not depend on --jobs. Prints the summary; exit 0, 1 on an error (a bad
 campaign or sets file is reported before anything runs), 2 on a bad command line.
 
@@ -66,6 +66,7 @@ Options:
                          numbers and names; figures from the first and last
   --jobs N               Threads (default: the number of cores)
   --out DIR              Where to write (default: campaign-planar)
+  --figures FORMAT       svg (default), pdf or both: what gnuplot draws each figure as
   --no-figures           Write the figures' data and scripts but do not run gnuplot
   --quiet                No progress (on a terminal, a line rewritten in place; otherwise
                          a line to stderr every 10 s)
@@ -77,7 +78,7 @@ constexpr const char* kLabHelp = R"(Usage: freefloat campaign planar-lab [OPTION
 Runs the thesis's hardware experiment in simulation (experiments/planar_lab.yaml:
 scenarios/planar_lab.yaml with sensor noise, bias, quantisation, latency, encoder resolution
 and a misaligned platform) once per controller variant, and writes lab.md, lab.json, the
-series and lab_figure.svg to DIR: RMS forces and torque as read (tared as the force
+series and lab_figure.svg (or .pdf) to DIR: RMS forces and torque as read (tared as the force
 controller tares), RMS CoM speed, CoM drift, beside the thesis's hardware table. --set duration=600 is the long-run drift study. Exit 0,
 1 on an error, 2 on a bad command line.
 
@@ -86,6 +87,7 @@ Options:
   --set KEY.PATH=VALUE   Override a value of the lab file (repeatable), e.g. --set duration=600
   --jobs N               Threads (default: the number of cores)
   --out DIR              Where to write (default: campaign-planar-lab)
+  --figures FORMAT       svg (default), pdf or both: what gnuplot draws the figure as
   --no-figures           Write the figure's data and script but do not run gnuplot
   --quiet                No progress (on a terminal, a line rewritten in place; otherwise
                          a line to stderr every 10 s)
@@ -106,6 +108,7 @@ Options:
   --set KEY.PATH=VALUE   Override a value of the campaign file (repeatable), e.g. --set duration=60
   --jobs N               Threads (default: the number of cores)
   --out DIR              Where to write (default: campaign-spatial)
+  --figures FORMAT       svg (default), pdf or both: what gnuplot draws each figure as
   --no-figures           Write the figures' data and scripts but do not run gnuplot
   --quiet                No progress (on a terminal, a line rewritten in place; otherwise
                          a line to stderr every 10 s)
@@ -155,6 +158,12 @@ CampaignOptions parseCampaignArguments(ArgumentCursor& cursor, const std::string
       o.out = cursor.value();
     else if (n == "--no-figures")
       o.report.figures = false;
+    else if (n == "--figures")
+      try {
+        o.report.format = parseFigureFormat(cursor.value());
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("--figures: ") + e.what());
+      }
     else if (n == "--quiet")
       o.quiet = true;
     else
@@ -188,7 +197,7 @@ int labCommand(ArgumentCursor& cursor) {
     runs = runPlanarLab(lab, o.jobs, [&progress](double done, double total) { progress(done, total); });
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  writePlanarLabReport(lab, runs, o.out, o.report.figures);
+  writePlanarLabReport(lab, runs, o.out, o.report);
   std::ifstream table(std::filesystem::path(o.out) / "lab.md");
   std::cout << table.rdbuf() << "\nwritten to " << o.out << "/ (" << runs.size() << " runs of "
             << lab.duration << " s in " << std::setprecision(3) << wall << " s wall)\n";

@@ -1,5 +1,6 @@
 #include "freefloat/experiment/planar_lab.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <exception>
@@ -9,7 +10,9 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "figure_script.hpp"
 #include "freefloat/control/force_feedback.hpp"
+#include "freefloat/experiment/envelope.hpp"
 #include "freefloat/experiment/planar_report.hpp"
 #include "freefloat/io/config_reader.hpp"
 #include "freefloat/io/scenario.hpp"
@@ -159,7 +162,7 @@ std::vector<LabRun> runPlanarLab(const PlanarLab& lab, int jobs,
 }
 
 void writePlanarLabReport(const PlanarLab& lab, const std::vector<LabRun>& runs, const fs::path& dir,
-                          bool figures) {
+                          const ReportOptions& options) {
   const fs::path partial = dir.string() + ".partial";
   fs::remove_all(partial);
   fs::create_directories(partial);
@@ -199,37 +202,71 @@ void writePlanarLabReport(const PlanarLab& lab, const std::vector<LabRun>& runs,
   TextFile json(partial / "lab.json");
   json << j.dump(2) << "\n";
   json.close();
+  // The series every 10 ms as logged; the figure from their min/max envelopes (600 s is 60 000
+  // samples a run: a solid band of megabytes drawn whole), with the CoM's drift from its start.
+  const auto writeTable = [](const fs::path& path, const MatrixX& data) {
+    TextFile f(path);
+    f << "time[s],fx[N],fy[N],tz[N.m],com_x[m],com_y[m],com_speed[m/s]"
+      << (data.cols() > 7 ? ",com_drift[m]" : "") << "\n"
+      << std::setprecision(9);
+    for (Eigen::Index i = 0; i < data.rows(); ++i) {
+      for (Eigen::Index c = 0; c < data.cols(); ++c) f << (c ? "," : "") << data(i, c);
+      f << "\n";
+    }
+    f.close();
+  };
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const MatrixX& series = runs[k].series;
+    writeTable(partial / ("lab_series_" + std::to_string(k + 1) + ".csv"), series);
+    MatrixX figure(series.rows(), 8);
+    figure.leftCols(7) = series;
+    for (Eigen::Index i = 0; i < series.rows(); ++i)
+      figure(i, 7) = std::hypot(series(i, 4) - series(0, 4), series(i, 5) - series(0, 5));
+    writeTable(partial / ("lab_figure_" + std::to_string(k + 1) + ".csv"), minMaxEnvelope(figure));
+  }
   TextFile gp(partial / "lab_figure.gp");
-  gp << "set terminal svg size 900,800 dynamic enhanced font 'Sans,11' background rgb 'white'\n"
-     << "set output 'lab_figure.svg'\nset datafile separator ','\nset key outside top center horizontal\nset "
-        "grid\n"
-     << "set multiplot layout 4,1 title 'Lab run: interface forces and SR centre of mass'\n";
-  const std::array<const char*, 8> colors{"#0072B2", "#D55E00", "#009E73", "#CC79A7",
-                                          "#E69F00", "#56B4E9", "#F0E442", "#000000"};
-  const std::array<std::pair<int, const char*>, 4> panels{
-      {{2, "F_x (N)"}, {3, "F_y (N)"}, {5, "CoM x (m)"}, {6, "CoM y (m)"}}};
+  // Three variants' names are long: their key in one column, the panels below it.
+  const experiment_detail::PanelGrid grid{.rows = 3, .top = 0.83};
+  gp << experiment_detail::figureHead("lab_figure", 900, 800) << "set multiplot title "
+     << experiment_detail::quoted("Lab run: interface forces (tared) and the SR's centre of mass, " +
+                                  experiment_detail::number(lab.duration) + " s")
+     << "\n"
+     << experiment_detail::keyAbove(0.895) << "set key vertical maxrows 3\nset format y '%g'\n";
+  const std::array<experiment_detail::RunStyle, 3> styles{
+      {{"#0072B2", 1.0, 1}, {"#D55E00", 1.0, 1}, {"#009E73", 1.0, 1}}};
+  // The drift on a log scale: pure FF's tens of metres and the regulators' centimetres on one axis.
+  struct Panel {
+    int column;
+    const char* label;
+    double LabRun::*size;  // drawn largest first, so that the smaller traces stay on top
+  };
+  const std::array<Panel, 3> panels{{{2, "F_x (N)", &LabRun::rms_fx},
+                                     {3, "F_y (N)", &LabRun::rms_fy},
+                                     {8, "CoM drift |r − r_0| (m)", &LabRun::com_drift_max}}};
   for (std::size_t p = 0; p < panels.size(); ++p) {
-    gp << "set ylabel '" << panels[p].second << "'\n"
-       << (p + 1 == panels.size() ? "set xlabel 't (s)'\n" : "unset xlabel\n")
+    const bool last = p + 1 == panels.size();
+    gp << grid.margins(static_cast<int>(p), 0) << "set ylabel " << experiment_detail::quoted(panels[p].label)
+       << "\n"
+       << (last ? "set xlabel 't (s)'\nset format x '%g'\nset logscale y\nset format y '10^{%L}'\n"
+                  "set yrange [1e-4:*]\n"
+                : "unset xlabel\nset format x ''\n")
        << (p == 0 ? "" : "unset key\n") << "plot ";
-    for (std::size_t k = 0; k < runs.size(); ++k)
-      gp << (k ? ", " : "") << "'lab_series_" << k + 1 << ".csv' using 1:" << panels[p].first
-         << " with lines lc rgb '" << colors[k % colors.size()] << "' title '" << runs[k].name << "'";
+    std::vector<std::size_t> order(runs.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return runs[a].*panels[p].size > runs[b].*panels[p].size;
+    });
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      const std::size_t k = order[i];
+      gp << (i ? ", " : "") << "'lab_figure_" << k + 1 << ".csv' using 1:" << panels[p].column << " "
+         << experiment_detail::lineStyle(styles[k % styles.size()]) << " title "
+         << experiment_detail::quoted(runs[k].name);
+    }
     gp << "\n";
   }
   gp << "unset multiplot\n";
   gp.close();
-  for (std::size_t k = 0; k < runs.size(); ++k) {
-    TextFile f(partial / ("lab_series_" + std::to_string(k + 1) + ".csv"));
-    f << "time[s],fx[N],fy[N],tz[N.m],com_x[m],com_y[m],com_speed[m/s]\n" << std::setprecision(9);
-    for (Eigen::Index i = 0; i < runs[k].series.rows(); ++i) {
-      for (Eigen::Index c = 0; c < 7; ++c) f << (c ? "," : "") << runs[k].series(i, c);
-      f << "\n";
-    }
-    f.close();
-  }
-  if (figures && !runGnuplot("gnuplot", "lab_figure.gp", partial))
-    throw std::runtime_error("lab: gnuplot failed on " + (partial / "lab_figure.gp").string());
+  if (options.figures) runFigureScripts(partial, options);
   replaceDirectory(partial, dir);
 }
 

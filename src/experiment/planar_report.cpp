@@ -4,13 +4,18 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <tuple>
 
+#include "figure_script.hpp"
+#include "freefloat/experiment/envelope.hpp"
 #include "text_file.hpp"
 
 extern char** environ;
@@ -172,145 +177,247 @@ void writeSummary(const PlanarCampaign& c, const CampaignOutcome& o, const fs::p
   md.close();
 }
 
-// Time series of one set every 10 ms: errors against AT (Figures 4.1-4.3), momenta (4.4).
-void writeSeries(const CampaignOutcome& o, const PlanarCampaign& c, int number, const fs::path& dir) {
+// Time series of one set every 10 ms: errors against AT (Figures 4.1-4.3), momenta (4.4), per
+// run of kPlanarRuns the columns of kSeriesColumns.
+constexpr std::array<std::pair<const char*, const char*>, 7> kSeriesColumns{{{"dx", "m"},
+                                                                             {"dy", "m"},
+                                                                             {"dpsi", "rad"},
+                                                                             {"dtheta", "rad"},
+                                                                             {"px", "kg m/s"},
+                                                                             {"py", "kg m/s"},
+                                                                             {"hz", "kg m^2/s"}}};
+
+std::size_t runIndex(PlanarRun run) {
+  std::size_t r = 0;
+  while (kPlanarRuns[r] != run) ++r;
+  return r;
+}
+
+// The series' column (0-based, time first) of one run's quantity.
+Eigen::Index seriesIndex(PlanarRun run, const char* col) {
+  std::size_t c = 0;
+  while (std::string_view(kSeriesColumns[c].first) != col) ++c;
+  return static_cast<Eigen::Index>(1 + runIndex(run) * kSeriesColumns.size() + c);
+}
+
+MatrixX series(const CampaignOutcome& o, const PlanarCampaign& c, int number) {
   const SetOutcome& set = o.sets[setIndex(c, number)];
   const SrTrajectory& at = set.runs[0];
   const auto stride = static_cast<Eigen::Index>(std::max(1L, std::lround(0.01 / c.control_period)));
+  const Eigen::Index n = at.pose.rows();
+  const auto per_run = static_cast<Eigen::Index>(kSeriesColumns.size());
+  MatrixX out((n + stride - 1) / stride, 1 + per_run * static_cast<Eigen::Index>(set.runs.size()));
+  for (Eigen::Index k = 0, row = 0; k < n; k += stride, ++row) {
+    out(row, 0) = at.t[static_cast<std::size_t>(k)];
+    for (std::size_t r = 0; r < set.runs.size(); ++r) {
+      const SrTrajectory& run = set.runs[r];
+      const Eigen::Index i = std::min(k, run.pose.rows() - 1);
+      out.block(row, 1 + static_cast<Eigen::Index>(r) * per_run, 1, per_run)
+          << run.pose(i, 0) - at.pose(k, 0),
+          run.pose(i, 1) - at.pose(k, 1), run.pose(i, 2) - at.pose(k, 2),
+          (run.joints.row(i) - at.joints.row(k)).norm(), run.momentum(i, 0), run.momentum(i, 1),
+          run.momentum(i, 2);
+    }
+  }
+  return out;
+}
+
+// The figures' data: the series every 10 ms, or its min/max envelope when a figure cannot show
+// that many points (a long run).
+MatrixX writeSeries(const CampaignOutcome& o, const PlanarCampaign& c, int number, const fs::path& dir) {
+  const MatrixX data = minMaxEnvelope(series(o, c, number));
   TextFile f(dir / ("set" + std::to_string(number) + "_series.csv"));
   f << "time[s]";
-  constexpr std::array<std::pair<const char*, const char*>, 7> kColumns{{{"dx", "m"},
-                                                                         {"dy", "m"},
-                                                                         {"dpsi", "rad"},
-                                                                         {"dtheta", "rad"},
-                                                                         {"px", "kg.m/s"},
-                                                                         {"py", "kg.m/s"},
-                                                                         {"hz", "kg.m^2/s"}}};
-  for (std::size_t r = 0; r < kPlanarRuns.size(); ++r)
-    for (const auto& [col, unit] : kColumns)
-      f << ",/" << runKey(kPlanarRuns[r]) << "/" << col << "[" << unit << "]";
-  f << "\n";
-  const Eigen::Index n = at.pose.rows();
-  for (Eigen::Index k = 0; k < n; k += stride) {
-    f << num(at.t[static_cast<std::size_t>(k)]);
-    for (const SrTrajectory& run : set.runs) {
-      const Eigen::Index i = std::min(k, run.pose.rows() - 1);
-      f << "," << num(run.pose(i, 0) - at.pose(k, 0)) << "," << num(run.pose(i, 1) - at.pose(k, 1)) << ","
-        << num(run.pose(i, 2) - at.pose(k, 2)) << "," << num((run.joints.row(i) - at.joints.row(k)).norm())
-        << "," << num(run.momentum(i, 0)) << "," << num(run.momentum(i, 1)) << "," << num(run.momentum(i, 2));
+  for (PlanarRun run : kPlanarRuns)
+    for (const auto& [col, unit] : kSeriesColumns) {
+      std::string u = unit;
+      std::replace(u.begin(), u.end(), ' ', '.');
+      f << ",/" << runKey(run) << "/" << col << "[" << u << "]";
     }
+  f << "\n";
+  for (Eigen::Index k = 0; k < data.rows(); ++k) {
+    for (Eigen::Index j = 0; j < data.cols(); ++j) f << (j ? "," : "") << num(data(k, j));
     f << "\n";
   }
   f.close();
-}
-
-std::string seriesColumn(PlanarRun run, const char* col) {
-  std::size_t r = 0;
-  while (kPlanarRuns[r] != run) ++r;
-  static constexpr std::array<const char*, 7> cols{"dx", "dy", "dpsi", "dtheta", "px", "py", "hz"};
-  std::size_t c = 0;
-  while (std::string_view(cols[c]) != col) ++c;
-  return std::to_string(2 + r * cols.size() + c);
+  return data;
 }
 
 // Relative frequencies over the sets of log10 of each metric, in bins of a quarter decade,
-// one file per metric: the bin's centre, then one column per compared scenario.
-void writeHistograms(const CampaignOutcome& o, const fs::path& dir) {
-  constexpr double kBin = 0.25;
-  const auto n = static_cast<double>(o.sets.size());
-  for (std::size_t q = 0; q < 6; ++q) {
-    int lo = std::numeric_limits<int>::max(), hi = std::numeric_limits<int>::min();
-    const auto bin = [&](double v) { return static_cast<int>(std::floor(std::log10(v) / kBin)); };
+// one file per metric: the bin's centre, then one column per compared scenario. The metrics
+// drawn together (the momenta; the trajectory and joints) share their bins, so their panels
+// share an x range.
+constexpr double kBin = 0.25;
+constexpr std::array<std::size_t, 2> kHistogramGroups{0, 3};  // first metric of each figure
+
+std::pair<int, int> histogramBins(const CampaignOutcome& o, std::size_t first) {
+  int lo = std::numeric_limits<int>::max(), hi = std::numeric_limits<int>::min();
+  for (std::size_t q = first; q < first + 3; ++q)
     for (const SetOutcome& set : o.sets)
       for (const PlanarMetrics& m : set.metrics)
-        if (const double v = values(m)[q]; v > 0.0) lo = std::min(lo, bin(v)), hi = std::max(hi, bin(v));
-    TextFile f(dir / ("hist_" + std::string(kMetricKeys[q]) + ".csv"));
-    // Dimensionless columns ([1]): the bin's centre in decades of the metric's SI unit, and
-    // the fraction of the sets in it.
-    f << "log10_" << kMetricKeys[q] << "_center[1]";
-    for (PlanarRun r : kCompared) f << "," << runKey(r) << "[1]";
-    f << "\n";
-    for (int b = lo; b <= hi; ++b) {
-      f << num((b + 0.5) * kBin);
-      for (std::size_t s = 0; s < kCompared.size(); ++s) {
-        int count = 0;
-        for (const SetOutcome& set : o.sets)
-          if (const double v = values(set.metrics[s])[q]; v > 0.0 && bin(v) == b) ++count;
-        f << "," << num(count / n);
-      }
+        if (const double v = values(m)[q]; v > 0.0) {
+          const auto b = static_cast<int>(std::floor(std::log10(v) / kBin));
+          lo = std::min(lo, b), hi = std::max(hi, b);
+        }
+  return {lo, hi};
+}
+
+void writeHistograms(const CampaignOutcome& o, const fs::path& dir) {
+  const auto n = static_cast<double>(o.sets.size());
+  for (std::size_t first : kHistogramGroups) {
+    const auto [lo, hi] = histogramBins(o, first);
+    for (std::size_t q = first; q < first + 3; ++q) {
+      const auto bin = [&](double v) { return static_cast<int>(std::floor(std::log10(v) / kBin)); };
+      TextFile f(dir / ("hist_" + std::string(kMetricKeys[q]) + ".csv"));
+      // Dimensionless columns ([1]): the bin's centre in decades of the metric's SI unit, and
+      // the fraction of the sets in it.
+      f << "log10_" << kMetricKeys[q] << "_center[1]";
+      for (PlanarRun r : kCompared) f << "," << runKey(r) << "[1]";
       f << "\n";
+      for (int b = lo; b <= hi; ++b) {
+        f << num((b + 0.5) * kBin);
+        for (std::size_t s = 0; s < kCompared.size(); ++s) {
+          int count = 0;
+          for (const SetOutcome& set : o.sets)
+            if (const double v = values(set.metrics[s])[q]; v > 0.0 && bin(v) == b) ++count;
+          f << "," << num(count / n);
+        }
+        f << "\n";
+      }
+      f.close();
     }
-    f.close();
   }
 }
 
-void writeGnuplot(const PlanarCampaign& c, const fs::path& dir) {
-  const std::string head =
-      "set terminal svg size 900,800 dynamic enhanced font 'Sans,11' background rgb 'white'\n"
-      "set datafile separator ','\nset key outside top center horizontal\nset grid\n";
-  const auto errors = [&](const std::string& name, int set, PlanarRun a, PlanarRun b,
+using experiment_detail::axisUnit;
+using experiment_detail::figureHead;
+using experiment_detail::keyAbove;
+using experiment_detail::lineStyle;
+using experiment_detail::PanelGrid;
+using experiment_detail::quoted;
+using experiment_detail::RunStyle;
+
+// One style per run in every planar figure; FF2-ASR, the best, drawn last (on top) and dashed.
+RunStyle runStyle(PlanarRun run) {
+  switch (run) {
+    case PlanarRun::AT:  // the reference, dotted over the runs that lie close to it
+      return {"#000000", 1.5, 3};
+    case PlanarRun::HilAt:
+      return {"#CC79A7", 1.5, 1};
+    case PlanarRun::HilMt:
+      return {"#D55E00", 1.5, 1};
+    case PlanarRun::Ff:
+      return {"#0072B2", 1.5, 1};
+    case PlanarRun::Ff2:
+      return {"#009E73", 2.0, 2};
+    default:
+      return {"#E69F00", 1.5, 1};
+  }
+}
+
+// Panels of one quantity each, stacked over a shared time axis, each run's trace of `data` (a
+// set's series), scaled to a unit that keeps the axis's tick labels in one format.
+void stackedTimePlot(TextFile& gp, const MatrixX& data, const std::string& file,
+                     const std::vector<PlanarRun>& runs,
+                     const std::vector<std::tuple<const char*, const char*, const char*>>& panels) {
+  const PanelGrid grid{.rows = static_cast<int>(panels.size())};
+  gp << keyAbove() << "set format y '%g'\n";
+  for (std::size_t p = 0; p < panels.size(); ++p) {
+    const auto& [col, label, unit] = panels[p];
+    double largest = 0.0;
+    for (PlanarRun r : runs)
+      if (data.cols() > seriesIndex(r, col))
+        largest = std::max(largest, data.col(seriesIndex(r, col)).cwiseAbs().maxCoeff());
+    const auto axis = axisUnit(largest, unit);
+    const bool last = p + 1 == panels.size();
+    gp << grid.margins(static_cast<int>(p), 0) << "set ylabel "
+       << quoted(std::string(label) + " (" + axis.unit + ")") << "\n"
+       << (last ? "set xlabel 't (s)'\nset format x '%g'\n" : "unset xlabel\nset format x ''\n")
+       << (p == 0 ? "" : "unset key\n") << "plot ";
+    for (std::size_t k = 0; k < runs.size(); ++k)
+      gp << (k ? ", " : "") << "'" << (k ? "" : file) << "' using 1:($" << seriesIndex(runs[k], col) + 1
+         << "*" << axis.factor << ") " << lineStyle(runStyle(runs[k])) << " title '" << runKey(runs[k])
+         << "'";
+    gp << "\n";
+  }
+  gp << "unset multiplot\n";
+}
+
+void writeGnuplot(const PlanarCampaign& c, const CampaignOutcome& o, const std::map<int, MatrixX>& data,
+                  const fs::path& dir) {
+  const auto seriesOf = [&](int set) {
+    const auto it = data.find(set);
+    return it == data.end() ? MatrixX() : it->second;
+  };
+  const std::vector<std::tuple<const char*, const char*, const char*>> error_panels{
+      {"dx", "Δx", "m"}, {"dy", "Δy", "m"}, {"dpsi", "Δψ", "rad"}, {"dtheta", "|Δθ|", "rad"}};
+  const auto errors = [&](const std::string& name, int set, const std::vector<PlanarRun>& runs,
                           const std::string& title) {
     TextFile gp(dir / (name + ".gp"));
-    const std::string data = "set" + std::to_string(set) + "_series.csv";
-    gp << head << "set output '" << name << ".svg'\nset multiplot layout 4,1 title '" << title << " (set "
-       << set << ": " << c.sets[setIndex(c, set)].name << ")'\n";
-    const std::array<std::pair<const char*, const char*>, 4> panels{
-        {{"dx", "Δx (m)"}, {"dy", "Δy (m)"}, {"dpsi", "Δψ (rad)"}, {"dtheta", "|Δθ| (rad)"}}};
-    for (std::size_t p = 0; p < panels.size(); ++p) {
-      gp << "set ylabel '" << panels[p].second << "'\n"
-         << (p + 1 == panels.size() ? "set xlabel 't (s)'\n" : "unset xlabel\n")
-         << (p == 0 ? "" : "unset key\n") << "plot '" << data
-         << "' using 1:" << seriesColumn(a, panels[p].first) << " with lines lw 1.5 lc rgb '#D55E00' title '"
-         << runKey(a) << "', '' using 1:" << seriesColumn(b, panels[p].first)
-         << " with lines lw 1.5 lc rgb '#0072B2' title '" << runKey(b) << "'\n";
-    }
-    gp << "unset multiplot\n";
+    gp << figureHead(name, 900, 900) << "set multiplot title "
+       << quoted(title + ", set " + std::to_string(set) + " (" + c.sets[setIndex(c, set)].name + ")") << "\n";
+    stackedTimePlot(gp, seriesOf(set), "set" + std::to_string(set) + "_series.csv", runs, error_panels);
     gp.close();
   };
-  errors("fig4_1_hil_errors_low", c.figure_low, PlanarRun::HilMt, PlanarRun::HilAt,
-         "Errors against AT: HIL tracking MT and AT");
-  errors("fig4_2_ff_errors_low", c.figure_low, PlanarRun::HilMt, PlanarRun::Ff,
-         "Errors against AT: HIL-ASR-MT and FF-ASR");
-  errors("fig4_3_ff_errors_high", c.figure_high, PlanarRun::HilMt, PlanarRun::Ff,
-         "Errors against AT: HIL-ASR-MT and FF-ASR");
+  errors("fig4_1_hil_errors_low", c.figure_low, {PlanarRun::HilMt, PlanarRun::HilAt},
+         "Errors against AT of HIL tracking MT and AT");
+  const std::vector<PlanarRun> ff{PlanarRun::HilMt, PlanarRun::Ff, PlanarRun::Ff2};
+  errors("fig4_2_ff_errors_low", c.figure_low, ff, "Errors against AT of HIL and force feedback");
+  errors("fig4_3_ff_errors_high", c.figure_high, ff, "Errors against AT of HIL and force feedback");
   {
     TextFile gp(dir / "fig4_4_momentum_low.gp");
-    const std::string data = "set" + std::to_string(c.figure_low) + "_series.csv";
-    gp << head << "set output 'fig4_4_momentum_low.svg'\nset multiplot layout 3,1 title 'SR momentum (set "
-       << c.figure_low << ")'\n";
-    const std::array<std::pair<const char*, const char*>, 3> panels{
-        {{"px", "p_x (kg m/s)"}, {"py", "p_y (kg m/s)"}, {"hz", "h_z (kg m^2/s)"}}};
-    for (std::size_t p = 0; p < panels.size(); ++p) {
-      gp << "set ylabel '" << panels[p].second << "'\n"
-         << (p + 1 == panels.size() ? "set xlabel 't (s)'\n" : "unset xlabel\n")
-         << (p == 0 ? "" : "unset key\n") << "plot '" << data
-         << "' using 1:" << seriesColumn(PlanarRun::AT, panels[p].first)
-         << " with lines lw 2 lc rgb '#000000' title 'AT', '' using 1:"
-         << seriesColumn(PlanarRun::HilMt, panels[p].first)
-         << " with lines lw 1.5 lc rgb '#D55E00' title 'HIL-ASR-MT', '' using 1:"
-         << seriesColumn(PlanarRun::Ff, panels[p].first)
-         << " with lines lw 1.5 lc rgb '#0072B2' title 'FF-ASR'\n";
-    }
-    gp << "unset multiplot\n";
+    gp << figureHead("fig4_4_momentum_low", 900, 700) << "set multiplot title "
+       << quoted("SR momentum, set " + std::to_string(c.figure_low) + " (" +
+                 c.sets[setIndex(c, c.figure_low)].name + ")")
+       << "\n";
+    stackedTimePlot(gp, seriesOf(c.figure_low), "set" + std::to_string(c.figure_low) + "_series.csv",
+                    {PlanarRun::HilMt, PlanarRun::Ff, PlanarRun::Ff2, PlanarRun::AT},
+                    {{"px", "p_x", "kg m/s"}, {"py", "p_y", "kg m/s"}, {"hz", "h_z", "kg m^2/s"}});
     gp.close();
   }
   // Histograms over the sets of log10 of each RMS error (the errors span decades), from the
-  // bin files writeHistograms() wrote.
+  // bin files writeHistograms() wrote: one x range and one y range on the three panels.
+  const std::vector<PlanarRun> bars{PlanarRun::HilMt, PlanarRun::Ff, PlanarRun::Ff2};
   const auto histogram = [&](const std::string& name, const std::string& title, std::size_t first) {
+    const auto [lo, hi] = histogramBins(o, first);
+    double tallest = 0.0;
+    for (std::size_t q = first; q < first + 3; ++q)
+      for (std::size_t s = 0; s < kCompared.size(); ++s)
+        if (std::find(bars.begin(), bars.end(), kCompared[s]) != bars.end()) {
+          std::map<int, int> counts;
+          for (const SetOutcome& set : o.sets)
+            if (const double v = values(set.metrics[s])[q]; v > 0.0)
+              tallest = std::max(
+                  tallest, static_cast<double>(++counts[static_cast<int>(std::floor(std::log10(v) / kBin))]) /
+                               static_cast<double>(o.sets.size()));
+        }
     TextFile gp(dir / (name + ".gp"));
-    gp << head << "set output '" << name << ".svg'\nset multiplot layout 3,1 title '" << title << "'\n"
-       << "set style fill solid 0.7 border -1\nset boxwidth 0.1\nset ylabel 'relative frequency'\n";
+    const PanelGrid grid{.rows = 3, .vgap = 0.09};
+    gp << figureHead(name, 900, 800) << "set multiplot title '" << title << "'\n"
+       << keyAbove() << "set style fill solid 0.85 border lc rgb '#333333'\nset boxwidth " << kBin / 4
+       << "\nset ylabel 'fraction of the sets'\nset format y '%g'\nset yrange [0:"
+       << std::ceil(tallest * 10.0 + 0.5) / 10.0 << "]\n";
+    // Ticks at whole decades, labelled as powers of ten; the bins' quarter decades between.
+    if (lo <= hi) gp << "set xrange [" << lo * kBin - 0.05 << ":" << (hi + 1) * kBin + 0.05 << "]\n";
+    gp << "set xtics 1\nset mxtics 4\nset format x '10^{%.0f}'\n";
     for (std::size_t q = first; q < first + 3; ++q) {
-      gp << "set xlabel 'log10 " << kMetricTitles[q] << "'\n"
-         << (q == first ? "" : "unset key\n") << "plot 'hist_" << kMetricKeys[q]
-         << ".csv' using ($1 - 0.06):3 with boxes lc rgb '#D55E00' title 'HIL-ASR-MT', '' using ($1 + 0.06):4"
-         << " with boxes lc rgb '#0072B2' title 'FF-ASR'\n";
+      gp << grid.margins(static_cast<int>(q - first), 0) << "set xlabel "
+         << quoted(std::string("RMS ") + kMetricTitles[q] + ", log scale") << "\n"
+         << (q == first ? "" : "unset key\n") << "plot ";
+      for (std::size_t k = 0; k < bars.size(); ++k) {
+        std::size_t column = 0;
+        while (kCompared[column] != bars[k]) ++column;
+        gp << (k ? ", " : "") << "'" << (k ? "" : "hist_" + std::string(kMetricKeys[q]) + ".csv")
+           << "' using ($1 + " << (static_cast<double>(k) - 1.0) * kBin / 4 << "):" << column + 2
+           << " with boxes lc rgb '" << runStyle(bars[k]).color << "' title '" << runKey(bars[k]) << "'";
+      }
+      gp << "\n";
     }
     gp << "unset multiplot\n";
     gp.close();
   };
-  histogram("fig4_5_trajectory_histograms", "Trajectory and joint errors over the sets", 3);
-  histogram("fig4_6_momentum_histograms", "Momentum errors over the sets", 0);
+  histogram("fig4_5_trajectory_histograms", "RMS trajectory and joint errors over the sets", 3);
+  histogram("fig4_6_momentum_histograms", "RMS momentum errors over the sets", 0);
 }
 
 int spawn(const std::string& program, const std::vector<std::string>& args, const fs::path& cwd, bool quiet) {
@@ -338,16 +445,39 @@ int spawn(const std::string& program, const std::vector<std::string>& args, cons
 
 bool programAvailable(const std::string& program) { return spawn(program, {"--version"}, {}, true) == 0; }
 
-bool runGnuplot(const std::string& program, const std::string& script, const fs::path& dir) {
-  return spawn(program, {script}, dir, false) == 0;
+bool runGnuplot(const std::string& program, const std::string& script, const fs::path& dir,
+                const std::string& format) {
+  return spawn(program, {"-e", "figure_format='" + format + "'", script}, dir, false) == 0;
+}
+
+std::vector<std::string> figureFormats(FigureFormat f) {
+  switch (f) {
+    case FigureFormat::Pdf:
+      return {"pdf"};
+    case FigureFormat::Both:
+      return {"svg", "pdf"};
+    default:
+      return {"svg"};
+  }
+}
+
+FigureFormat parseFigureFormat(const std::string& text) {
+  if (text == "svg") return FigureFormat::Svg;
+  if (text == "pdf") return FigureFormat::Pdf;
+  if (text == "both") return FigureFormat::Both;
+  throw std::invalid_argument("expected svg, pdf or both, got '" + text + "'");
 }
 
 void runFigureScripts(const fs::path& dir, const ReportOptions& options) {
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    if (entry.path().extension() != ".gp") continue;
-    if (!runGnuplot(options.gnuplot, entry.path().filename().string(), dir))
-      throw std::runtime_error("report: " + options.gnuplot + " failed on " + entry.path().string());
-  }
+  std::vector<fs::path> scripts;
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (entry.path().extension() == ".gp") scripts.push_back(entry.path());
+  std::sort(scripts.begin(), scripts.end());
+  for (const fs::path& script : scripts)
+    for (const std::string& format : figureFormats(options.format))
+      if (!runGnuplot(options.gnuplot, script.filename().string(), dir, format))
+        throw std::runtime_error("report: " + options.gnuplot + " failed on " + script.string() + " (" +
+                                 format + ")");
 }
 
 void writePlanarReport(const PlanarCampaign& c, const CampaignOutcome& o, const fs::path& dir,
@@ -359,10 +489,12 @@ void writePlanarReport(const PlanarCampaign& c, const CampaignOutcome& o, const 
   fs::create_directories(partial / "figures");
   writeTables(c, o, partial);
   writeSummary(c, o, partial);
+  std::map<int, MatrixX> data;
   for (int number : {c.figure_low, c.figure_high})
-    if (!o.sets[setIndex(c, number)].runs.empty()) writeSeries(o, c, number, partial / "figures");
+    if (!o.sets[setIndex(c, number)].runs.empty() && !data.contains(number))
+      data[number] = writeSeries(o, c, number, partial / "figures");
   writeHistograms(o, partial / "figures");
-  writeGnuplot(c, partial / "figures");
+  writeGnuplot(c, o, data, partial / "figures");
   if (options.figures) runFigureScripts(partial / "figures", options);
   replaceDirectory(partial, dir);
 }

@@ -1,9 +1,12 @@
 #include "freefloat/experiment/spatial_report.hpp"
 
+#include <functional>
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "figure_script.hpp"
+#include "freefloat/experiment/envelope.hpp"
 #include "text_file.hpp"
 
 namespace freefloat {
@@ -121,12 +124,48 @@ void writeSummary(const SpatialCampaign& c, const SpatialOutcome& o, const fs::p
   js.close();
 }
 
-// Figure 4.11's data: t, then per run (FREE, FF-TJ, FF-OS) x y z, φ θ ψ, the joints.
+// Figure 4.11's data: t, then per run (FREE, FF-TJ, FF-OS) x y z, φ θ ψ, the joints; every 10th
+// tick (100 Hz is plenty for a figure), or its min/max envelope when a figure cannot show that many.
 void writeFigure(const SpatialCampaign& c, const SpatialOutcome& o, const fs::path& dir) {
   const SpatialSetOutcome& fig = figureSet(c, o);
   if (fig.runs.size() != kSpatialRuns.size()) return;
   const auto nj = fig.runs[0].joints.cols();
   const Eigen::Index per_run = 6 + nj;
+  Eigen::Index n = fig.runs[0].position.rows();
+  for (const SpatialTrajectory& t : fig.runs) n = std::min(n, t.position.rows());
+  MatrixX data((n + 9) / 10, 1 + per_run * static_cast<Eigen::Index>(fig.runs.size()));
+  for (Eigen::Index i = 0, row = 0; i < n; i += 10, ++row) {
+    data(row, 0) = fig.runs[0].t[static_cast<std::size_t>(i)];
+    for (std::size_t r = 0; r < fig.runs.size(); ++r) {
+      const SpatialTrajectory& t = fig.runs[r];
+      const Eigen::Index at = 1 + static_cast<Eigen::Index>(r) * per_run;
+      data.block(row, at, 1, 3) = t.position.row(i);
+      data.block(row, at + 3, 1, 3) = t.euler.row(i);
+      data.block(row, at + 6, 1, nj) = t.joints.row(i);
+    }
+  }
+  // The laws' joint errors against FREE: milliradians on angles of half a radian, which the
+  // angles' own panels cannot show apart. Taken before the envelope (the envelope of a
+  // difference is not the difference of the envelopes).
+  MatrixX errors(data.rows(), 1 + 2 * nj);
+  errors.col(0) = data.col(0);
+  for (Eigen::Index r = 1; r < 3; ++r)
+    errors.middleCols(1 + (r - 1) * nj, nj) =
+        data.middleCols(1 + r * per_run + 6, nj) - data.middleCols(7, nj);
+  errors = minMaxEnvelope(errors);
+  data = minMaxEnvelope(data);
+  {
+    TextFile e(dir / "fig4_11_joint_errors.csv");
+    e << "time[s]";
+    for (SpatialRun r : {SpatialRun::FfTj, SpatialRun::FfOs})
+      for (Eigen::Index k = 0; k < nj; ++k) e << ",/" << runKey(r) << "/dq" << k + 1 << "[rad]";
+    e << "\n";
+    for (Eigen::Index i = 0; i < errors.rows(); ++i) {
+      for (Eigen::Index j = 0; j < errors.cols(); ++j) e << (j ? "," : "") << errors(i, j);
+      e << "\n";
+    }
+    e.close();
+  }
   TextFile f(dir / "fig4_11_series.csv");
   f << "time[s]";
   for (SpatialRun r : kSpatialRuns) {
@@ -135,45 +174,70 @@ void writeFigure(const SpatialCampaign& c, const SpatialOutcome& o, const fs::pa
     for (Eigen::Index k = 0; k < nj; ++k) f << ",/" << runKey(r) << "/q" << k + 1 << "[rad]";
   }
   f << "\n";
-  Eigen::Index n = fig.runs[0].position.rows();
-  for (const SpatialTrajectory& t : fig.runs) n = std::min(n, t.position.rows());
-  for (Eigen::Index i = 0; i < n; i += 10) {  // every 10th tick: 100 Hz is plenty for a figure
-    f << fig.runs[0].t[static_cast<std::size_t>(i)];
-    for (const SpatialTrajectory& t : fig.runs) {
-      for (int a = 0; a < 3; ++a) f << "," << t.position(i, a);
-      for (int a = 0; a < 3; ++a) f << "," << t.euler(i, a);
-      for (Eigen::Index k = 0; k < nj; ++k) f << "," << t.joints(i, k);
-    }
+  for (Eigen::Index i = 0; i < data.rows(); ++i) {
+    for (Eigen::Index j = 0; j < data.cols(); ++j) f << (j ? "," : "") << data(i, j);
     f << "\n";
   }
   f.close();
-  const std::string head =
-      "set terminal svg size 1000,900 dynamic enhanced font 'Sans,11' background rgb 'white'\n"
-      "set datafile separator ','\nset key outside top center horizontal\nset grid\nset xlabel 't (s)'\n";
   const auto column = [&](std::size_t run, Eigen::Index k) {
     return 2 + static_cast<Eigen::Index>(run) * per_run + k;
   };
-  const auto panel = [&](const std::string& name, const std::string& title, Eigen::Index first,
-                         Eigen::Index count, const std::vector<std::string>& labels) {
+  // FREE solid, FF-TJ and FF-OS dashed over it in other colours (Okabe-Ito): the laws' traces
+  // lie close to FREE's and must stay apart from it.
+  const std::array<experiment_detail::RunStyle, 3> styles{
+      {{"#000000", 2.5, 1}, {"#D55E00", 1.5, 2}, {"#0072B2", 1.5, 4}}};
+  // The traces of `runs` (indices into styles and kSpatialRuns) from `file` (`table` written),
+  // whose gnuplot column of run r's k-th panel is column(r, first + k); labels: (name, SI unit).
+  const auto figure = [&](const std::string& name, const std::string& title, Eigen::Index first,
+                          const std::vector<std::pair<std::string, std::string>>& labels, int cols,
+                          const std::string& file, const MatrixX& table, const std::vector<std::size_t>& runs,
+                          const std::function<Eigen::Index(std::size_t, Eigen::Index)>& column) {
+    const auto count = static_cast<int>(labels.size());
+    const experiment_detail::PanelGrid grid{.rows = (count + cols - 1) / cols, .cols = cols};
     TextFile gp(dir / (name + ".gp"));
-    gp << head << "set output '" << name << ".svg'\nset multiplot layout " << count << ",1 title '" << title
-       << " (set " << c.figure_set << "): FREE blue, FF-TJ orange, FF-OS green dashed'\n";
-    for (Eigen::Index k = 0; k < count; ++k) {
-      gp << "set ylabel '" << labels[static_cast<std::size_t>(k)] << "'\n"
-         << (k == 0 ? "" : "unset key\n") << "plot 'fig4_11_series.csv' using 1:" << column(0, first + k)
-         << " with lines lw 1.5 lc rgb '#0072B2' title 'FREE', '' using 1:" << column(1, first + k)
-         << " with lines lw 1.5 lc rgb '#D55E00' title 'FF-TJ', '' using 1:" << column(2, first + k)
-         << " with lines lw 1.2 dt 2 lc rgb '#009E73' title 'FF-OS'\n";
+    gp << experiment_detail::figureHead(name, 1000, 900) << "set multiplot title "
+       << experiment_detail::quoted(title + ", set " + std::to_string(c.figure_set) + " (" +
+                                    c.sets[static_cast<std::size_t>(c.figure_set - 1)].name + ")")
+       << "\n"
+       << experiment_detail::keyAbove() << "set format y '%g'\n";
+    for (int k = 0; k < count; ++k) {
+      const int row = k / cols, col = k % cols;
+      const bool bottom = row + 1 == grid.rows || k + cols >= count;
+      double largest = 0.0;
+      for (std::size_t run : runs)
+        largest = std::max(largest, table.col(column(run, first + k) - 1).cwiseAbs().maxCoeff());
+      const auto axis = experiment_detail::axisUnit(largest, labels[static_cast<std::size_t>(k)].second);
+      gp << grid.margins(row, col) << "set ylabel "
+         << experiment_detail::quoted(labels[static_cast<std::size_t>(k)].first + " (" + axis.unit + ")")
+         << "\n"
+         << (bottom ? "set xlabel 't (s)'\nset format x '%g'\n" : "unset xlabel\nset format x ''\n")
+         << (k == 0 ? "" : "unset key\n") << "plot ";
+      for (std::size_t i = 0; i < runs.size(); ++i)
+        gp << (i ? ", ''" : "'" + file + "'") << " using 1:($" << column(runs[i], first + k) << "*"
+           << axis.factor << ") " << experiment_detail::lineStyle(styles[runs[i]]) << " title '"
+           << runKey(kSpatialRuns[runs[i]]) << "'";
+      gp << "\n";
     }
     gp << "unset multiplot\n";
     gp.close();
   };
-  panel("fig4_11_position", "SR base position less its start", 0, 3, {"x (m)", "y (m)", "z (m)"});
-  panel("fig4_11_euler", "SR base XYZ Euler angles (III.64)", 3, 3, {"φ (rad)", "θ (rad)", "ψ (rad)"});
-  std::vector<std::string> joints;
-  joints.reserve(static_cast<std::size_t>(nj));
-  for (Eigen::Index k = 0; k < nj; ++k) joints.push_back("q" + std::to_string(k + 1) + " (rad)");
-  panel("fig4_11_joints", "SR joint angles", 6, nj, joints);
+  const std::vector<std::size_t> all{0, 1, 2}, laws{1, 2};
+  figure("fig4_11_position", "SR base position less its start", 0, {{"x", "m"}, {"y", "m"}, {"z", "m"}}, 1,
+         "fig4_11_series.csv", data, all, column);
+  figure("fig4_11_euler", "SR base XYZ Euler angles (III.64)", 3, {{"φ", "rad"}, {"θ", "rad"}, {"ψ", "rad"}},
+         1, "fig4_11_series.csv", data, all, column);
+  std::vector<std::pair<std::string, std::string>> joints, joint_errors;
+  for (Eigen::Index k = 0; k < nj; ++k) {
+    joints.emplace_back("q_{" + std::to_string(k + 1) + "}", "rad");
+    joint_errors.emplace_back("Δq_{" + std::to_string(k + 1) + "}", "rad");
+  }
+  // A panel per joint in two columns: six stacked panels of three traces each were too flat to
+  // read. The laws' errors beside them, where their traces part.
+  const int cols = nj > 3 ? 2 : 1;
+  figure("fig4_11_joints", "SR joint angles", 6, joints, cols, "fig4_11_series.csv", data, all, column);
+  figure("fig4_11_joint_errors", "SR joint angles less FREE's", 0, joint_errors, cols,
+         "fig4_11_joint_errors.csv", errors, laws,
+         [nj](std::size_t run, Eigen::Index k) { return 2 + static_cast<Eigen::Index>(run - 1) * nj + k; });
 }
 
 }  // namespace

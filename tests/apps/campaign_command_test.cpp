@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -42,11 +43,77 @@ TEST(CampaignCommand, ReducedCampaignWritesEveryFile) {
   fs::remove_all(a);
 }
 
+std::string fileText(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// FF2-ASR, the campaign's best, is drawn where the controllers are compared: its columns in
+// the series and the histograms' bins, its traces in the error figures and the histograms.
+// --figures pdf draws PDF (pdfcairo) instead of SVG.
+TEST(CampaignCommand, FiguresCompareFf2AndComeAsPdf) {
+  const fs::path a = fs::temp_directory_path() / "freefloat_campaign_pdf";
+  fs::remove_all(a);
+  const CommandResult r =
+      runFreefloat("campaign planar --campaign " + campaign() +
+                   " --only 1,33 --set duration=0.2 --figures pdf --quiet --out " + a.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const fs::path f = a / "figures";
+  for (const char* name :
+       {"fig4_1_hil_errors_low", "fig4_2_ff_errors_low", "fig4_3_ff_errors_high", "fig4_4_momentum_low",
+        "fig4_5_trajectory_histograms", "fig4_6_momentum_histograms"}) {
+    EXPECT_EQ(fileText(f / (std::string(name) + ".pdf")).substr(0, 5), "%PDF-") << name;
+    EXPECT_FALSE(fs::exists(f / (std::string(name) + ".svg"))) << name;
+  }
+  const std::string series = fileText(f / "set1_series.csv");
+  EXPECT_THAT(series.substr(0, series.find('\n')), HasSubstr(",/FF2-ASR/dx[m],/FF2-ASR/dy[m]"));
+  EXPECT_THAT(fileText(f / "hist_dr.csv"), HasSubstr(",FF2-ASR[1]"));
+  for (const char* script : {"fig4_2_ff_errors_low.gp", "fig4_3_ff_errors_high.gp", "fig4_4_momentum_low.gp",
+                             "fig4_5_trajectory_histograms.gp", "fig4_6_momentum_histograms.gp"}) {
+    const std::string gp = fileText(f / script);
+    EXPECT_THAT(gp, HasSubstr("title 'FF2-ASR'")) << script;
+    EXPECT_THAT(gp, HasSubstr("title 'HIL-ASR-MT'")) << script;
+    // Every panel's plot area at the same screen edges.
+    EXPECT_THAT(gp, HasSubstr("set lmargin at screen 0.11\nset rmargin at screen 0.98")) << script;
+  }
+  EXPECT_THAT(fileText(f / "fig4_1_hil_errors_low.gp"), Not(HasSubstr("FF2-ASR")));
+  fs::remove_all(a);
+}
+
+TEST(CampaignCommand, TheFiguresFormatIsSvgPdfOrBoth) {
+  for (const char* campaign_name : {"planar", "planar-lab", "spatial"}) {
+    const CommandResult png = runFreefloat(std::string("campaign ") + campaign_name + " --figures png");
+    EXPECT_EQ(png.status, 2) << campaign_name;
+    EXPECT_THAT(png.out, HasSubstr("--figures: expected svg, pdf or both, got 'png'")) << campaign_name;
+    EXPECT_EQ(runFreefloat(std::string("campaign ") + campaign_name + " --figures").status, 2)
+        << campaign_name;
+    EXPECT_THAT(runFreefloat(std::string("campaign ") + campaign_name + " --help").out,
+                HasSubstr("--figures FORMAT       svg (default), pdf or both"))
+        << campaign_name;
+  }
+  EXPECT_EQ(runFreefloat("campaign spatial --figures SVG").status, 2);  // the names as written
+}
+
 TEST(CampaignCommand, LabRunWritesItsTableSeriesAndFigure) {
   const fs::path dir = fs::temp_directory_path() / "freefloat_campaign_lab_files";
-  const nlohmann::json j = test::runLab(dir, "--set duration=0.5");
+  const nlohmann::json j = test::runLab(dir, "--set duration=0.5 --figures both");
   ASSERT_EQ(j["runs"].size(), 3u);
   EXPECT_EQ(j["duration"], 0.5);
+  EXPECT_EQ(fileText(dir / "lab_figure.pdf").substr(0, 5), "%PDF-");
+  // The figure draws its own data: 50-odd rows a run are fewer than it can show, so every row as
+  // logged (long runs' envelopes: MinMaxEnvelope's tests), with the CoM's drift beside them.
+  for (const char* k : {"1", "2", "3"}) {
+    const std::string series = fileText(dir / (std::string("lab_series_") + k + ".csv")),
+                      figure = fileText(dir / (std::string("lab_figure_") + k + ".csv"));
+    EXPECT_GT(std::count(series.begin(), series.end(), '\n'), 50) << k;
+    EXPECT_EQ(std::count(figure.begin(), figure.end(), '\n'), std::count(series.begin(), series.end(), '\n'))
+        << k;
+    EXPECT_EQ(figure.substr(0, figure.find('\n')),
+              "time[s],fx[N],fy[N],tz[N.m],com_x[m],com_y[m],com_speed[m/s],com_drift[m]");
+  }
+  EXPECT_THAT(fileText(dir / "lab_figure.gp"), HasSubstr("'lab_figure_1.csv' using 1:8"));
   fs::remove_all(dir);
 }
 
@@ -88,7 +155,8 @@ TEST(CampaignCommand, SpatialWritesItsSummaryAndFigure) {
   EXPECT_THAT(r.out, HasSubstr(" | 2.700e-02 | "));  // the thesis beside it
   for (const char* f :
        {"sets.csv", "summary.md", "summary.json", "figures/fig4_11_series.csv",
-        "figures/fig4_11_position.svg", "figures/fig4_11_euler.svg", "figures/fig4_11_joints.svg"})
+        "figures/fig4_11_position.svg", "figures/fig4_11_euler.svg", "figures/fig4_11_joints.svg",
+        "figures/fig4_11_joint_errors.svg", "figures/fig4_11_joint_errors.csv"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   std::ifstream in(dir / "summary.json");
   const nlohmann::json j = nlohmann::json::parse(in);

@@ -97,10 +97,11 @@ inline void expectSummaryMatchesSets(const std::filesystem::path& dir) {
   }
 }
 
-/// `campaign planar-lab`: its table, summary, series per run and figure.
+/// `campaign planar-lab`: its table, summary, series per run, and the figure with its data.
 inline void expectLabFiles(const std::filesystem::path& dir) {
-  for (const char* f : {"lab.md", "lab.json", "lab_figure.gp", "lab_figure.svg", "lab_series_1.csv",
-                        "lab_series_2.csv", "lab_series_3.csv"})
+  for (const char* f :
+       {"lab.md", "lab.json", "lab_figure.gp", "lab_figure.svg", "lab_series_1.csv", "lab_series_2.csv",
+        "lab_series_3.csv", "lab_figure_1.csv", "lab_figure_2.csv", "lab_figure_3.csv"})
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
 }
 

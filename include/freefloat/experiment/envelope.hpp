@@ -6,8 +6,9 @@
 
 namespace freefloat {
 
-/// Pixel columns of the campaigns' figures' plot areas: the buckets of their series' envelopes.
-inline constexpr int kFigureBuckets = 1000;
+/// The buckets of the campaigns' figures' envelopes: about a pixel column each (their plot areas
+/// are 87 % of 900 px wide). A trace is then at most 1602 points, 25 kB of SVG path.
+inline constexpr int kFigureBuckets = 800;
 
 /// The min/max envelope of `series` (one sample a row, column 0 the time, ascending; the other
 /// columns values) over `buckets` equal spans of time: the first and the last sample, and

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "freefloat/experiment/planar_report.hpp"
 #include "freefloat/spatial/fwd.hpp"
 
 namespace freefloat {
@@ -44,9 +45,10 @@ struct LabRun {
 std::vector<LabRun> runPlanarLab(const PlanarLab& lab, int jobs,
                                  const std::function<void(double, double)>& progress = {});
 
-/// lab.md, lab.json, lab_series_K.csv and a gnuplot figure (like Figures 4.7-4.10), written
-/// to DIR.partial and moved to DIR when whole.
+/// lab.md, lab.json, lab_series_K.csv and a gnuplot figure (like Figures 4.7-4.10) drawn from
+/// lab_figure_K.csv (the series' min/max envelopes), written to DIR.partial and moved to DIR
+/// when whole.
 void writePlanarLabReport(const PlanarLab& lab, const std::vector<LabRun>& runs,
-                          const std::filesystem::path& dir, bool figures);
+                          const std::filesystem::path& dir, const ReportOptions& options = {});
 
 }  // namespace freefloat

@@ -4,14 +4,25 @@
 // and figures like Figures 4.1-4.6, drawn by gnuplot from data files kept beside them.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "freefloat/experiment/planar_campaign.hpp"
 
 namespace freefloat {
 
+/// What gnuplot draws each figure as: SVG (for a screen), PDF (for a paper; gnuplot's pdfcairo), or both.
+enum class FigureFormat { Svg, Pdf, Both };
+
+/// "svg", "pdf" or "both"; std::invalid_argument naming what was given otherwise.
+FigureFormat parseFigureFormat(const std::string& text);
+
+/// The file extensions (gnuplot's `figure_format`) that `format` draws, in order.
+std::vector<std::string> figureFormats(FigureFormat format);
+
 struct ReportOptions {
   bool figures = true;              ///< run gnuplot (the data and scripts are written anyway)
   std::string gnuplot = "gnuplot";  ///< the program
+  FigureFormat format = FigureFormat::Svg;
 };
 
 /// Writes everything into DIR.partial, then replaces DIR with it, so that DIR holds a whole
@@ -25,10 +36,12 @@ extern const std::array<double, 6> kThesisHilMtMean, kThesisFfMean;
 /// Whether `program` runs (`program --version` exits 0).
 bool programAvailable(const std::string& program);
 
-/// Runs `program script` in `dir`; true when it exits 0.
-bool runGnuplot(const std::string& program, const std::string& script, const std::filesystem::path& dir);
+/// Runs `program -e "figure_format='FORMAT'" script` in `dir`; true when it exits 0.
+bool runGnuplot(const std::string& program, const std::string& script, const std::filesystem::path& dir,
+                const std::string& format = "svg");
 
-/// Runs every gnuplot script (*.gp) in `dir`, there; throws std::runtime_error naming the one that failed.
+/// Runs every gnuplot script (*.gp) in `dir`, there, once per format of `options`; throws
+/// std::runtime_error naming the one that failed.
 void runFigureScripts(const std::filesystem::path& dir, const ReportOptions& options);
 
 }  // namespace freefloat
