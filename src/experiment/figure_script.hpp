@@ -93,6 +93,15 @@ inline AxisUnit axisUnit(double largest, const std::string& si) {
   return {factor, "10^{-" + std::to_string(3 * e) + "} " + si};
 }
 
+/// `set ytics STEP` for data from `lo` to `hi`: 1, 2 or 5 times a power of ten, 4 to 8 ticks
+/// (gnuplot's own choice crowds ten or more on a tall range); gnuplot's choice if the range is empty.
+inline std::string yTics(double lo, double hi) {
+  const double raw = (hi - lo) / 5.0;
+  if (!(raw > 0.0) || !std::isfinite(raw)) return "set ytics autofreq\n";
+  const double decade = std::pow(10.0, std::floor(std::log10(raw))), m = raw / decade;
+  return "set ytics " + number((m < 1.5 ? 1.0 : m < 3.5 ? 2.0 : m < 7.5 ? 5.0 : 10.0) * decade) + "\n";
+}
+
 /// Each run's line style in every figure (Okabe-Ito colours, safe for colour-blind readers; the
 /// best result also dashed, so it stays apart in grey).
 struct RunStyle {

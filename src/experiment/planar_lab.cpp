@@ -245,8 +245,15 @@ void writePlanarLabReport(const PlanarLab& lab, const std::vector<LabRun>& runs,
                                      {8, "CoM drift |r − r_0| (m)", &LabRun::com_drift_max}}};
   for (std::size_t p = 0; p < panels.size(); ++p) {
     const bool last = p + 1 == panels.size();
-    gp << grid.margins(static_cast<int>(p), 0) << "set ylabel " << experiment_detail::quoted(panels[p].label)
-       << "\n"
+    double lo = 0.0, hi = 0.0;
+    for (const LabRun& r : runs)
+      if (r.series.rows() > 0 && !last) {
+        lo = std::min(lo, r.series.col(panels[p].column - 1).minCoeff());
+        hi = std::max(hi, r.series.col(panels[p].column - 1).maxCoeff());
+      }
+    gp << grid.margins(static_cast<int>(p), 0)
+       << (last ? "set ytics autofreq\n" : experiment_detail::yTics(lo, hi)) << "set ylabel "
+       << experiment_detail::quoted(panels[p].label) << "\n"
        << (last ? "set xlabel 't (s)'\nset format x '%g'\nset logscale y\nset format y '10^{%L}'\n"
                   "set yrange [1e-4:*]\n"
                 : "unset xlabel\nset format x ''\n")

@@ -296,6 +296,7 @@ using experiment_detail::lineStyle;
 using experiment_detail::PanelGrid;
 using experiment_detail::quoted;
 using experiment_detail::RunStyle;
+using experiment_detail::yTics;
 
 // One style per run in every planar figure; FF2-ASR, the best, drawn last (on top) and dashed.
 RunStyle runStyle(PlanarRun run) {
@@ -324,13 +325,15 @@ void stackedTimePlot(TextFile& gp, const MatrixX& data, const std::string& file,
   gp << keyAbove() << "set format y '%g'\n";
   for (std::size_t p = 0; p < panels.size(); ++p) {
     const auto& [col, label, unit] = panels[p];
-    double largest = 0.0;
+    double lo = 0.0, hi = 0.0;
     for (PlanarRun r : runs)
-      if (data.cols() > seriesIndex(r, col))
-        largest = std::max(largest, data.col(seriesIndex(r, col)).cwiseAbs().maxCoeff());
-    const auto axis = axisUnit(largest, unit);
+      if (data.cols() > seriesIndex(r, col) && data.rows() > 0) {
+        lo = std::min(lo, data.col(seriesIndex(r, col)).minCoeff());
+        hi = std::max(hi, data.col(seriesIndex(r, col)).maxCoeff());
+      }
+    const auto axis = axisUnit(std::max(-lo, hi), unit);
     const bool last = p + 1 == panels.size();
-    gp << grid.margins(static_cast<int>(p), 0) << "set ylabel "
+    gp << grid.margins(static_cast<int>(p), 0) << yTics(lo * axis.factor, hi * axis.factor) << "set ylabel "
        << quoted(std::string(label) + " (" + axis.unit + ")") << "\n"
        << (last ? "set xlabel 't (s)'\nset format x '%g'\n" : "unset xlabel\nset format x ''\n")
        << (p == 0 ? "" : "unset key\n") << "plot ";

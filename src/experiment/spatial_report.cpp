@@ -203,11 +203,15 @@ void writeFigure(const SpatialCampaign& c, const SpatialOutcome& o, const fs::pa
     for (int k = 0; k < count; ++k) {
       const int row = k / cols, col = k % cols;
       const bool bottom = row + 1 == grid.rows || k + cols >= count;
-      double largest = 0.0;
-      for (std::size_t run : runs)
-        largest = std::max(largest, table.col(column(run, first + k) - 1).cwiseAbs().maxCoeff());
-      const auto axis = experiment_detail::axisUnit(largest, labels[static_cast<std::size_t>(k)].second);
-      gp << grid.margins(row, col) << "set ylabel "
+      double lo = 0.0, hi = 0.0;
+      for (std::size_t run : runs) {
+        lo = std::min(lo, table.col(column(run, first + k) - 1).minCoeff());
+        hi = std::max(hi, table.col(column(run, first + k) - 1).maxCoeff());
+      }
+      const auto axis =
+          experiment_detail::axisUnit(std::max(-lo, hi), labels[static_cast<std::size_t>(k)].second);
+      gp << grid.margins(row, col) << experiment_detail::yTics(lo * axis.factor, hi * axis.factor)
+         << "set ylabel "
          << experiment_detail::quoted(labels[static_cast<std::size_t>(k)].first + " (" + axis.unit + ")")
          << "\n"
          << (bottom ? "set xlabel 't (s)'\nset format x '%g'\n" : "unset xlabel\nset format x ''\n")
