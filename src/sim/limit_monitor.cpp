@@ -139,10 +139,11 @@ int LimitMonitor::check(double t, ConstVectorRef q, ConstVectorRef v, ConstVecto
         value = commanded[b.index];
         break;
     }
-    // A joint or the sensor is past its bound; an input is at it (the loop clamps there).
-    const bool past = b.kind == LimitEvent::Kind::DriveSaturation
-                          ? (b.upper ? value >= b.limit : value <= b.limit)
-                          : (b.upper ? value > b.limit : value < b.limit);
+    // A joint or the sensor is past its bound. An input is past it, or at it unless the bound
+    // is zero: controllers clamp their own outputs to the bounds (so at is saturated), but a
+    // one-sided input resting at its zero (a thruster off) is idle, not saturated.
+    const bool at = b.kind == LimitEvent::Kind::DriveSaturation && b.limit != 0.0 && value == b.limit;
+    const bool past = at || (b.upper ? value > b.limit : value < b.limit);
     if (!past) {
       b.since = -1.0;
       continue;

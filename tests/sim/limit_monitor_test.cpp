@@ -135,6 +135,13 @@ TEST(LimitMonitor, ADriveHeldAtItsRailForTheSaturationTimeIsAnEvent) {
   spec.inputs[0].excitation = {.kind = Excitation::Kind::Sine, .amplitude = 10.0, .frequency = 10.0};
   Simulation swinging(d, spec);
   EXPECT_TRUE(swinging.run().limit_events.empty());
+  // A one-sided input at its zero is off, not saturated (a thruster's min is 0 N).
+  spec.inputs[0] = {.name = "V:j1", .min = 0.0, .max = 5.0, .excitation = {.value = 0.0}};
+  Simulation idle(d, spec);
+  EXPECT_TRUE(idle.run().limit_events.empty());
+  spec.inputs[0].excitation.value = -1.0;  // but commanded past it, it is
+  Simulation pushed(d, spec);
+  EXPECT_EQ(pushed.run().limit_events.size(), 1U);
 }
 
 }  // namespace
