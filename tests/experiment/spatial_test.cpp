@@ -7,6 +7,11 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <vector>
 
 #include "freefloat/control/space_robot_gravity.hpp"
 #include "freefloat/control/spatial_force_feedback.hpp"
@@ -154,27 +159,66 @@ TEST(SpatialEmulation, ARestingSpaceRobotStaysStill) {
   }
 }
 
+// docs/campaign.md's set-1 table ("| pos_rms (m) | FREE | thesis | rigid | FF-TJ | FF-OS |"):
+// each row's cells as written, by the metric's name.
+std::vector<std::string> documentedRow(const std::string& metric) {
+  std::ifstream doc(
+      std::string(std::getenv("FREEFLOAT_SOURCE_DIR") ? std::getenv("FREEFLOAT_SOURCE_DIR") : ".") +
+      "/docs/campaign.md");
+  for (std::string line; std::getline(doc, line);) {
+    if (line.rfind("| " + metric + " (", 0) != 0) continue;
+    std::vector<std::string> cells;
+    std::stringstream in(line.substr(line.find('|', 1) + 1));
+    for (std::string cell; std::getline(in, cell, '|');)
+      if (cell.find_first_not_of(' ') != std::string::npos)
+        cells.push_back(cell.substr(cell.find_first_not_of(' ')));
+    return cells;
+  }
+  return {};
+}
+
+// A number as the docs print it stands for every value that rounds to it: half a unit of its
+// last digit ("0.0153": ±5e-5).
+double halfLastDigit(const std::string& printed) {
+  const std::string digits = printed.substr(0, printed.find_first_of(" eE"));
+  const auto dot = digits.find('.');
+  const int decimals = dot == std::string::npos ? 0 : static_cast<int>(digits.size() - dot - 1);
+  return 0.5 * std::pow(10.0, -decimals);
+}
+
 // Over the thesis's 5 s, with the set docs/campaign.md compares (the arm's six joints driven
-// by sines): both laws within the thesis's RMS numbers; the SR joints' compensation on.
-TEST(SpatialEmulation, BothLawsMatchTheThesisOverFiveSeconds) {
+// by sines): what each law's errors are is what the docs print, to the digits they print (the
+// run is deterministic: a change in the emulation's quality moves a digit), and the platform
+// stays within its limits. The thesis's own numbers are the docs' business: all of ours are
+// below them there.
+TEST(SpatialEmulation, BothLawsErrAsTheDocsSayOverFiveSeconds) {
   const SpatialCampaign& c = campaign();
   ASSERT_EQ(c.duration, 5.0);
   const SpatialTrajectory free = runSpatial(c, comparedSet(), SpatialRun::Free);
+  const SpatialMetrics own = motion(free);
   std::array<SpatialMetrics, 2> metrics;
   for (SpatialRun run : {SpatialRun::FfTj, SpatialRun::FfOs}) {
     const SpatialTrajectory t = runSpatial(c, comparedSet(), run);
-    const SpatialMetrics m = compare(t, free);
-    metrics[run == SpatialRun::FfTj ? 0 : 1] = m;
-    std::printf(
-        "%s: pos %.4g m, euler %.4g rad, joints %.4g rad, dp %.4g, dh %.4g; peak speed %.3g, torque %.3g of "
-        "limits\n",
-        runKey(run), m.pos_rms, m.euler_rms, m.joint_rms, m.dp_rms, m.dh_rms, t.peak_speed_ratio,
-        t.peak_torque_ratio);
-    EXPECT_LE(m.pos_rms, 0.027) << runKey(run);
-    EXPECT_LE(m.euler_rms, 0.136) << runKey(run);
-    EXPECT_LE(m.joint_rms, 0.051) << runKey(run);
+    metrics[run == SpatialRun::FfTj ? 0 : 1] = compare(t, free);
     EXPECT_LE(t.peak_speed_ratio, 1.0) << runKey(run);
     EXPECT_LE(t.peak_torque_ratio, 1.0) << runKey(run);
+    EXPECT_TRUE(t.limit_events.empty()) << runKey(run) << ": " << t.limit_events.front().summary();
+  }
+  const std::array<std::pair<const char*, double SpatialMetrics::*>, 5> rows{
+      {{"pos_rms", &SpatialMetrics::pos_rms},
+       {"euler_rms", &SpatialMetrics::euler_rms},
+       {"joint_rms", &SpatialMetrics::joint_rms},
+       {"dp_rms", &SpatialMetrics::dp_rms},
+       {"dh_rms", &SpatialMetrics::dh_rms}}};
+  for (const auto& [name, metric] : rows) {
+    const std::vector<std::string> cells = documentedRow(name);
+    ASSERT_EQ(cells.size(), 5U) << "docs/campaign.md: the set-1 row of " << name;
+    // FREE's momenta are rounding (2e-11): no digit of theirs means anything.
+    if (std::string_view(name).starts_with("pos") || std::string_view(name).starts_with("euler") ||
+        std::string_view(name).starts_with("joint"))
+      EXPECT_NEAR(own.*metric, std::stod(cells[0]), halfLastDigit(cells[0])) << "FREE " << name;
+    EXPECT_NEAR(metrics[0].*metric, std::stod(cells[3]), halfLastDigit(cells[3])) << "FF-TJ " << name;
+    EXPECT_NEAR(metrics[1].*metric, std::stod(cells[4]), halfLastDigit(cells[4])) << "FF-OS " << name;
   }
   // The operational-space law, which cancels the platform's own inertia, does better on each.
   EXPECT_LT(metrics[1].pos_rms, metrics[0].pos_rms);
