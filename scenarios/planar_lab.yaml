@@ -40,6 +40,8 @@ simulation:
   integrator: dopri5
   rtol: 1.0e-6
   atol: 1.0e-8
+  on_limit: warn               # the SR's yaw winds the rotary axis onto its two-turn stop at ~18 s
+                               # (docs/campaign.md): the run goes on and says so at the end
 log:
   file: planar_lab.csv
   period: 0.01
