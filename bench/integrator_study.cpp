@@ -124,7 +124,8 @@ void integratorTable(double duration) {
   std::printf("reference: dopri5 rtol 1e-12 atol 1e-14, mean step %.3g s, stable %d\n\n", ref.mean_step,
               ref.stable);
   std::printf(
-      "| method | step (s) | max ‖Δq‖∞ but the wheel (m, rad) | max |ΔFx| (N) | simulated s per wall s |\n");
+      "| method | step (s) | max ‖Δq‖∞ but the wheel (m, rad) | max \\|ΔFx\\| (N) | simulated s per wall s "
+      "|\n");
   std::printf("|---|---|---|---|---|\n");
   auto row = [&](const char* name, const ff::IntegratorOptions& o, const char* note) {
     const Trace tr = simulate(plant, o, duration);

@@ -117,6 +117,7 @@ void writeTables(const PlanarCampaign& c, const CampaignOutcome& o, const fs::pa
 
 std::vector<SetWarnings> setWarnings(const PlanarCampaign& c, const CampaignOutcome& o) {
   std::vector<SetWarnings> out;
+  out.reserve(o.sets.size());
   for (std::size_t i = 0; i < o.sets.size(); ++i)
     out.push_back({c.sets[i].number, c.sets[i].name, &o.sets[i].warnings});
   return out;

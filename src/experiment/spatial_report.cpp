@@ -79,6 +79,7 @@ void writeSummary(const SpatialCampaign& c, const SpatialOutcome& o, const fs::p
              << runKey(kEmulations[r]) << ": the platform reached its " << name << " limit ("
              << scientific3((o.sets[s].*peak)[r]) << " of it); the emulation is not valid there.\n";
   std::vector<experiment_detail::SetWarnings> warnings;
+  warnings.reserve(o.sets.size());
   for (std::size_t s = 0; s < o.sets.size(); ++s)
     warnings.push_back({c.sets[s].number, c.sets[s].name, &o.sets[s].warnings});
   experiment_detail::writeWarnings(md, warnings);

@@ -1163,6 +1163,15 @@ void releaseFlat(urdf::ModelInterface& model) {
 
 }  // namespace
 
+namespace {
+
+std::string sizeProblem(std::uintmax_t bytes) {
+  return "is " + std::to_string(bytes >> 20U) + " MiB; expected a URDF of at most " +
+         std::to_string(kMaxUrdfBytes >> 20U) + " MiB (kMaxUrdfBytes)";
+}
+
+}  // namespace
+
 Model loadUrdfString(const std::string& xml, const UrdfOptions& options, const std::string& source) {
   Diagnostics diag(source);
   for (const auto& [name, value] :
@@ -1170,6 +1179,7 @@ Model loadUrdfString(const std::string& xml, const UrdfOptions& options, const s
     if (!(value >= 0.0 && std::isfinite(value)))
       throw UrdfError(source + ": UrdfOptions::" + name + " is " + formatNumber(value) +
                       "; expected a finite value >= 0");
+  if (xml.size() > kMaxUrdfBytes) throw UrdfError(source + ": " + sizeProblem(xml.size()));
   tinyxml2::XMLDocument doc;
   if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) {
     diag.error({doc.ErrorLineNum(), ""}, xmlProblem(doc), "well-formed XML");
@@ -1196,6 +1206,8 @@ Model loadUrdf(const std::string& path, const UrdfOptions& options) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw UrdfError(path + ": cannot open file (it is a directory)");
+  if (const std::uintmax_t bytes = std::filesystem::file_size(path, ec); !ec && bytes > kMaxUrdfBytes)
+    throw UrdfError(path + ": " + sizeProblem(bytes));  // before reading it
   std::ifstream file(path, std::ios::binary);
   if (!file) throw UrdfError(path + ": cannot open file");
   std::string text{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};

@@ -5,6 +5,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
+
+#include <filesystem>
+
 #include <algorithm>
 #include <sstream>
 #include <string>
@@ -423,6 +427,21 @@ TEST_F(UrdfRealWorld, AFileAboveTheLinkLimitIsRefusedWithTheLimit) {
   EXPECT_EQ(loadError(xml),
             "real.urdf:1: <robot 'huge'>: has 100001 links and 0 joints, more than freefloat's "
             "limit of 100000; expected at most 100000 links (kMaxUrdfLinks)");
+}
+
+TEST_F(UrdfRealWorld, AFileAboveTheSizeLimitIsRefusedBeforeItIsRead) {
+  // A sparse file: 300 MiB long, no disk used; the loader must not read (or allocate) it.
+  const std::filesystem::path big = std::filesystem::temp_directory_path() / "freefloat_too_big.urdf";
+  { std::ofstream(big) << "<robot name=\"big\">"; }
+  std::filesystem::resize_file(big, 300U << 20U);
+  try {
+    (void)loadUrdf(big.string());
+    ADD_FAILURE() << "no error";
+  } catch (const UrdfError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              big.string() + ": is 300 MiB; expected a URDF of at most 256 MiB (kMaxUrdfBytes)");
+  }
+  std::filesystem::remove(big);
 }
 
 }  // namespace

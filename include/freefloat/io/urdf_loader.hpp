@@ -1,6 +1,7 @@
 #pragma once
 // URDF import (liburdfdom) into a Model, with freefloat's joint extensions and checks that
 // name the file, line, element and what was expected.
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -18,6 +19,9 @@ enum class RootJoint {
 /// The largest URDF the loader accepts, in links (and so in joints): far above any robot,
 /// low enough that a generated or corrupt file is refused before it costs minutes or gigabytes.
 inline constexpr int kMaxUrdfLinks = 100'000;
+/// The largest URDF text the loader reads, in bytes: the link limit's files are about 60 MB
+/// (a link and its joint take ~600 bytes); past this a file is refused before it is read.
+inline constexpr std::uintmax_t kMaxUrdfBytes = 256U << 20U;
 
 struct UrdfOptions {
   RootJoint root = RootJoint::Fixed;
