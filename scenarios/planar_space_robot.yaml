@@ -13,8 +13,13 @@ coordinates:
 simulation:
   duration: 10          # s
   control_period: 0.001 # s: inputs held, instruments sampled
-  integrator: rosenbrock2
-  step: 0.001
+  # The free-floating reference must keep its zero momentum far below the errors the
+  # campaigns compare (~1e-5): ROS2 at 1 ms leaves 2.2e-5 kg m/s after 10 s, RK4 5.2e-5 (the
+  # momentum is not a linear invariant of (q, v)); DOPRI5 at these tolerances, 2.2e-12, at
+  # 30x real time (no stiff sensor here).
+  integrator: dopri5
+  rtol: 1.0e-6
+  atol: 1.0e-9
 log:
   file: planar_space_robot.csv
   period: 0.01

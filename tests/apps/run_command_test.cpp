@@ -41,11 +41,17 @@ TEST(RunCommand, PlanarSpaceRobotLogsItsColumnsAndKeepsItsMomentum) {
   EXPECT_THAT(rows[0], HasSubstr("/sr/momentum/angular/z"));
   EXPECT_THAT(rows[0], HasSubstr("/u/voltage/sr_joint1[V]"));
   EXPECT_EQ(rows.back().substr(0, 2), "2,");
-  // Internal torques only: the SR's momentum stays at zero, to ROS2's accuracy at 1 ms.
+  // Internal torques only: the SR's momentum stays at zero, four orders below the errors the
+  // campaigns compare (~1e-5), over the shipped 10 s as over these 2.
   const auto& f = j["final"];
-  EXPECT_LT(std::abs(f["/sr/momentum/linear/x"].get<double>()), 1e-4);
-  EXPECT_LT(std::abs(f["/sr/momentum/linear/y"].get<double>()), 1e-4);
-  EXPECT_LT(std::abs(f["/sr/momentum/angular/z"].get<double>()), 1e-4);
+  EXPECT_LT(std::abs(f["/sr/momentum/linear/x"].get<double>()), 1e-9);
+  EXPECT_LT(std::abs(f["/sr/momentum/linear/y"].get<double>()), 1e-9);
+  EXPECT_LT(std::abs(f["/sr/momentum/angular/z"].get<double>()), 1e-9);
+  const auto shipped = nlohmann::json::parse(
+      runFreefloat("run " + scenario("planar_space_robot.yaml") + " --json --quiet --set log.file=")
+          .out)["final"];
+  for (const char* p : {"/sr/momentum/linear/x", "/sr/momentum/linear/y", "/sr/momentum/angular/z"})
+    EXPECT_LT(std::abs(shipped[p].get<double>()), 1e-9) << p;
   EXPECT_NE(f["/q/sr_joint1"].get<double>(), 0.0) << "the arm moved";
   EXPECT_LE(std::abs(f["/q/sr_wheel"].get<double>()), M_PI) << "the wheel's angle is wrapped";
   std::filesystem::remove(log);

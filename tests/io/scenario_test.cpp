@@ -51,7 +51,7 @@ TEST(Scenario, ShippedScenariosBuildTheShippedPlants) {
   EXPECT_NEAR(sr.run.inputs[1].excitation.at(1.25), 4.0 * std::sin(2 * M_PI * 0.2 * 1.25), 1e-15);
   EXPECT_EQ(sr.run.inputs[4].excitation.at(1.9), 0.0);
   EXPECT_EQ(sr.run.inputs[4].excitation.at(2.0), 2.0);
-  EXPECT_EQ(sr.run.simulation.integrator.kind, IntegratorKind::Rosenbrock2);
+  EXPECT_EQ(sr.run.simulation.integrator.kind, IntegratorKind::DormandPrince5);
   EXPECT_EQ(sr.run.log.period, 0.01);
   EXPECT_EQ(sr.run.wrapped, std::vector<std::string>{"sr_wheel"});
   ASSERT_EQ(sr.visuals.size(), 2u);
