@@ -445,12 +445,9 @@ class UrdfScanner {
       return;
     m.multiplier = multiplier.value_or(1.0);
     m.offset = offset.value_or(0.0);
-    if (!isMoving(record.kind)) {
-      if (record.kind == UrdfJointKind::Fixed)
-        diag_.error(where, "<mimic> is on a fixed joint",
-                    "<mimic> on a revolute, continuous or prismatic joint");
-      return;
-    }
+    // On a fixed joint a <mimic> has no coordinate to drive: it is ignored, as urdfdom and
+    // Pinocchio ignore it (reduced models weld a gripper and keep its <mimic>: Talos's arm).
+    if (!isMoving(record.kind)) return;
     record.mimic = m;
   }
 

@@ -171,10 +171,6 @@ TEST(UrdfMimic, EachMalformedMimicIsAnErrorAtItsLine) {
        "for "
        "a turning joint, prismatic for a sliding one)",
        "prismatic"},
-      {R"(<mimic joint="finger1"/>)",
-       "<joint 'finger2'>: <mimic> is on a fixed joint; expected <mimic> on a "
-       "revolute, continuous or prismatic joint",
-       "fixed"},
       {R"(<mimic joint="finger1" multiplier="two"/>)",
        "<joint 'finger2'>: mimic multiplier 'two' is not a number; expected a non-zero multiplier m"},
       {R"(<mimic joint="finger1" multiplier="0"/>)",
@@ -195,6 +191,16 @@ TEST(UrdfMimic, EachMalformedMimicIsAnErrorAtItsLine) {
     const std::string e = mimicLoadError(xml);
     EXPECT_THAT(e, HasSubstr(kFile + ":" + std::to_string(lineOf(xml, "<mimic")) + ": " + c.expected)) << xml;
   }
+}
+
+// A <mimic> on a fixed joint has nothing to drive: ignored, as urdfdom and Pinocchio do (Talos's
+// reduced arm welds its gripper's inner joints and keeps their <mimic>).
+TEST(UrdfMimic, AMimicOnAFixedJointIsIgnored) {
+  const Model model = loadUrdfString(gripperXml(R"(<mimic joint="finger1"/>)", "", "fixed"), {}, kFile);
+  EXPECT_EQ(model.nq(), 2);  // finger1 and tip1: finger2 is welded, its link a frame of the hand
+  EXPECT_FALSE(model.jointId("finger2").has_value());
+  ASSERT_TRUE(model.frameId("f2").has_value());
+  EXPECT_EQ(model.frames()[static_cast<std::size_t>(*model.frameId("f2"))].body, *model.bodyId("hand"));
 }
 
 TEST(UrdfMimic, FollowersInALoopAreAnErrorAtTheirLines) {
