@@ -195,15 +195,25 @@ nlohmann::json jointsJson(const Model& model) {
   return joints;
 }
 
-void printSummary(const Model& model, const Vector3& com) {
+void printSummary(const Model& model, const Vector3& com, RootJoint root) {
+  // A fixed root link is welded to the world: its mass is not moving mass.
+  const char* root_mass = root == RootJoint::Fixed ? " kg (a fixed root link belongs to the world)" : " kg";
   std::cout << "model " << model.name() << ": nq = " << model.nq() << ", nv = " << model.nv() << ", "
             << model.njoints() << " moving bodies, " << model.frames().size() << " frames\n"
-            << "moving mass " << model.totalMass()
-            << " kg (a fixed root link belongs to the world), centre of mass at q (" << com.x() << ", "
-            << com.y() << ", " << com.z() << ") m, gravity (" << model.gravity().x() << ", "
+            << "moving mass " << model.totalMass() << root_mass << ", centre of mass at q (" << com.x()
+            << ", " << com.y() << ", " << com.z() << ") m, gravity (" << model.gravity().x() << ", "
             << model.gravity().y() << ", " << model.gravity().z() << ") m/s^2\n\n";
-  std::cout << std::left << std::setw(4) << "#" << std::setw(20) << "joint" << std::setw(11) << "type"
-            << std::setw(8) << "q" << std::setw(8) << "v" << std::setw(18) << "parent" << std::setw(18)
+  // Columns as wide as the longest name in them, and a space more (real robots' link names
+  // run to 30 characters).
+  std::size_t joint_w = 5, body_w = 6;
+  for (int i = 1; i < model.nbodies(); ++i) {
+    joint_w = std::max(joint_w, model.joint(i).name.size());
+    body_w = std::max(body_w, model.bodyName(i).size());
+  }
+  body_w = std::max(body_w, model.bodyName(0).size());
+  const auto jw = static_cast<int>(joint_w + 2), bw = static_cast<int>(body_w + 2);
+  std::cout << std::left << std::setw(4) << "#" << std::setw(jw) << "joint" << std::setw(11) << "type"
+            << std::setw(8) << "q" << std::setw(8) << "v" << std::setw(bw) << "parent" << std::setw(bw)
             << "body" << std::setw(10) << "mass kg"
             << "drive / passive\n";
   for (int i = 1; i < model.nbodies(); ++i) {
@@ -224,10 +234,10 @@ void printSummary(const Model& model, const Vector3& com) {
     const std::string vs =
         j.nv == 0 ? "-"
                   : std::to_string(j.idx_v) + (j.nv > 1 ? ".." + std::to_string(j.idx_v + j.nv - 1) : "");
-    std::cout << std::setw(4) << i << std::setw(20) << j.name << std::setw(11) << toString(j.type)
-              << std::setw(8) << qs << std::setw(8) << vs << std::setw(18) << model.bodyName(j.parent)
-              << std::setw(18) << model.bodyName(i) << std::setw(10) << model.inertia(i).mass << extra.str()
-              << "\n";
+    std::cout << std::setw(4) << i << std::setw(jw) << j.name << std::setw(11) << toString(j.type)
+              << std::setw(8) << qs << std::setw(8) << vs << std::setw(bw) << model.bodyName(j.parent)
+              << std::setw(bw) << model.bodyName(i) << std::setw(10) << model.inertia(i).mass << " "
+              << extra.str() << "\n";
   }
 }
 
@@ -277,7 +287,7 @@ int evalCommand(std::span<const std::string> args) {
     const Vector3 com = centerOfMass(model, data, q);
     requireFinite("centre of mass", com);
     if (!o.json && !has_state && !o.bench) {
-      printSummary(model, com);
+      printSummary(model, com, o.loader.root);
       return kOk;
     }
 
@@ -342,7 +352,7 @@ int evalCommand(std::span<const std::string> args) {
     }
 
     std::cout << std::setprecision(10);
-    printSummary(model, com);
+    printSummary(model, com, o.loader.root);
     std::cout << "\nat the state given:\n";
     printVector("q", q);
     printVector("v", v);

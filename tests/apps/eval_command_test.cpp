@@ -180,6 +180,26 @@ TEST(EvalCommand, AMimicGripperHasOneCoordinateAndItsClosedFormDynamics) {
   EXPECT_NEAR(vector(j["nle"])[0], -2 * 0.1 * 9.81 * 0.02 * std::sin(0.3), 1e-15);
 }
 
+TEST(EvalCommand, TheSummarySaysWhereTheRootsMassGoesAndFitsLongNames) {
+  // A real robot's link names run to 30 characters (Talos's gripper_left_motor_double_link).
+  const std::string name(32, 'l');
+  const auto path = std::filesystem::temp_directory_path() / "freefloat_eval_long_names.urdf";
+  const std::string inertial =
+      R"(<inertial><mass value="0.5"/><inertia ixx="1e-3" ixy="0" ixz="0" iyy="1e-3" iyz="0" izz="1e-3"/></inertial>)";
+  std::ofstream(path) << "<robot name=\"r\"><link name=\"base\">" << inertial
+                      << "</link><joint name=\"j\" type=\"continuous\"><parent link=\"base\"/><child link=\""
+                      << name << "\"/></joint><link name=\"" << name << "\">" << inertial
+                      << "</link></robot>\n";
+  const CommandResult fixed = runFreefloat("eval " + path.string());
+  ASSERT_EQ(fixed.status, 0) << fixed.out;
+  EXPECT_THAT(fixed.out, HasSubstr("moving mass 0.5 kg (a fixed root link belongs to the world)"));
+  EXPECT_THAT(fixed.out, HasSubstr(name + "  0.5"));  // the body's name, then its mass: apart
+  const CommandResult floating = runFreefloat("eval " + path.string() + " --base floating");
+  ASSERT_EQ(floating.status, 0) << floating.out;
+  EXPECT_THAT(floating.out, HasSubstr("moving mass 1 kg, centre of mass"));
+  std::filesystem::remove(path);
+}
+
 TEST(EvalCommand, RepairOptionsLoadAMasslessArm) {
   const auto path = std::filesystem::temp_directory_path() / "freefloat_eval_massless.urdf";
   std::ofstream(path) << R"(<robot name="r"><link name="base"/>
