@@ -7,6 +7,14 @@ sets: planar_sets.yaml
 model_error:            # the MSR (MT, and HIL-ASR-MT's model): +10 % in mass, first and second moments
   bodies: [sr_base, sr_wheel_link, sr_link1, sr_link2, sr_link3, sr_link4]
   scale: 1.1
+msr2:                   # MT2 (and HIL-ASR-MT2's model): a lab-weighed SR, each body off by its own amount:
+  # mass and inertia (about the CoM) scales, CoM offsets in m in the body's frame (docs/campaign.md)
+  sr_base:       {mass: 1.03, com: [0.003, -0.002, 0], inertia: 1.15}
+  sr_wheel_link: {mass: 0.97, com: [0.001, 0.001, 0], inertia: 1.12}
+  sr_link1:      {mass: 1.05, com: [0.004, 0.002, 0], inertia: 0.85}
+  sr_link2:      {mass: 0.96, com: [-0.003, 0.002, 0], inertia: 1.18}
+  sr_link3:      {mass: 1.04, com: [0.002, -0.003, 0], inertia: 0.88}
+  sr_link4:      {mass: 0.98, com: [-0.002, -0.002, 0], inertia: 1.20}
 duration: 10            # s per run
 control_period: 0.001   # s: 1 kHz, every controller
 integrator: {kind: dopri5, rtol: 1.0e-6, atol: 1.0e-8}   # metrics within 0.2 % of atol 1e-10 (docs/campaign.md)

@@ -1,5 +1,7 @@
 # Layer experiment: excitation sets, the campaigns, metrics and reports (docs/architecture.md).
 add_library(freefloat_experiment
+  body_errors.cpp
+  emulation_quality.cpp
   envelope.cpp
   excitation_sets.cpp
   planar_campaign.cpp

@@ -2,6 +2,7 @@
 
 #include "freefloat/experiment/unwrap.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -34,6 +35,10 @@ const char* runKey(PlanarRun run) {
       return "FF-COM-ASR";
     case PlanarRun::Ff2:
       return "FF2-ASR";
+    case PlanarRun::MT2:
+      return "MT2";
+    case PlanarRun::HilMt2:
+      return "HIL-ASR-MT2";
   }
   return "?";
 }
@@ -64,8 +69,8 @@ PlanarMetrics compare(const SrTrajectory& run, const SrTrajectory& reference) {
 
 namespace {
 
-bool isFreeFloating(PlanarRun r) { return r == PlanarRun::AT || r == PlanarRun::MT; }
-bool isHil(PlanarRun r) { return r == PlanarRun::HilAt || r == PlanarRun::HilMt; }
+bool isFreeFloating(PlanarRun r) { return r == PlanarRun::AT || r == PlanarRun::MT || r == PlanarRun::MT2; }
+bool isHil(PlanarRun r) { return r == PlanarRun::HilAt || r == PlanarRun::HilMt || r == PlanarRun::HilMt2; }
 
 // Reads the SR's base pose, joints and momentum off either plant.
 class SrRecorder {
@@ -75,6 +80,12 @@ class SrRecorder {
     const auto base = model_.bodyId(c.base_body);
     if (!base) throw std::invalid_argument("campaign: no body '" + c.base_body + "' in " + model_.name());
     base_ = *base;
+    // The SR's mass: its base's subtree (bodies are depth-first, parent(i) < i).
+    std::vector<bool> in_sr(static_cast<std::size_t>(model_.nbodies()), false);
+    for (int i = base_; i < model_.nbodies(); ++i) {
+      in_sr[static_cast<std::size_t>(i)] = i == base_ || in_sr[static_cast<std::size_t>(model_.parent(i))];
+      if (in_sr[static_cast<std::size_t>(i)]) out_.mass += model_.inertia(i).mass;
+    }
     for (const std::string& j : c.sr_joints) {
       const auto id = model_.jointId(j);
       if (!id) throw std::invalid_argument("campaign: no joint '" + j + "' in " + model_.name());
@@ -162,6 +173,12 @@ PlantDescription withMsr(const PlanarCampaign& c, PlantDescription d) {
   return d;
 }
 
+// The non-uniform model error (msr2): MT2, and HIL-ASR-MT2's lab model.
+PlantDescription withMsr2(const PlanarCampaign& c, PlantDescription d) {
+  d.model = withBodyErrors(d.model, c.msr2);
+  return d;
+}
+
 // A free-floating run keeps its rates for HIL; `reference` receives them.
 SrTrajectory simulate(const PlanarCampaign& c, const ExcitationSet& set, PlanarRun run,
                       const std::shared_ptr<const ReferenceTrajectory>& hil_reference = {},
@@ -169,6 +186,7 @@ SrTrajectory simulate(const PlanarCampaign& c, const ExcitationSet& set, PlanarR
   const bool free = isFreeFloating(run), hil = isHil(run);
   PlantDescription description = free ? c.space_robot : c.testbed;
   if (run == PlanarRun::MT) description = withMsr(c, std::move(description));
+  if (run == PlanarRun::MT2) description = withMsr2(c, std::move(description));
   RunSpec spec;
   spec.inputs = inputSpecs(description, set, !hil);
   spec.simulation.duration = c.duration;
@@ -182,7 +200,9 @@ SrTrajectory simulate(const PlanarCampaign& c, const ExcitationSet& set, PlanarR
   if (hil) {
     if (!hil_reference) throw std::invalid_argument("campaign: a HIL run needs its reference");
     // The lab's model of the testbed: the ASR, or the MSR it believes in (docs/glossary.md).
-    PlantDescription lab = run == PlanarRun::HilMt ? withMsr(c, c.testbed) : c.testbed;
+    PlantDescription lab = run == PlanarRun::HilMt    ? withMsr(c, c.testbed)
+                           : run == PlanarRun::HilMt2 ? withMsr2(c, c.testbed)
+                                                      : c.testbed;
     sim.addController(makeController(computedTorqueSpec(std::move(lab), hil_reference, c.hil), context));
   }
   if (run == PlanarRun::Ff || run == PlanarRun::FfCom || run == PlanarRun::Ff2) {
@@ -208,7 +228,10 @@ SrTrajectory simulate(const PlanarCampaign& c, const ExcitationSet& set, PlanarR
 SrTrajectory runPlanar(const PlanarCampaign& campaign, const ExcitationSet& set, PlanarRun run) {
   if (!isHil(run)) return simulate(campaign, set, run);
   std::shared_ptr<ReferenceTrajectory> reference;  // III.31: from the model's free-floating run
-  simulate(campaign, set, run == PlanarRun::HilAt ? PlanarRun::AT : PlanarRun::MT, {}, &reference);
+  const PlanarRun model = run == PlanarRun::HilAt   ? PlanarRun::AT
+                          : run == PlanarRun::HilMt ? PlanarRun::MT
+                                                    : PlanarRun::MT2;
+  simulate(campaign, set, model, {}, &reference);
   return simulate(campaign, set, run, reference);
 }
 
@@ -221,14 +244,21 @@ CampaignOutcome runPlanarCampaign(const PlanarCampaign& campaign, int jobs, std:
   const auto run_set = [&](int i) {
     const ExcitationSet& set = campaign.sets[static_cast<std::size_t>(i)];
     SetOutcome& o = outcome.sets[static_cast<std::size_t>(i)];
-    std::shared_ptr<ReferenceTrajectory> at_rates, mt_rates;
+    std::shared_ptr<ReferenceTrajectory> at_rates, mt_rates, mt2_rates;
     const SrTrajectory at = simulate(campaign, set, PlanarRun::AT, {}, &at_rates);
     const SrTrajectory mt = simulate(campaign, set, PlanarRun::MT, {}, &mt_rates);
     std::vector<SrTrajectory> runs{at, mt, simulate(campaign, set, PlanarRun::HilAt, at_rates),
                                    simulate(campaign, set, PlanarRun::HilMt, mt_rates)};
     for (PlanarRun r : {PlanarRun::Ff, PlanarRun::FfCom, PlanarRun::Ff2})
       runs.push_back(simulate(campaign, set, r));
-    for (std::size_t k = 0; k < kComparedRuns.size(); ++k) o.metrics[k] = compare(runs[k + 2], at);
+    runs.push_back(simulate(campaign, set, PlanarRun::MT2, {}, &mt2_rates));  // kPlanarRuns' order
+    runs.push_back(simulate(campaign, set, PlanarRun::HilMt2, mt2_rates));
+    for (std::size_t k = 0; k < kComparedRuns.size(); ++k) {
+      const SrTrajectory& run = runs[static_cast<std::size_t>(
+          std::find(kPlanarRuns.begin(), kPlanarRuns.end(), kComparedRuns[k]) - kPlanarRuns.begin())];
+      o.metrics[k] = compare(run, at);
+      o.quality[k] = emulationQuality(run, at, !isHil(kComparedRuns[k]));
+    }
     for (std::size_t k = 0; k < runs.size(); ++k)
       for (const LimitEvent& e : runs[k].limit_events)
         o.warnings.push_back(std::string(runKey(kPlanarRuns[k])) + ": " + e.summary());

@@ -15,7 +15,7 @@ PlanarCampaign loadPlanarCampaign(const std::filesystem::path& file, std::span<c
   ConfigNode root = loadConfigFile(file);
   for (const std::string& o : overrides) applyOverride(root, o);
   const ConfigReader r(root, "");
-  r.expectKeys({"name", "testbed", "space_robot", "sets", "model_error", "duration", "control_period",
+  r.expectKeys({"name", "testbed", "space_robot", "sets", "model_error", "msr2", "duration", "control_period",
                 "integrator", "space_robot_frame", "platform_joints", "hil", "ff", "ff2", "servo",
                 "figures"});
   PlanarCampaign c;
@@ -49,6 +49,27 @@ PlanarCampaign loadPlanarCampaign(const std::filesystem::path& file, std::span<c
     if (!c.space_robot.model.bodyId(b))
       throw error.at("bodies").error("no body '" + b + "' in the space robot");
   c.msr_scale = error.at("scale").positive("");
+  // msr2: a model error, not another robot: scales in (0, 2], CoM offsets within 5 cm.
+  if (auto e2 = r.optional("msr2")) {
+    for (const std::string& body : e2->keys()) {
+      const ConfigReader b = e2->at(body);
+      if (!c.space_robot.model.bodyId(body) || !c.testbed.model.bodyId(body))
+        throw b.error("no body '" + body + "' in the space robot and the testbed");
+      b.expectKeys({"mass", "com", "inertia"});
+      BodyError be;
+      be.body = body;
+      if (auto m = b.optional("mass")) be.mass_scale = m->number(0.0, 2.0, "", true);
+      if (auto i = b.optional("inertia")) be.inertia_scale = i->number(0.0, 2.0, "", true);
+      if (auto o = b.optional("com")) {
+        const std::vector<ConfigReader> xyz = o->items();
+        if (xyz.size() != 3)
+          throw o->error("has " + std::to_string(xyz.size()) + " values", "[x, y, z] in m");
+        for (std::size_t k = 0; k < 3; ++k)
+          be.com_offset[static_cast<Eigen::Index>(k)] = xyz[k].number(-0.05, 0.05, "m");
+      }
+      c.msr2.push_back(std::move(be));
+    }
+  }
   c.duration = r.at("duration").positive("s");
   c.control_period = r.at("control_period").positive("s");
   if (auto i = r.optional("integrator")) readIntegrator(*i, c.integrator);

@@ -41,6 +41,11 @@ using experiment_detail::SetWarnings;
 using experiment_detail::TextFile;
 
 constexpr auto kCompared = kComparedRuns;
+constexpr std::size_t kHilAt = comparedIndex(PlanarRun::HilAt), kHilMt = comparedIndex(PlanarRun::HilMt),
+                      kHilMt2 = comparedIndex(PlanarRun::HilMt2), kFf = comparedIndex(PlanarRun::Ff),
+                      kFfCom = comparedIndex(PlanarRun::FfCom), kFf2 = comparedIndex(PlanarRun::Ff2);
+constexpr std::array<const char*, 7> kQualityTitles{
+    "Δr/AT's", "Δψ/AT's", "Δθ/AT's", "net energy (J)", "|energy| (J)", "added mass (kg)", "added mass/m"};
 constexpr std::array<const char*, 6> kMetricTitles{"Δp_x (kg m/s)", "Δp_y (kg m/s)", "Δh_z (kg m²/s)",
                                                    "Δr (m)",        "Δψ (rad)",      "Δθ (rad)"};
 
@@ -64,6 +69,27 @@ Stats stats(const CampaignOutcome& o, std::size_t scenario) {
   return s;
 }
 
+// The mean and sample standard deviation of one quality metric over the sets that define it.
+struct QualityStats {
+  double mean = 0.0, stddev = 0.0;
+  int sets = 0;  ///< how many sets the metric is defined on (0: no mean)
+};
+
+std::array<QualityStats, 7> qualityStats(const CampaignOutcome& o, std::size_t scenario) {
+  std::array<QualityStats, 7> s;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    std::vector<double> v;
+    for (const SetOutcome& set : o.sets)
+      if (const auto x = values(set.quality[scenario])[k]) v.push_back(*x);
+    s[k].sets = static_cast<int>(v.size());
+    if (v.empty()) continue;
+    for (double x : v) s[k].mean += x / static_cast<double>(v.size());
+    for (double x : v) s[k].stddev += (x - s[k].mean) * (x - s[k].mean);
+    s[k].stddev = v.size() > 1 ? std::sqrt(s[k].stddev / static_cast<double>(v.size() - 1)) : 0.0;
+  }
+  return s;
+}
+
 std::string sci(double x) {
   std::ostringstream out;
   out << std::scientific << std::setprecision(2) << x + 0.0;  // + 0.0: no "-0"
@@ -83,12 +109,15 @@ double reduction(double against, double value) {
 void writeTables(const PlanarCampaign& c, const CampaignOutcome& o, const fs::path& dir) {
   {
     TextFile csv(dir / "sets.csv");
-    csv << "set,name,group,scenario" << experiment_detail::unitColumns(kMetricKeys, kMetricUnits) << "\n";
+    csv << "set,name,group,scenario" << experiment_detail::unitColumns(kMetricKeys, kMetricUnits)
+        << experiment_detail::unitColumns(kQualityKeys, kQualityUnits) << "\n";
     for (std::size_t i = 0; i < o.sets.size(); ++i)
       for (std::size_t s = 0; s < kCompared.size(); ++s) {
         const ExcitationSet& set = c.sets[i];
         csv << set.number << "," << set.name << "," << set.group << "," << runKey(kCompared[s]);
         for (double v : values(o.sets[i].metrics[s])) csv << "," << num(v);
+        for (const auto& v : values(o.sets[i].quality[s]))
+          csv << "," << (v ? num(*v) : "");  // empty: undefined
         csv << "\n";
       }
     csv.close();
@@ -110,9 +139,10 @@ void writeTables(const PlanarCampaign& c, const CampaignOutcome& o, const fs::pa
     }
     md.close();
   };
-  table("table_hil", "HIL simulated-trajectory tracking (Table 4.1)", 0, 1);
-  table("table_ff", "Force feedback (Table 4.2)", 2, 3);
-  table("table_ff2", "Force feedback, III.35 against type 2 (ours)", 2, 4);
+  table("table_hil", "HIL simulated-trajectory tracking (Table 4.1)", kHilAt, kHilMt);
+  table("table_hil2", "HIL tracking the uniform (MT) and the non-uniform (MT2) model error", kHilMt, kHilMt2);
+  table("table_ff", "Force feedback (Table 4.2)", kFf, kFfCom);
+  table("table_ff2", "Force feedback, III.35 against type 2 (ours)", kFf, kFf2);
 }
 
 std::vector<SetWarnings> setWarnings(const PlanarCampaign& c, const CampaignOutcome& o) {
@@ -135,18 +165,30 @@ void writeSummary(const PlanarCampaign& c, const CampaignOutcome& o, const fs::p
   for (std::size_t k = 0; k < s.size(); ++k) {
     nlohmann::ordered_json m;
     for (std::size_t q = 0; q < 6; ++q) m[kMetricKeys[q]] = {{"mean", s[k].mean[q]}, {"std", s[k].stddev[q]}};
+    // The quality metrics over the sets that define them, and how many those are (no mean if none).
+    const auto quality = qualityStats(o, k);
+    for (std::size_t q = 0; q < quality.size(); ++q) {
+      nlohmann::ordered_json e;
+      if (quality[q].sets > 0) e = {{"mean", quality[q].mean}, {"std", quality[q].stddev}};
+      e["sets"] = quality[q].sets;
+      m[kQualityKeys[q]] = e;
+    }
     j[runKey(kCompared[k])] = m;
   }
-  nlohmann::ordered_json red, red_at, red_ff2, red_thesis;
+  nlohmann::ordered_json red, red_at, red_ff2, red_thesis, red_mt2, red_ff2_mt2;
   for (std::size_t q = 0; q < 6; ++q) {
-    red[kMetricKeys[q]] = reduction(s[1].mean[q], s[2].mean[q]);
-    red_at[kMetricKeys[q]] = reduction(s[1].mean[q], s[0].mean[q]);
-    red_ff2[kMetricKeys[q]] = reduction(s[1].mean[q], s[4].mean[q]);
+    red[kMetricKeys[q]] = reduction(s[kHilMt].mean[q], s[kFf].mean[q]);
+    red_at[kMetricKeys[q]] = reduction(s[kHilMt].mean[q], s[kHilAt].mean[q]);
+    red_ff2[kMetricKeys[q]] = reduction(s[kHilMt].mean[q], s[kFf2].mean[q]);
+    red_mt2[kMetricKeys[q]] = reduction(s[kHilMt2].mean[q], s[kFf].mean[q]);
+    red_ff2_mt2[kMetricKeys[q]] = reduction(s[kHilMt2].mean[q], s[kFf2].mean[q]);
     red_thesis[kMetricKeys[q]] = reduction(kThesisHilMtMean[q], kThesisFfMean[q]);
   }
   j["reduction_pct"] = red;
   j["hil_at_reduction_pct"] = red_at;
   j["ff2_reduction_pct"] = red_ff2;
+  j["mt2_reduction_pct"] = red_mt2;  // FF-ASR against HIL-ASR-MT2
+  j["ff2_mt2_reduction_pct"] = red_ff2_mt2;
   j["thesis_reduction_pct"] = red_thesis;
   j["warnings"] = experiment_detail::warningsJson(setWarnings(c, o));
   TextFile json(dir / "summary.json");
@@ -180,11 +222,33 @@ void writeSummary(const PlanarCampaign& c, const CampaignOutcome& o, const fs::p
       md << " " << std::fixed << std::setprecision(2) << reduction(base[q], v[q]) << " |";
     md << "\n";
   };
-  row("HIL-ASR-AT", s[1].mean, s[0].mean);
-  row("FF-ASR", s[1].mean, s[2].mean);
-  row("FF-COM-ASR", s[1].mean, s[3].mean);
-  row("FF2-ASR", s[1].mean, s[4].mean);
+  row("HIL-ASR-AT", s[kHilMt].mean, s[kHilAt].mean);
+  row("HIL-ASR-MT2", s[kHilMt].mean, s[kHilMt2].mean);
+  row("FF-ASR", s[kHilMt].mean, s[kFf].mean);
+  row("FF-COM-ASR", s[kHilMt].mean, s[kFfCom].mean);
+  row("FF2-ASR", s[kHilMt].mean, s[kFf2].mean);
   row("thesis FF-ASR", kThesisHilMtMean, kThesisFfMean);
+  md << "\nReduction of the average against HIL-ASR-MT2, the non-uniform model error (%; negative: "
+        "larger).\n\n| |";
+  for (const char* t : kMetricTitles) md << " " << t << " |";
+  md << "\n|---|---|---|---|---|---|---|\n";
+  row("HIL-ASR-AT", s[kHilMt2].mean, s[kHilAt].mean);
+  row("FF-ASR", s[kHilMt2].mean, s[kFf].mean);
+  row("FF-COM-ASR", s[kHilMt2].mean, s[kFfCom].mean);
+  row("FF2-ASR", s[kHilMt2].mean, s[kFf2].mean);
+  // How good each emulation is (docs/campaign.md, "Emulation quality"): averages over the sets
+  // that define each, their number in parentheses.
+  md << "\nEmulation quality: errors over AT's own excursion, the interface's energy, the added "
+        "mass (average over the sets that define it, their number).\n\n| scenario |";
+  for (const char* t : kQualityTitles) md << " " << t << " |";
+  md << "\n|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    md << "| " << runKey(kCompared[k]) << " |";
+    for (const QualityStats& q : qualityStats(o, k))
+      md << " " << (q.sets > 0 ? sci(q.mean) + " (" + std::to_string(q.sets) + ")" : std::string("–"))
+         << " |";
+    md << "\n";
+  }
   experiment_detail::writeWarnings(md, setWarnings(c, o));
   md.close();
 }

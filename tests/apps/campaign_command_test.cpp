@@ -143,6 +143,45 @@ TEST(CampaignCommand, ABadSetsFileIsAnErrorBeforeAnythingRuns) {
   fs::remove(sets);
 }
 
+// msr2 (HIL-ASR-MT2's model error) is checked at its key, file and line, before anything runs:
+// a model error, not another robot (scales in (0, 2], CoM offsets within 5 cm).
+TEST(CampaignCommand, ABadMsr2IsRefusedAtItsKey) {
+  const fs::path dir = fs::temp_directory_path() / "freefloat_campaign_bad_msr2";
+  const fs::path file = fs::temp_directory_path() / "freefloat_bad_msr2.yaml";
+  std::string text = fileText(campaign());
+  const std::string source = FREEFLOAT_SOURCE_DIR;
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"../models/", source + "/models/"},
+        {"sets: planar_sets.yaml", "sets: " + source + "/experiments/planar_sets.yaml"}})
+    for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+      text.replace(at, from.size(), to);
+  const int line =
+      1 + static_cast<int>(std::count(text.begin(), text.begin() + text.find("  sr_link2: "), '\n'));
+  const auto expectError = [&](const std::string& from, const std::string& to, const std::string& message) {
+    std::string bad = text;
+    bad.replace(bad.find(from), from.size(), to);
+    std::ofstream(file) << bad;
+    fs::remove_all(dir);
+    const CommandResult r =
+        runFreefloat("campaign planar --campaign " + file.string() + " --no-figures --out " + dir.string());
+    EXPECT_EQ(r.status, 1) << r.out;
+    EXPECT_THAT(r.out, HasSubstr(message)) << to;
+    EXPECT_FALSE(fs::exists(dir)) << "nothing written";
+  };
+  const std::string at = "freefloat_bad_msr2.yaml:" + std::to_string(line) + ":";
+  expectError("sr_link2:      {mass: 0.96", "sr_link2:      {mass: -0.96", at);
+  expectError("sr_link2:      {mass: 0.96", "sr_link2:      {mass: -0.96", "msr2.sr_link2.mass: -0.96");
+  expectError("sr_link2:      {mass: 0.96", "sr_link2:      {mass: 2.5",
+              "is out of range; expected a value (0, 2]");
+  expectError("inertia: 1.18}", "inertia: 0}", "msr2.sr_link2.inertia: 0");
+  expectError("com: [-0.003, 0.002, 0]", "com: [-0.3, 0.002, 0]",
+              "msr2.sr_link2.com[0]: -0.3 m is out of range");
+  expectError("com: [-0.003, 0.002, 0]", "com: [-0.003, 0.002]", "msr2.sr_link2.com: has 2 values");
+  expectError("sr_link2:      {mass", "sr_link9:      {mass", "no body 'sr_link9'");
+  expectError("sr_link2:      {mass", "sr_link2:      {scale: 1, mass", "msr2.sr_link2.scale: unknown key");
+  fs::remove(file);
+}
+
 // The spatial campaign, shortened: every file, and summary.json's keys for both emulations.
 TEST(CampaignCommand, SpatialWritesItsSummaryAndFigure) {
   const fs::path dir = fs::temp_directory_path() / "freefloat_campaign_spatial";

@@ -41,10 +41,10 @@ TEST(CampaignPhysics, AReducedCampaignPointsTheWayThePhysicsSays) {
   std::ifstream sets(a / "sets.csv");
   std::vector<std::string> rows;
   for (std::string line; std::getline(sets, line);) rows.push_back(line);
-  ASSERT_EQ(rows.size(), 1u + 3 * 5);
+  ASSERT_EQ(rows.size(), 1u + 3 * 6);
   // Momentum: the MSR scaled whole moves as the ASR does under internal torques (scaling all
   // masses keeps the momentum balance), so only an external force tells them apart. On the
-  // thruster set (rows 6-10; it pushes along x only), HIL tracking AT errs ten times less in
+  // thruster set (rows 7-12; it pushes along x only), HIL tracking AT errs ten times less in
   // p_x than tracking MT.
   const auto metric = [&](std::size_t row, int column) {
     std::stringstream in(rows[row]);
@@ -52,10 +52,10 @@ TEST(CampaignPhysics, AReducedCampaignPointsTheWayThePhysicsSays) {
     for (int k = 0; k <= column; ++k) std::getline(in, cell, ',');
     return std::stod(cell);
   };
-  EXPECT_THAT(rows[6], HasSubstr(",HIL-ASR-AT,"));
-  EXPECT_THAT(rows[7], HasSubstr(",HIL-ASR-MT,"));
-  EXPECT_GT(metric(7, 4), 0.0);
-  EXPECT_LT(metric(6, 4), 0.1 * metric(7, 4));
+  EXPECT_THAT(rows[7], HasSubstr(",HIL-ASR-AT,"));
+  EXPECT_THAT(rows[8], HasSubstr(",HIL-ASR-MT,"));
+  EXPECT_GT(metric(8, 4), 0.0);
+  EXPECT_LT(metric(7, 4), 0.1 * metric(8, 4));
   const nlohmann::json j = summary(a);
   EXPECT_EQ(j["sets"], 3);
   expectSummaryMatchesSets(a);

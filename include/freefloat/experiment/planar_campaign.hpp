@@ -14,6 +14,7 @@
 
 #include "freefloat/control/computed_torque.hpp"
 #include "freefloat/control/force_feedback.hpp"
+#include "freefloat/experiment/body_errors.hpp"
 #include "freefloat/experiment/excitation_sets.hpp"
 #include "freefloat/integrate/integrator.hpp"
 #include "freefloat/plant/plant.hpp"
@@ -28,6 +29,7 @@ struct PlanarCampaign {
   PlantDescription space_robot;         ///< the ASR alone on its planar root
   std::vector<std::string> msr_bodies;  ///< the MSR: these bodies' mass moments scaled
   double msr_scale = 1.1;
+  std::vector<BodyError> msr2;  ///< MT2 and HIL-ASR-MT2's model: per-body mass, CoM and inertia errors
   std::filesystem::path sets_file;
   std::vector<ExcitationSet> sets;
   double duration = 10.0;        ///< s per run
@@ -49,23 +51,33 @@ struct PlanarCampaign {
 PlanarCampaign loadPlanarCampaign(const std::filesystem::path& file,
                                   std::span<const std::string> overrides = {});
 
-enum class PlanarRun { AT, MT, HilAt, HilMt, Ff, FfCom, Ff2 };
-inline constexpr std::array<PlanarRun, 7> kPlanarRuns{PlanarRun::AT,    PlanarRun::MT, PlanarRun::HilAt,
-                                                      PlanarRun::HilMt, PlanarRun::Ff, PlanarRun::FfCom,
-                                                      PlanarRun::Ff2};
+enum class PlanarRun { AT, MT, HilAt, HilMt, Ff, FfCom, Ff2, MT2, HilMt2 };
+/// Every run of a set, in SetOutcome::runs order (MT2 and HIL-ASR-MT2 last: the figures'
+/// series keep their columns).
+inline constexpr std::array<PlanarRun, 9> kPlanarRuns{PlanarRun::AT,    PlanarRun::MT,  PlanarRun::HilAt,
+                                                      PlanarRun::HilMt, PlanarRun::Ff,  PlanarRun::FfCom,
+                                                      PlanarRun::Ff2,   PlanarRun::MT2, PlanarRun::HilMt2};
 /// The runs compared with AT, in SetOutcome::metrics order.
-inline constexpr std::array<PlanarRun, 5> kComparedRuns{PlanarRun::HilAt, PlanarRun::HilMt, PlanarRun::Ff,
-                                                        PlanarRun::FfCom, PlanarRun::Ff2};
-/// "AT", "MT", "HIL-ASR-AT", "HIL-ASR-MT", "FF-ASR", "FF-COM-ASR", "FF2-ASR".
+inline constexpr std::array<PlanarRun, 6> kComparedRuns{PlanarRun::HilAt, PlanarRun::HilMt, PlanarRun::HilMt2,
+                                                        PlanarRun::Ff,    PlanarRun::FfCom, PlanarRun::Ff2};
+/// A compared run's place in kComparedRuns.
+constexpr std::size_t comparedIndex(PlanarRun run) {
+  std::size_t k = 0;
+  while (k + 1 < kComparedRuns.size() && kComparedRuns[k] != run) ++k;
+  return k;
+}
+/// "AT", "MT", "HIL-ASR-AT", "HIL-ASR-MT", "FF-ASR", "FF-COM-ASR", "FF2-ASR", "MT2", "HIL-ASR-MT2".
 const char* runKey(PlanarRun run);
 
 /// The SR's trajectory as the metrics see it, one row per control tick.
 struct SrTrajectory {
   std::vector<double> t;
-  MatrixX pose;                          ///< x, y (m), ψ (rad, unwrapped) of the base frame b
-  MatrixX joints;                        ///< the sr_joints' angles
-  MatrixX momentum;                      ///< p_x, p_y (kg m/s), h_z about the lab origin (kg m²/s)
-  MatrixX wrench;                        ///< the sensor's true F_x, F_y, τ_z (testbed runs; empty otherwise)
+  MatrixX pose;      ///< x, y (m), ψ (rad, unwrapped) of the base frame b
+  MatrixX joints;    ///< the sr_joints' angles
+  MatrixX momentum;  ///< p_x, p_y (kg m/s), h_z about the lab origin (kg m²/s)
+  MatrixX
+      wrench;  ///< the sensor's true F_x, F_y, τ_z: the SR's on the sensor, in e (testbed runs; else empty)
+  double mass = 0.0;                     ///< kg: the SR's (its base's subtree)
   std::vector<LimitEvent> limit_events;  ///< limits the run crossed (it runs on: on_limit warn)
 };
 
@@ -80,11 +92,37 @@ inline constexpr std::array<const char*, 6> kMetricUnits{"kg.m/s", "kg.m/s", "kg
 [[nodiscard]] std::array<double, 6> values(const PlanarMetrics& m);
 PlanarMetrics compare(const SrTrajectory& run, const SrTrajectory& reference);
 
+/// How good an emulation is, beside the errors (docs/campaign.md, "Emulation quality"). Each is
+/// empty where it is not defined: a fraction of a motion the reference does not make, the
+/// interface of a free run, an added mass where no force but the interface's accelerates the SR.
+struct EmulationQuality {
+  /// Δr, Δψ, Δθ over the RMS of AT's own excursion from its start (same norms): dimensionless.
+  std::optional<double> dr_frac, dpsi_frac, dtheta_frac;
+  /// ∫ P dt, ∫ |P| dt of the power the platform gives the SR through the sensor, J.
+  std::optional<double> energy_net, energy_abs;
+  /// m_a minimising Σ|∫F + m_a Δv|² (F the interface force on the SR, v its CoM velocity: F =
+  /// −m_a a integrated), kg, and over the SR's mass. FF runs only.
+  std::optional<double> added_mass, added_mass_frac;
+};
+inline constexpr std::array<const char*, 7> kQualityKeys{
+    "dr_frac", "dpsi_frac", "dtheta_frac", "energy_net", "energy_abs", "added_mass", "added_mass_frac"};
+inline constexpr std::array<const char*, 7> kQualityUnits{"1", "1", "1", "J", "J", "kg", "1"};
+[[nodiscard]] std::array<std::optional<double>, 7> values(const EmulationQuality& q);
+/// Below these a reference's excursion (m, rad) or its linear momentum's rate (N, RMS) is
+/// integration noise: the fraction, or the added mass, is not defined.
+inline constexpr double kMinExcursion = 1e-9;
+inline constexpr double kMinExternalForce = 1e-6;
+/// `identify_added_mass`: whether the SR's own forces act in `run` (FF; in HIL the platform
+/// supplies the reference's thrusts, and the fit would return −m).
+EmulationQuality emulationQuality(const SrTrajectory& run, const SrTrajectory& reference,
+                                  bool identify_added_mass = true);
+
 /// One run of one set; a HIL run first makes its reference (AT or MT).
 SrTrajectory runPlanar(const PlanarCampaign& campaign, const ExcitationSet& set, PlanarRun run);
 
 struct SetOutcome {
   std::array<PlanarMetrics, kComparedRuns.size()> metrics;  ///< in kComparedRuns order
+  std::array<EmulationQuality, kComparedRuns.size()> quality;
   std::vector<SrTrajectory> runs;  ///< all of kPlanarRuns, for the sets kept for figures
   double simulated = 0.0;          ///< s, all runs of the set
   /// "RUN: " + LimitEvent::summary() of every limit a run of the set crossed: that run is
