@@ -150,7 +150,7 @@ TEST(EmulationQuality, TheAddedMassIsTheInterfaceForcePerAcceleration) {
 // see them) or of relative size kp ω/kᵢ = 7e-5, ω² τ τ_m = 7e-5 (the 20 ms input filter, the
 // drive's 3.6 ms lag). What 1/(g kᵢ) leaves out is the rail's Coulomb friction (20 N, smoothed
 // at low speed), which stiffens the axis where the SR moves slowly: this 2 s run gives +1.7 %,
-// the 10 s run +1.0 %, thrust-fx-w4 (a quarter of the speed) +3.8 %. Hence 3 % on this set.
+// the 10 s run +1.0 %, thrust-fx-w4 (a quarter of the speed) +3.7 %. Hence 3 % on this set.
 TEST(EmulationQuality, FfAsrsAddedMassOnAThrusterSetIsThePidsOneOverGKi) {
   const std::vector<std::string> overrides{"duration=2"};
   const PlanarCampaign c = loadPlanarCampaign(sourceDir() + "/experiments/planar_campaign.yaml", overrides);
