@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -70,6 +71,17 @@ TEST(CampaignPhysics, AReducedCampaignPointsTheWayThePhysicsSays) {
   EXPECT_LT(j["FF-ASR"]["dpsi"]["mean"].get<double>(), 5e-2);
   for (const char* key : {"dpx", "dpy", "dhz", "dr", "dpsi", "dtheta"})
     EXPECT_LT(j["FF2-ASR"][key]["mean"].get<double>(), j["FF-ASR"][key]["mean"].get<double>()) << key;
+  // How good each emulation is (docs/campaign.md, "Emulation quality"): the added mass is
+  // defined on the thruster set alone (set 33 pushes along x; 1 and 49 only move the SR
+  // inside), for FF runs alone; FF-ASR's is the PID's 1/(g kᵢ) = 0.22 kg (to 3 % on a longer
+  // run: EmulationQuality's test), FF2-ASR's far below it. Energy: every testbed run.
+  EXPECT_EQ(j["FF-ASR"]["added_mass"]["sets"], 1);
+  EXPECT_NEAR(j["FF-ASR"]["added_mass"]["mean"].get<double>(), 0.22, 0.03);
+  EXPECT_LT(std::abs(j["FF2-ASR"]["added_mass"]["mean"].get<double>()), 0.02);
+  EXPECT_EQ(j["HIL-ASR-MT"]["added_mass"]["sets"], 0);
+  EXPECT_FALSE(j["HIL-ASR-MT"]["added_mass"].contains("mean"));
+  for (const char* run : {"HIL-ASR-AT", "HIL-ASR-MT", "HIL-ASR-MT2", "FF-ASR", "FF-COM-ASR", "FF2-ASR"})
+    EXPECT_EQ(j[run]["energy_abs"]["sets"], 3) << run;
   // That the numbers do not depend on --jobs is ParallelCampaign's (tests/experiment).
   fs::remove_all(a);
 }

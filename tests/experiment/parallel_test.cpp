@@ -26,8 +26,10 @@ TEST(ParallelCampaign, ThreadsDoNotChangeTheNumbers) {
   const CampaignOutcome one = runPlanarCampaign(c, 1, keep), three = runPlanarCampaign(c, 3, keep);
   ASSERT_EQ(one.sets.size(), 3u);
   for (std::size_t s = 0; s < 3; ++s)
-    for (std::size_t k = 0; k < kComparedRuns.size(); ++k)
+    for (std::size_t k = 0; k < kComparedRuns.size(); ++k) {
       EXPECT_EQ(values(one.sets[s].metrics[k]), values(three.sets[s].metrics[k]));
+      EXPECT_EQ(values(one.sets[s].quality[k]), values(three.sets[s].quality[k]));
+    }
   EXPECT_TRUE(one.sets[0].runs.empty());
   ASSERT_EQ(three.sets[1].runs.size(), kPlanarRuns.size());  // kept for figures
   EXPECT_EQ(one.sets[1].runs[5].pose, three.sets[1].runs[5].pose);
