@@ -75,8 +75,8 @@ struct SrTrajectory {
   MatrixX pose;      ///< x, y (m), ψ (rad, unwrapped) of the base frame b
   MatrixX joints;    ///< the sr_joints' angles
   MatrixX momentum;  ///< p_x, p_y (kg m/s), h_z about the lab origin (kg m²/s)
-  MatrixX
-      wrench;  ///< the sensor's true F_x, F_y, τ_z: the SR's on the sensor, in e (testbed runs; else empty)
+  /// The sensor's true F_x, F_y, τ_z: the SR's load on it, in frame e (testbed runs; else empty).
+  MatrixX wrench;
   double mass = 0.0;                     ///< kg: the SR's (its base's subtree)
   std::vector<LimitEvent> limit_events;  ///< limits the run crossed (it runs on: on_limit warn)
 };
