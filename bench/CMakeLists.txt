@@ -42,3 +42,8 @@ target_link_libraries(freefloat_plant_bench PRIVATE freefloat_scenario benchmark
 add_executable(freefloat_integrator_study integrator_study.cpp)
 target_compile_definitions(freefloat_integrator_study PRIVATE FREEFLOAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(freefloat_integrator_study PRIVATE freefloat_scenario freefloat_warnings)
+
+# freefloat_campaign_bench: the campaigns' throughput, simulated s per wall s (docs/benchmarks.md).
+add_executable(freefloat_campaign_bench campaign_bench.cpp)
+target_compile_definitions(freefloat_campaign_bench PRIVATE FREEFLOAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(freefloat_campaign_bench PRIVATE freefloat_experiment benchmark::benchmark freefloat_warnings)
