@@ -115,6 +115,9 @@ Options:
   -h, --help             Show this help
 )";
 
+// More threads than any machine a campaign runs on has cores: a typo, not a request.
+constexpr int kMaxJobs = 4096;
+
 std::vector<int> parseSetList(const std::string& text) {
   std::vector<int> out;
   for (const double x : parseList("--only", text)) {
@@ -152,9 +155,15 @@ CampaignOptions parseCampaignArguments(ArgumentCursor& cursor, const std::string
       o.overrides.push_back("sets=" + std::filesystem::absolute(cursor.value()).string());
     else if (planar && n == "--only")
       o.only = parseSetList(cursor.value());
-    else if (n == "--jobs")
-      o.jobs = static_cast<int>(parseNumber("--jobs", cursor.value()));
-    else if (n == "--out")
+    else if (n == "--jobs") {
+      // A thread count: whole, and in int's range before the cast (--jobs 2e50 was UB).
+      const std::string text = cursor.value();
+      const double jobs = parseNumber("--jobs", text);
+      if (!(jobs >= 1.0 && jobs <= kMaxJobs && jobs == std::floor(jobs)))
+        throw UsageError("--jobs: expected a whole number from 1 to " + std::to_string(kMaxJobs) + ", got '" +
+                         text + "'");
+      o.jobs = static_cast<int>(jobs);
+    } else if (n == "--out")
       o.out = cursor.value();
     else if (n == "--no-figures")
       o.report.figures = false;
@@ -169,7 +178,6 @@ CampaignOptions parseCampaignArguments(ArgumentCursor& cursor, const std::string
     else
       throw UsageError("unknown option '" + n + "' (see freefloat campaign " + campaign + " --help)");
   }
-  if (o.jobs < 1) throw UsageError("--jobs: expected a number >= 1");
   if (o.file.empty()) o.file = (dataDirectory() / "experiments" / shipped).string();
   return o;
 }

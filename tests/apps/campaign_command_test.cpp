@@ -220,6 +220,13 @@ TEST(CampaignCommand, UsageErrors) {
   EXPECT_EQ(runFreefloat("campaign orbital").status, 2);
   EXPECT_EQ(runFreefloat("campaign spatial --jobs 0").status, 2);
   EXPECT_EQ(runFreefloat("campaign planar --jobs 0").status, 2);
+  // Past int's range the cast was undefined (the arguments fuzzer found --jobs 2e50).
+  for (const char* jobs : {"2e50", "2.5", "5000"}) {
+    const CommandResult r = runFreefloat(std::string("campaign planar --jobs ") + jobs);
+    EXPECT_EQ(r.status, 2) << jobs;
+    EXPECT_THAT(r.out,
+                HasSubstr("--jobs: expected a whole number from 1 to 4096, got '" + std::string(jobs) + "'"));
+  }
   EXPECT_EQ(runFreefloat("campaign planar --only 99 --campaign " + campaign()).status, 2);
   const CommandResult twice = runFreefloat("campaign planar --only 1,8,1 --campaign " + campaign());
   EXPECT_EQ(twice.status, 2);
