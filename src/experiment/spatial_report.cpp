@@ -3,8 +3,8 @@
 #include <functional>
 #include <iomanip>
 #include <nlohmann/json.hpp>
+#include <span>
 #include <sstream>
-#include <string_view>
 
 #include "figure_script.hpp"
 #include "freefloat/experiment/envelope.hpp"
@@ -70,11 +70,12 @@ void writeSummary(const SpatialCampaign& c, const SpatialOutcome& o, const fs::p
     md << "| peak RP " << name << " / limit | – | – | " << scientific3((fig.*peak)[0]) << " | "
        << scientific3((fig.*peak)[1]) << " |\n";
   // A platform at a limit no longer does what the law asks: say so, for every set. Its speed
-  // and torque here; its position is an end stop, a limit event with its time (below).
+  // and torque (the first two peaks) here; its position is an end stop, a limit event with its
+  // time (below).
   for (std::size_t s = 0; s < o.sets.size(); ++s)
-    for (const auto& [name, peak] : peaks)
+    for (const auto& [name, peak] : std::span(peaks).first(2))
       for (std::size_t r = 0; r < kEmulations.size(); ++r)
-        if (std::string_view(name) != "position" && (o.sets[s].*peak)[r] >= 1.0)
+        if ((o.sets[s].*peak)[r] >= 1.0)
           md << "\nWARNING: set " << c.sets[s].number << " (" << c.sets[s].name << "), "
              << runKey(kEmulations[r]) << ": the platform reached its " << name << " limit ("
              << scientific3((o.sets[s].*peak)[r]) << " of it); the emulation is not valid there.\n";

@@ -62,65 +62,47 @@ std::string LimitEvent::summary() const {
 LimitMonitor::LimitMonitor(const Plant& plant, const RunSpec& spec)
     : period_(spec.simulation.control_period), saturation_time_(spec.simulation.saturation_time) {
   const Model& m = plant.model();
-  const double inf = std::numeric_limits<double>::infinity();
+  // Each limit watched on both sides: a lower and an upper bound of one signal.
+  const auto both = [this](const Bound& side, double lower, double upper, const char* lower_name,
+                           const char* upper_name) {
+    for (const bool up : {false, true}) {
+      const double limit = up ? upper : lower;
+      if (!std::isfinite(limit)) continue;
+      Bound b = side;
+      b.limit = limit;
+      b.upper = up;
+      b.name = side.name.empty() ? (up ? upper_name : lower_name) : side.name;
+      bounds_.push_back(std::move(b));
+    }
+  };
   for (const LimitStop& s : plant.limitStops()) {
-    const Joint& j = m.joint(*m.jointId(s.joint));
-    const std::string unit = j.type == JointType::Prismatic ? "m" : "rad";
-    bounds_.push_back({.kind = LimitEvent::Kind::JointLimit,
-                       .signal = "/q/" + s.joint,
-                       .unit = unit,
-                       .name = "lower limit (an end stop)",
-                       .index = s.idx_q,
-                       .limit = s.lower,
-                       .upper = false});
-    bounds_.push_back({.kind = LimitEvent::Kind::JointLimit,
-                       .signal = "/q/" + s.joint,
-                       .unit = unit,
-                       .name = "upper limit (an end stop)",
-                       .index = s.idx_q,
-                       .limit = s.upper,
-                       .upper = true});
+    const bool prismatic = m.joint(*m.jointId(s.joint)).type == JointType::Prismatic;
+    both({.kind = LimitEvent::Kind::JointLimit,
+          .signal = "/q/" + s.joint,
+          .unit = prismatic ? "m" : "rad",
+          .index = s.idx_q},
+         s.lower, s.upper, "lower limit (an end stop)", "upper limit (an end stop)");
   }
   for (const std::string& name : plant.description().sensor_joints) {
     const Joint& j = m.joint(*m.jointId(name));
-    if (!std::isfinite(j.limits.effort)) continue;
-    const std::string unit = j.type == JointType::Prismatic ? "N" : "N m";
-    const std::string what = "overload (sensor joint " + name + "'s effort)";
-    const Bound spring{.kind = LimitEvent::Kind::SensorOverload,
-                       .signal = sensorSignal(j),
-                       .unit = unit,
-                       .name = what,
-                       .index = j.idx_q,
-                       .idx_v = j.idx_v,
-                       .stiffness = j.compliance->stiffness,
-                       .damping = j.compliance->damping,
-                       .rest = j.compliance->rest};
-    Bound low = spring, high = spring;
-    low.limit = -j.limits.effort;
-    high.limit = j.limits.effort;
-    high.upper = true;
-    bounds_.push_back(low);
-    bounds_.push_back(high);
+    both({.kind = LimitEvent::Kind::SensorOverload,
+          .signal = sensorSignal(j),
+          .unit = j.type == JointType::Prismatic ? "N" : "N m",
+          .name = "overload (sensor joint " + name + "'s effort)",
+          .index = j.idx_q,
+          .idx_v = j.idx_v,
+          .stiffness = j.compliance->stiffness,
+          .damping = j.compliance->damping,
+          .rest = j.compliance->rest},
+         -j.limits.effort, j.limits.effort, "", "");
   }
   for (std::size_t k = 0; k < spec.inputs.size(); ++k) {
     const InputSpec& in = spec.inputs[k];
-    const std::string unit = in.name.starts_with("V:") ? "V" : "N";
-    if (in.min > -inf)
-      bounds_.push_back({.kind = LimitEvent::Kind::DriveSaturation,
-                         .signal = inputSignal(in.name),
-                         .unit = unit,
-                         .name = "minimum",
-                         .index = static_cast<int>(k),
-                         .limit = in.min,
-                         .upper = false});
-    if (in.max < inf)
-      bounds_.push_back({.kind = LimitEvent::Kind::DriveSaturation,
-                         .signal = inputSignal(in.name),
-                         .unit = unit,
-                         .name = "maximum",
-                         .index = static_cast<int>(k),
-                         .limit = in.max,
-                         .upper = true});
+    both({.kind = LimitEvent::Kind::DriveSaturation,
+          .signal = inputSignal(in.name),
+          .unit = in.name.starts_with("V:") ? "V" : "N",
+          .index = static_cast<int>(k)},
+         in.min, in.max, "minimum", "maximum");
   }
 }
 

@@ -41,19 +41,6 @@ VectorX invariants(const Model& model, Data& data, const VectorX& x) {
   return I;
 }
 
-/// ∂I/∂x by central differences (I is a polynomial of low degree in x: accurate to ~1e-10).
-MatrixX invariantJacobian(const Model& model, Data& data, const VectorX& x) {
-  MatrixX J(7, x.size());
-  const double d = 1e-6;
-  for (Eigen::Index i = 0; i < x.size(); ++i) {
-    VectorX xp = x, xm = x;
-    xp[i] += d;
-    xm[i] -= d;
-    J.col(i) = (invariants(model, data, xp) - invariants(model, data, xm)) / (2 * d);
-  }
-  return J;
-}
-
 struct Drift {
   double energy, linear, angular;  // |I(T) − I(0)| of each invariant
   double energy_bound, linear_bound, angular_bound;
@@ -72,7 +59,8 @@ Drift drift(IntegratorKind kind, double h, double T) {
   auto tight = test::make(IntegratorKind::DormandPrince5, 0.0, 1e-13, 1e-13);
   const VectorX x_ref = test::run(*tight, system, q0, v0, T, T);
   const VectorX I0 = invariants(model, data, test::stack(q0, v0)), IT = invariants(model, data, x);
-  const MatrixX J = invariantJacobian(model, data, x_ref);
+  const MatrixX J =
+      test::centralDifferenceJacobian([&](const VectorX& x_) { return invariants(model, data, x_); }, x_ref);
   const double dx = (x - x_ref).norm();
   Drift d{};
   d.energy = std::abs(IT[0] - I0[0]);

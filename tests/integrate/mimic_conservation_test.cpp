@@ -26,19 +26,6 @@ VectorX gripperInvariants(const Model& model, Data& data, const VectorX& x) {
   return I;
 }
 
-/// ∂I/∂x by central differences (in the ambient coordinates, as the integrator steps them).
-MatrixX gripperInvariantJacobian(const Model& model, Data& data, const VectorX& x) {
-  MatrixX J(7, x.size());
-  const double d = 1e-6;
-  for (Eigen::Index i = 0; i < x.size(); ++i) {
-    VectorX xp = x, xm = x;
-    xp[i] += d;
-    xm[i] -= d;
-    J.col(i) = (gripperInvariants(model, data, xp) - gripperInvariants(model, data, xm)) / (2 * d);
-  }
-  return J;
-}
-
 TEST(MimicConservation, EnergyAndMomentumOfAFreeFloatingGripperWithRungeKutta4) {
   // No gravity (an external force) and no friction: all three invariants are kept.
   const Model model =
@@ -52,7 +39,8 @@ TEST(MimicConservation, EnergyAndMomentumOfAFreeFloatingGripperWithRungeKutta4) 
   const double T = 5.0;
   const VectorX x_ref = test::run(*tight, system, q0, v0, T, T);
   const VectorX I0 = gripperInvariants(model, data, test::stack(q0, v0));
-  const MatrixX J = gripperInvariantJacobian(model, data, x_ref);
+  const MatrixX J = test::centralDifferenceJacobian(
+      [&](const VectorX& x_) { return gripperInvariants(model, data, x_); }, x_ref);
   double previous_energy = 0.0;
   for (double h : {2e-2, 1e-2}) {
     auto rk4 = test::make(IntegratorKind::RungeKutta4, h);

@@ -176,4 +176,19 @@ inline std::unique_ptr<Integrator> make(IntegratorKind kind, double step, double
   return makeIntegrator({.kind = kind, .step = step, .rtol = rtol, .atol = atol});
 }
 
+/// ∂f/∂x by central differences at step d, in the ambient coordinates the integrator steps: how
+/// the conservation tests turn a state error into an invariant's first-order error.
+template <class F>
+MatrixX centralDifferenceJacobian(const F& f, const VectorX& x, double d = 1e-6) {
+  const VectorX f0 = f(x);
+  MatrixX J(f0.size(), x.size());
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    VectorX xp = x, xm = x;
+    xp[i] += d;
+    xm[i] -= d;
+    J.col(i) = (f(xp) - f(xm)) / (2 * d);
+  }
+  return J;
+}
+
 }  // namespace freefloat::test
