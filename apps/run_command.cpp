@@ -11,6 +11,7 @@
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "freefloat/io/scenario.hpp"
+#include "freefloat/io/scenario_simulation.hpp"
 #include "freefloat/io/urdf_writer.hpp"
 #include "freefloat/sim/simulation.hpp"
 #include "progress.hpp"
@@ -59,7 +60,6 @@ To FILE, or to standard output. A planar or floating root is not a URDF joint: t
 first comment says which root to load it with (--base in freefloat eval).
 )";
 
-// The scenario's controllers, ticked by the run loop on what the instruments read.
 nlohmann::json limitEventsJson(const std::vector<LimitEvent>& events) {
   nlohmann::json out = nlohmann::json::array();
   for (const LimitEvent& e : events)
@@ -74,11 +74,6 @@ nlohmann::json limitEventsJson(const std::vector<LimitEvent>& events) {
                    {"seconds", e.seconds},
                    {"message", e.summary()}});
   return out;
-}
-
-void addControllers(Simulation& sim, const Scenario& s) {
-  for (const ControllerSpec& spec : s.controllers)
-    sim.addController(makeController(spec, sim.controlContext()));
 }
 
 // What validate prints of them: "force feedback + CoM regulator, joint_servo", or "none".
@@ -159,8 +154,8 @@ int validateCommand(std::span<const std::string> args) {
   return runCommand("validate", [&] {
     const ScenarioOptions o = parseScenarioArguments(args, ScenarioCommand::Validate);
     const Scenario s = loadScenario(o.file, o.sets);
-    Simulation sim(s.plant, s.run, s.instruments);  // the property tree, so that log globs are checked too
-    addControllers(sim, s);
+    const auto run = makeSimulation(s);  // the property tree, so that log globs are checked too
+    Simulation& sim = *run;
     for (const std::string& glob : s.run.log.signals)
       if (sim.properties().match(glob).empty())
         throw std::runtime_error(o.file + ": log.signals: '" + glob +
@@ -215,8 +210,8 @@ int runScenarioCommand(std::span<const std::string> args) {
   return runCommand("run", [&] {
     const ScenarioOptions o = parseScenarioArguments(args, ScenarioCommand::Run);
     const Scenario s = loadScenario(o.file, o.sets);
-    Simulation sim(s.plant, s.run, s.instruments);
-    addControllers(sim, s);
+    const auto run = makeSimulation(s);
+    Simulation& sim = *run;
     const std::string log_file = o.log ? *o.log : s.run.log.file;
     if (!log_file.empty()) sim.openLog(log_file, s.run.log.period, s.run.log.signals);
     RunSummary summary;
@@ -226,6 +221,10 @@ int runScenarioCommand(std::span<const std::string> args) {
     } catch (const LimitError& e) {
       std::cerr << "freefloat run: stopped at a limit " << e.what()
                 << "; simulation.on_limit: warn runs on and reports every limit crossed\n";
+      if (!log_file.empty()) std::cerr << "the log up to then is kept in " << log_file << ".partial\n";
+      return kFailure;
+    } catch (const RunHookError& e) {
+      std::cerr << "freefloat run: stopped at t = " << e.time() << " s by an error: " << e.what() << "\n";
       if (!log_file.empty()) std::cerr << "the log up to then is kept in " << log_file << ".partial\n";
       return kFailure;
     } catch (const SimulationError& e) {
@@ -249,7 +248,9 @@ int runScenarioCommand(std::span<const std::string> args) {
                          {"function_evaluations", summary.integrator.function_evaluations},
                          {"log", log_file},
                          {"log_rows", summary.log_rows},
-                         {"limit_events", limitEventsJson(summary.limit_events)}};
+                         {"limit_events", limitEventsJson(summary.limit_events)},
+                         {"stop_reason", summary.stop_reason ? nlohmann::json(*summary.stop_reason)
+                                                             : nlohmann::json(nullptr)}};
       nlohmann::json final_values = nlohmann::json::object();
       for (int k = 0; k < tree.size(); ++k) final_values[tree.path({k})] = tree.value({k});
       out["final"] = final_values;
@@ -259,8 +260,9 @@ int runScenarioCommand(std::span<const std::string> args) {
     std::cout << std::setprecision(6) << (s.name.empty() ? o.file : s.name) << "\n"
               << "  simulated " << summary.simulated << " s in " << summary.wall << " s wall ("
               << summary.simulated / summary.wall << " x real time), " << summary.integrator.steps
-              << " steps of " << toString(s.run.simulation.integrator.kind) << "\n"
-              << "  SR momentum: linear (" << value("/sr/momentum/linear/x") << ", "
+              << " steps of " << toString(s.run.simulation.integrator.kind) << "\n";
+    if (summary.stop_reason) std::cout << "  stopped by the script: " << *summary.stop_reason << "\n";
+    std::cout << "  SR momentum: linear (" << value("/sr/momentum/linear/x") << ", "
               << value("/sr/momentum/linear/y") << ", " << value("/sr/momentum/linear/z")
               << ") kg m/s, angular (" << value("/sr/momentum/angular/x") << ", "
               << value("/sr/momentum/angular/y") << ", " << value("/sr/momentum/angular/z") << ") kg m^2/s\n"

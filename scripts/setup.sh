@@ -15,6 +15,9 @@ packages=(
   libbenchmark-dev         # bench/
   libmujoco-dev            # the peer timed beside us in bench/
   gnuplot-nox              # the campaign's figures, from the data files it writes
+  liblua5.4-dev            # Lua scripts and controllers in scenarios (src/script)
+  pybind11-dev python3-dev python3-numpy   # the Python module (python/)
+  python3-pytest python3-matplotlib        # its tests, and docs/python.md's plotting example
   clang-format cppcheck
   clang-tidy-22            # skips system headers: 3x faster than Debian's default 14 here
 )

@@ -55,7 +55,8 @@ add_library(freefloat_scenario
   io/config_tree.cpp
   io/controller_reader.cpp
   io/excitation_reader.cpp
-  io/scenario_loader.cpp)
+  io/scenario_loader.cpp
+  io/scenario_simulation.cpp)
 target_include_directories(freefloat_scenario PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(freefloat_scenario PUBLIC freefloat_io freefloat_sim freefloat_control
                                          PRIVATE yaml-cpp freefloat_warnings)

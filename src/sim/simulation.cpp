@@ -185,18 +185,13 @@ void Simulation::measure(double t) {
   if (instruments_) instruments_->sample(t, truth_, q_, measurement_);
 }
 
-void Simulation::publish(double t) {
+void Simulation::publishState(double t) {
   const Model& m = plant_.model();
   tree_.set(time_, t);
   tree_.set(q_block_, q_);
   for (int k : wrap_q_) tree_.set(q_block_[k], std::remainder(q_[k], 2.0 * std::numbers::pi));
   tree_.set(v_block_, v_);
-  tree_.set(u_block_, u_);
-  plant_.driveForces(v_, tau_);  // the drives' currents at this state and input
-  for (int k = 0; k < plant_.ndrives(); ++k) tree_.set(current_block_[k], plant_.driveOutputs()[k].current);
   if (plant_.hasSensor()) tree_.set(wrench_block_, truth_);
-  for (std::size_t c = 0; c < controllers_.size(); ++c)
-    tree_.set(controller_blocks_[c], controllers_[c]->signalValues());
   if (instruments_) {
     if (plant_.hasSensor()) tree_.set(measured_block_, measurement_.wrench);
     if (instruments_->hasGaugePath()) tree_.set(gauge_block_, measurement_.gauge_voltages);
@@ -214,66 +209,120 @@ void Simulation::publish(double t) {
   tree_.set(total_, T + V);
 }
 
+void Simulation::publishInputs() {
+  tree_.set(u_block_, u_);
+  plant_.driveForces(v_, tau_);  // the drives' currents at this state and input
+  for (int k = 0; k < plant_.ndrives(); ++k) tree_.set(current_block_[k], plant_.driveOutputs()[k].current);
+  for (std::size_t c = 0; c < controllers_.size(); ++c)
+    tree_.set(controller_blocks_[c], controllers_[c]->signalValues());
+}
+
+void Simulation::addHook(std::unique_ptr<RunHook> hook) { hooks_.push_back(std::move(hook)); }
+
+void Simulation::stopHooks(const std::string& reason) noexcept {
+  for (const auto& hook : hooks_) {
+    try {
+      hook->stop(reason);
+    } catch (...) {  // the run already has its outcome
+    }
+  }
+}
+
+namespace {
+
+// A hook's exception as the run's: the time it was raised at, the hook's own message.
+template <class F>
+void callHook(double t, F&& f) {
+  try {
+    f();
+  } catch (const SimulationError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw RunHookError(e.what(), t);
+  }
+}
+
+}  // namespace
+
 RunSummary Simulation::run(const std::function<void(double)>& progress) {
   const double h = spec_.simulation.control_period;
   const long ticks = std::lround(spec_.simulation.duration / h);
   const auto start = std::chrono::steady_clock::now();
   RunSummary summary;
   double t = 0.0;
-  for (long n = 0;; ++n) {
-    t = static_cast<double>(n) * h;  // counted, not summed
-    for (std::size_t k = 0; k < spec_.inputs.size(); ++k)
-      u_[static_cast<Eigen::Index>(k)] = spec_.inputs[k].excitation.at(t);
-    try {
-      measure(t);
-      // The controllers read the sample and command their inputs; the loop saturates.
-      for (const bool additive : {false, true})
-        for (const auto& c : controllers_) {
-          if (c->additive() != additive) continue;
-          const std::span<const int> out = c->outputs();
-          const std::span<double> command(command_.data(), out.size());
-          c->update(measurement_, command);
-          for (std::size_t k = 0; k < out.size(); ++k)
-            u_[out[k]] = additive ? u_[out[k]] + command[k] : command[k];
+  long n = 0;
+  const std::span<double> inputs(u_.data(), static_cast<std::size_t>(u_.size()));
+  bool stopping = false;  // the hooks' stop() is under way
+  try {
+    for (const auto& hook : hooks_) callHook(t, [&] { hook->start(tree_); });
+    for (;; ++n) {
+      t = static_cast<double>(n) * h;  // counted, not summed
+      for (std::size_t k = 0; k < spec_.inputs.size(); ++k)
+        u_[static_cast<Eigen::Index>(k)] = spec_.inputs[k].excitation.at(t);
+      try {
+        measure(t);
+        publishState(t);
+        for (const auto& hook : hooks_) callHook(t, [&] { hook->beforeControl(t, tree_, inputs); });
+        // The controllers read the sample and command their inputs; the loop saturates.
+        for (const bool additive : {false, true})
+          for (const auto& c : controllers_) {
+            if (c->additive() != additive) continue;
+            const std::span<const int> out = c->outputs();
+            const std::span<double> command(command_.data(), out.size());
+            c->update(measurement_, command);
+            for (std::size_t k = 0; k < out.size(); ++k)
+              u_[out[k]] = additive ? u_[out[k]] + command[k] : command[k];
+          }
+        commanded_ = u_;
+        for (std::size_t k = 0; k < spec_.inputs.size(); ++k) {
+          const InputSpec& in = spec_.inputs[k];
+          u_[static_cast<Eigen::Index>(k)] = std::clamp(u_[static_cast<Eigen::Index>(k)], in.min, in.max);
         }
-      commanded_ = u_;
-      for (std::size_t k = 0; k < spec_.inputs.size(); ++k) {
-        const InputSpec& in = spec_.inputs[k];
-        u_[static_cast<Eigen::Index>(k)] = std::clamp(u_[static_cast<Eigen::Index>(k)], in.min, in.max);
+        plant_.setInput(u_);
+        publishInputs();
+        for (const auto& hook : hooks_) callHook(t, [&] { hook->afterTick(t, tree_); });
+      } catch (const InstrumentRangeError& e) {  // finite, but past what an instrument can read
+        throw SimulationError(
+            "at t = " + std::to_string(t) + " s: /q/" + e.joint() + " ran away (" + e.what() + ")", t);
       }
-      plant_.setInput(u_);
-      publish(t);
-    } catch (const InstrumentRangeError& e) {  // finite, but past what an instrument can read
-      throw SimulationError(
-          "at t = " + std::to_string(t) + " s: /q/" + e.joint() + " ran away (" + e.what() + ")", t);
+      for (int k = 0; k < tree_.size(); ++k)
+        if (!std::isfinite(tree_.value({k})))
+          throw SimulationError("at t = " + std::to_string(t) + " s: " + tree_.path({k}) + " is not finite",
+                                t);
+      if (std::abs(tree_.value(total_)) > spec_.simulation.max_energy)
+        throw SimulationError("at t = " + std::to_string(t) + " s: /energy/total = " +
+                                  std::to_string(tree_.value(total_)) + " J is past simulation.max_energy",
+                              t);
+      const int crossed = limits_->check(t, q_, v_, commanded_);
+      if (log_) log_->sample(t);
+      if (crossed > 0 && spec_.simulation.on_limit == SimulationSpec::OnLimit::Stop)
+        throw LimitError(limits_->events()[limits_->events().size() - static_cast<std::size_t>(crossed)]);
+      if (progress) progress(t);
+      for (const auto& hook : hooks_)
+        if (!summary.stop_reason) summary.stop_reason = hook->stopRequested();
+      if (n == ticks || summary.stop_reason) break;
+      try {
+        integrator_->advance(plant_, t, t + h, q_, v_);
+      } catch (const IntegrationError& e) {
+        throw SimulationError("at t = " + std::to_string(e.time()) + " s: " +
+                                  coordinateSignal(e.coordinate()) + " is not finite (" + e.what() + ")",
+                              e.time());
+      }
     }
-    for (int k = 0; k < tree_.size(); ++k)
-      if (!std::isfinite(tree_.value({k})))
-        throw SimulationError("at t = " + std::to_string(t) + " s: " + tree_.path({k}) + " is not finite", t);
-    if (std::abs(tree_.value(total_)) > spec_.simulation.max_energy)
-      throw SimulationError("at t = " + std::to_string(t) + " s: /energy/total = " +
-                                std::to_string(tree_.value(total_)) + " J is past simulation.max_energy",
-                            t);
-    const int crossed = limits_->check(t, q_, v_, commanded_);
-    if (log_) log_->sample(t);
-    if (crossed > 0 && spec_.simulation.on_limit == SimulationSpec::OnLimit::Stop)
-      throw LimitError(limits_->events()[limits_->events().size() - static_cast<std::size_t>(crossed)]);
-    if (progress) progress(t);
-    if (n == ticks) break;
-    try {
-      integrator_->advance(plant_, t, t + h, q_, v_);
-    } catch (const IntegrationError& e) {
-      throw SimulationError("at t = " + std::to_string(e.time()) + " s: " + coordinateSignal(e.coordinate()) +
-                                " is not finite (" + e.what() + ")",
-                            e.time());
-    }
+    // A hook's last word is part of the run: an error in it leaves the log partial.
+    const std::string reason = summary.stop_reason ? *summary.stop_reason : "completed";
+    stopping = true;
+    for (const auto& hook : hooks_) callHook(t, [&] { hook->stop(reason); });
+  } catch (const std::exception& e) {
+    if (!stopping) stopHooks(e.what());
+    throw;
   }
   if (log_) {
     summary.log_rows = log_->rows();
     log_->close();
   }
   summary.simulated = t;
-  summary.ticks = ticks;
+  summary.ticks = n;
   summary.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   summary.integrator = integrator_->stats();
   summary.limit_events = limits_->events();

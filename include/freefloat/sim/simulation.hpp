@@ -15,6 +15,7 @@
 #include "freefloat/sim/csv_logger.hpp"
 #include "freefloat/sim/limit_monitor.hpp"
 #include "freefloat/sim/property_tree.hpp"
+#include "freefloat/sim/run_hook.hpp"
 #include "freefloat/sim/run_spec.hpp"
 
 namespace freefloat {
@@ -42,6 +43,13 @@ class LimitError : public SimulationError {
   LimitEvent event_;
 };
 
+/// A run stopped by an error of one of its hooks (a script's "FILE.lua:LINE: message"); the
+/// tick it was raised in is not logged.
+class RunHookError : public SimulationError {
+ public:
+  using SimulationError::SimulationError;
+};
+
 /// What a finished run reports.
 struct RunSummary {
   double simulated = 0.0;  ///< s
@@ -51,6 +59,8 @@ struct RunSummary {
   long log_rows = 0;
   /// Limits crossed (simulation.on_limit: warn), in the order first crossed.
   std::vector<LimitEvent> limit_events;
+  /// Set when a hook ended the run before its duration (RunHook::stopRequested).
+  std::optional<std::string> stop_reason;
 };
 
 class Simulation {
@@ -73,14 +83,19 @@ class Simulation {
   /// signals are published as /controller/NAME; call before openLog.
   void addController(std::unique_ptr<Controller> controller);
 
+  /// Adds a hook, called at every tick in the order added (sim/run_hook.hpp). Properties it
+  /// registers in the tree before openLog can be logged.
+  void addHook(std::unique_ptr<RunHook> hook);
+
   /// Starts the log: FILE.partial, renamed to FILE when the run completes. Globs that match
   /// nothing throw LogError before anything is written.
   void openLog(const std::string& file, double period, const std::vector<std::string>& signals);
 
   /// Runs from t = 0 to the spec's duration. `progress(t)` is called about every control tick
   /// (the caller throttles). Throws SimulationError when the run diverges, after logging the
-  /// last good tick, and LimitError at a limit event under on_limit: stop, after logging the
-  /// tick that crossed; the log then stays at FILE.partial.
+  /// last good tick, LimitError at a limit event under on_limit: stop, after logging the tick
+  /// that crossed, and RunHookError when a hook throws; the log then stays at FILE.partial.
+  /// A hook's stop request ends the run after the tick it was made in, complete.
   RunSummary run(const std::function<void(double)>& progress = {});
 
   /// The current state (after run(): the final one).
@@ -91,7 +106,10 @@ class Simulation {
   PropertyBlock addBlock(const std::string& prefix, const std::vector<std::string>& names,
                          const std::vector<std::string>& units);
   void measure(double t);
-  void publish(double t);
+  void publishState(double t);
+  void publishInputs();
+  // Every hook's stop(reason); what they throw is not the run's outcome.
+  void stopHooks(const std::string& reason) noexcept;
   [[nodiscard]] std::string coordinateSignal(int index) const;
 
   Plant plant_;
@@ -102,6 +120,7 @@ class Simulation {
   std::optional<Instruments> instruments_;
   std::vector<std::unique_ptr<Controller>> controllers_;
   std::vector<PropertyBlock> controller_blocks_;
+  std::vector<std::unique_ptr<RunHook>> hooks_;
   std::vector<double> command_;
   std::optional<LimitMonitor> limits_;
   VectorX commanded_;  // the inputs before their saturation, this tick
