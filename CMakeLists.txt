@@ -23,6 +23,7 @@ find_package(urdfdom REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(Lua 5.4 EXACT REQUIRED)
 
 # Warnings for the project's own code only: dependencies come in as SYSTEM includes. In the
 # installed package too (a static library's PRIVATE links are named there), but empty.

@@ -223,7 +223,7 @@ int runScenarioCommand(std::span<const std::string> args) {
                 << "; simulation.on_limit: warn runs on and reports every limit crossed\n";
       if (!log_file.empty()) std::cerr << "the log up to then is kept in " << log_file << ".partial\n";
       return kFailure;
-    } catch (const RunHookError& e) {
+    } catch (const CallbackError& e) {
       std::cerr << "freefloat run: stopped at t = " << e.time() << " s by an error: " << e.what() << "\n";
       if (!log_file.empty()) std::cerr << "the log up to then is kept in " << log_file << ".partial\n";
       return kFailure;

@@ -48,6 +48,7 @@ add_subdirectory(plant)
 add_subdirectory(integrate)
 add_subdirectory(control)
 add_subdirectory(sim)
+add_subdirectory(script)
 
 # Layer io, scenario files (YAML, yaml-cpp): they assemble plants, so they come after them.
 add_library(freefloat_scenario
@@ -56,9 +57,10 @@ add_library(freefloat_scenario
   io/controller_reader.cpp
   io/excitation_reader.cpp
   io/scenario_loader.cpp
-  io/scenario_simulation.cpp)
+  io/scenario_simulation.cpp
+  io/script_reader.cpp)
 target_include_directories(freefloat_scenario PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(freefloat_scenario PUBLIC freefloat_io freefloat_sim freefloat_control
+target_link_libraries(freefloat_scenario PUBLIC freefloat_io freefloat_sim freefloat_control freefloat_script
                                          PRIVATE yaml-cpp freefloat_warnings)
 add_library(freefloat::scenario ALIAS freefloat_scenario)
 add_subdirectory(experiment)

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "freefloat/io/scenario.hpp"
+#include "freefloat/io/script_reader.hpp"
 #include "freefloat/multibody/body_scaling.hpp"
 
 namespace freefloat {
@@ -243,6 +244,10 @@ ControllerSpec readJointGravityCompensation(const ConfigReader& r, const PlantDe
   return jointGravityCompensationSpec(labModel(r, plant), std::move(joints));
 }
 
+ControllerSpec readLuaControllerSpec(const ConfigReader& r, const PlantDescription&) {
+  return readLuaController(r);
+}
+
 ControllerSpec readSpatialForceFeedbackSpec(const ConfigReader& r, const PlantDescription& plant) {
   return spatialForceFeedbackSpec(labModel(r, plant), readSpatialForceFeedback(r, {"model", "model_error"}));
 }
@@ -252,12 +257,13 @@ struct ControllerKind {
   const char* name;
   ControllerSpec (*read)(const ConfigReader&, const PlantDescription&);
 };
-constexpr std::array<ControllerKind, 5> kKinds{{
+constexpr std::array<ControllerKind, 6> kKinds{{
     {"force_feedback", readForceFeedbackSpec},
     {"joint_servo", readJointServo},
     {"computed_torque", readComputedTorque},
     {"joint_gravity_compensation", readJointGravityCompensation},
     {"spatial_force_feedback", readSpatialForceFeedbackSpec},
+    {"lua", readLuaControllerSpec},
 }};
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include "freefloat/io/controller_reader.hpp"
 #include "freefloat/io/excitation_reader.hpp"
 #include "freefloat/io/scenario.hpp"
+#include "freefloat/io/script_reader.hpp"
 #include "freefloat/io/urdf_compose.hpp"
 #include "freefloat/multibody/body_scaling.hpp"
 #include "freefloat/sim/csv_logger.hpp"
@@ -524,7 +525,7 @@ void readInstruments(const ConfigReader& r, Scenario& s) {
 Scenario interpretScenario(const ConfigNode& root, const std::filesystem::path& file) {
   const ConfigReader r(root, "");
   r.expectKeys({"name", "plant", "instruments", "inputs", "initial_state", "coordinates", "simulation", "log",
-                "visual", "controller"});
+                "visual", "controller", "script", "script_allow_io", "script_budget"});
   Scenario s;
   s.file = file;
   if (auto n = r.optional("name")) s.name = n->string();
@@ -549,6 +550,7 @@ Scenario interpretScenario(const ConfigNode& root, const std::filesystem::path& 
   if (auto log = r.optional("log")) readLog(*log, s);
   if (auto vis = r.optional("visual")) readVisuals(*vis, s);
   if (auto i = r.optional("instruments")) readInstruments(*i, s);
+  s.script = readScenarioScript(r);
   if (auto c = r.optional("controller")) {
     if (!s.instruments)
       throw c->error("reads instruments the scenario does not have", "an `instruments` section");

@@ -230,15 +230,15 @@ void Simulation::stopHooks(const std::string& reason) noexcept {
 
 namespace {
 
-// A hook's exception as the run's: the time it was raised at, the hook's own message.
+// A controller's or a hook's exception as the run's: the time it was raised at, the hook's own message.
 template <class F>
-void callHook(double t, F&& f) {
+void guardedCall(double t, F&& f) {
   try {
     f();
   } catch (const SimulationError&) {
     throw;
   } catch (const std::exception& e) {
-    throw RunHookError(e.what(), t);
+    throw CallbackError(e.what(), t);
   }
 }
 
@@ -254,7 +254,7 @@ RunSummary Simulation::run(const std::function<void(double)>& progress) {
   const std::span<double> inputs(u_.data(), static_cast<std::size_t>(u_.size()));
   bool stopping = false;  // the hooks' stop() is under way
   try {
-    for (const auto& hook : hooks_) callHook(t, [&] { hook->start(tree_); });
+    for (const auto& hook : hooks_) guardedCall(t, [&] { hook->start(tree_); });
     for (;; ++n) {
       t = static_cast<double>(n) * h;  // counted, not summed
       for (std::size_t k = 0; k < spec_.inputs.size(); ++k)
@@ -262,14 +262,14 @@ RunSummary Simulation::run(const std::function<void(double)>& progress) {
       try {
         measure(t);
         publishState(t);
-        for (const auto& hook : hooks_) callHook(t, [&] { hook->beforeControl(t, tree_, inputs); });
+        for (const auto& hook : hooks_) guardedCall(t, [&] { hook->beforeControl(t, tree_, inputs); });
         // The controllers read the sample and command their inputs; the loop saturates.
         for (const bool additive : {false, true})
           for (const auto& c : controllers_) {
             if (c->additive() != additive) continue;
             const std::span<const int> out = c->outputs();
             const std::span<double> command(command_.data(), out.size());
-            c->update(measurement_, command);
+            guardedCall(t, [&] { c->update(measurement_, command); });
             for (std::size_t k = 0; k < out.size(); ++k)
               u_[out[k]] = additive ? u_[out[k]] + command[k] : command[k];
           }
@@ -280,7 +280,7 @@ RunSummary Simulation::run(const std::function<void(double)>& progress) {
         }
         plant_.setInput(u_);
         publishInputs();
-        for (const auto& hook : hooks_) callHook(t, [&] { hook->afterTick(t, tree_); });
+        for (const auto& hook : hooks_) guardedCall(t, [&] { hook->afterTick(t, tree_); });
       } catch (const InstrumentRangeError& e) {  // finite, but past what an instrument can read
         throw SimulationError(
             "at t = " + std::to_string(t) + " s: /q/" + e.joint() + " ran away (" + e.what() + ")", t);
@@ -312,7 +312,7 @@ RunSummary Simulation::run(const std::function<void(double)>& progress) {
     // A hook's last word is part of the run: an error in it leaves the log partial.
     const std::string reason = summary.stop_reason ? *summary.stop_reason : "completed";
     stopping = true;
-    for (const auto& hook : hooks_) callHook(t, [&] { hook->stop(reason); });
+    for (const auto& hook : hooks_) guardedCall(t, [&] { hook->stop(reason); });
   } catch (const std::exception& e) {
     if (!stopping) stopHooks(e.what());
     throw;

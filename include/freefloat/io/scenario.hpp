@@ -16,6 +16,7 @@
 #include "freefloat/io/urdf_loader.hpp"
 #include "freefloat/plant/instruments.hpp"
 #include "freefloat/plant/plant.hpp"
+#include "freefloat/script/scenario_script.hpp"
 #include "freefloat/sim/run_spec.hpp"
 
 namespace freefloat {
@@ -44,6 +45,8 @@ struct Scenario {
   /// The lab's (and the SR's) controllers (docs/scenario.md, `controller`), in file order;
   /// makeController binds each to the run. Empty when absent.
   std::vector<ControllerSpec> controllers;
+  /// The scenario's Lua script (`script`, docs/scripting.md); makeSimulation attaches it.
+  std::optional<ScriptSpec> script;
 };
 
 /// Loads SCENARIO.yaml with its includes, then applies each "key.path=value" override in

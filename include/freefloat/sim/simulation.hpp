@@ -43,9 +43,9 @@ class LimitError : public SimulationError {
   LimitEvent event_;
 };
 
-/// A run stopped by an error of one of its hooks (a script's "FILE.lua:LINE: message"); the
-/// tick it was raised in is not logged.
-class RunHookError : public SimulationError {
+/// A run stopped by an exception from code it calls each tick, a controller's or a hook's (a
+/// Lua script's "FILE.lua:LINE: message"); the tick it was raised in is not logged.
+class CallbackError : public SimulationError {
  public:
   using SimulationError::SimulationError;
 };
@@ -94,7 +94,7 @@ class Simulation {
   /// Runs from t = 0 to the spec's duration. `progress(t)` is called about every control tick
   /// (the caller throttles). Throws SimulationError when the run diverges, after logging the
   /// last good tick, LimitError at a limit event under on_limit: stop, after logging the tick
-  /// that crossed, and RunHookError when a hook throws; the log then stays at FILE.partial.
+  /// that crossed, and CallbackError when a controller or a hook throws; the log then stays at FILE.partial.
   /// A hook's stop request ends the run after the tick it was made in, complete.
   RunSummary run(const std::function<void(double)>& progress = {});
 
