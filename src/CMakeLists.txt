@@ -61,6 +61,7 @@ add_library(freefloat_scenario
   io/script_reader.cpp)
 target_include_directories(freefloat_scenario PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(freefloat_scenario PUBLIC freefloat_io freefloat_sim freefloat_control freefloat_script
-                                         PRIVATE yaml-cpp freefloat_warnings)
+                                         PRIVATE yaml-cpp ${LUA_LIBRARIES} freefloat_warnings)
+target_include_directories(freefloat_scenario SYSTEM PRIVATE ${LUA_INCLUDE_DIR})
 add_library(freefloat::scenario ALIAS freefloat_scenario)
 add_subdirectory(experiment)

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "freefloat/io/excitation_reader.hpp"
+#include "freefloat/io/script_reader.hpp"
 
 namespace freefloat {
 
@@ -19,8 +20,8 @@ std::string unknownName(const std::string& what, const std::string& name,
 
 std::vector<ExcitationSet> loadExcitationSets(const std::filesystem::path& file,
                                               std::span<const std::string> inputs,
-                                              std::span<const std::string> joints) {
-  const ConfigNode root = loadConfigFile(file);
+                                              std::span<const std::string> joints, std::uint64_t seed) {
+  const ConfigNode root = file.extension() == ".lua" ? generateSets(file, seed) : loadConfigFile(file);
   const ConfigReader top(root, "");
   top.expectKeys({"sets"});
   std::vector<ExcitationSet> sets;

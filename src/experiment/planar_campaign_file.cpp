@@ -15,9 +15,9 @@ PlanarCampaign loadPlanarCampaign(const std::filesystem::path& file, std::span<c
   ConfigNode root = loadConfigFile(file);
   for (const std::string& o : overrides) applyOverride(root, o);
   const ConfigReader r(root, "");
-  r.expectKeys({"name", "testbed", "space_robot", "sets", "model_error", "msr2", "duration", "control_period",
-                "integrator", "space_robot_frame", "platform_joints", "hil", "ff", "ff2", "servo",
-                "figures"});
+  r.expectKeys({"name", "testbed", "space_robot", "sets", "sets_seed", "model_error", "msr2", "duration",
+                "control_period", "integrator", "space_robot_frame", "platform_joints", "hil", "ff", "ff2",
+                "servo", "figures"});
   PlanarCampaign c;
   c.file = file;
   c.testbed = readPlant(r.at("testbed"));
@@ -103,7 +103,10 @@ PlanarCampaign loadPlanarCampaign(const std::filesystem::path& file, std::span<c
   std::vector<std::string> driven;
   driven.reserve(c.space_robot.drives.size());
   for (const DriveSpec& d : c.space_robot.drives) driven.push_back(d.joint);
-  c.sets = loadExcitationSets(c.sets_file, sr.inputNames(), driven);
+  // A generator's draws (sets: FILE.lua) repeat for its seed.
+  const auto seed = r.optional("sets_seed");
+  c.sets = loadExcitationSets(c.sets_file, sr.inputNames(), driven,
+                              seed ? static_cast<std::uint64_t>(seed->number(0, 9.0e15, "")) : 1);
   if (auto f = r.optional("figures")) {
     f->expectKeys({"low", "high"});
     const auto count = static_cast<double>(c.sets.size());

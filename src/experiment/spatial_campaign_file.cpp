@@ -33,9 +33,9 @@ SpatialCampaign loadSpatialCampaign(const std::filesystem::path& file,
   ConfigNode root = loadConfigFile(file);
   for (const std::string& o : overrides) applyOverride(root, o);
   const ConfigReader r(root, "");
-  r.expectKeys({"name", "testbed", "space_robot", "sets", "duration", "control_period", "integrator",
-                "space_robot_frame", "platform_joints", "start", "joint_gravity_compensation", "ff_tj",
-                "ff_os", "lab_model_error", "calibrate_at_rest", "servo", "figures"});
+  r.expectKeys({"name", "testbed", "space_robot", "sets", "sets_seed", "duration", "control_period",
+                "integrator", "space_robot_frame", "platform_joints", "start", "joint_gravity_compensation",
+                "ff_tj", "ff_os", "lab_model_error", "calibrate_at_rest", "servo", "figures"});
   SpatialCampaign c;
   c.file = file;
   c.testbed = readPlant(r.at("testbed"));
@@ -92,7 +92,10 @@ SpatialCampaign loadSpatialCampaign(const std::filesystem::path& file,
   std::vector<std::string> driven;
   driven.reserve(c.space_robot.drives.size());
   for (const DriveSpec& d : c.space_robot.drives) driven.push_back(d.joint);
-  c.sets = loadExcitationSets(c.sets_file, sr.inputNames(), driven);
+  // A generator's draws (sets: FILE.lua) repeat for its seed.
+  const auto seed = r.optional("sets_seed");
+  c.sets = loadExcitationSets(c.sets_file, sr.inputNames(), driven,
+                              seed ? static_cast<std::uint64_t>(seed->number(0, 9.0e15, "")) : 1);
   if (auto f = r.optional("figures")) {
     f->expectKeys({"set"});
     c.figure_set = static_cast<int>(f->at("set").number(1, static_cast<double>(c.sets.size()), "set number"));

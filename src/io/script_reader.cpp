@@ -3,6 +3,8 @@
 #include <climits>
 #include <cstdio>
 
+#include <lua.hpp>
+
 #include "freefloat/io/number_text.hpp"
 #include "freefloat/script/lua_controller.hpp"
 
@@ -68,6 +70,33 @@ ConfigNode toConfigNode(const ScriptValue& value, const ConfigSource& source) {
       break;
   }
   return n;
+}
+
+ConfigNode generateSets(const std::filesystem::path& file, std::uint64_t seed) {
+  LuaState lua;
+  lua_State* L = lua.get();
+  // Draws repeat for a seed: Lua 5.4's generator (xoshiro256**) seeded here, not by the clock.
+  lua_getglobal(L, "math");
+  lua_getfield(L, -1, "randomseed");
+  lua_remove(L, -2);
+  lua_pushinteger(L, static_cast<lua_Integer>(seed));
+  lua.call(1, 0);
+  lua.loadFile(file);
+  lua_createtable(L, 0, 1);
+  lua_pushinteger(L, static_cast<lua_Integer>(seed));
+  lua_setfield(L, -2, "seed");
+  lua.call(1, 1);
+  ScriptValue sets = toScriptValue(L, -1, file.string() + ": what it returns");
+  lua_settop(L, 0);
+  if (sets.kind == ScriptValue::Kind::List) {
+    ScriptValue document;
+    document.kind = ScriptValue::Kind::Map;
+    document.entries.push_back({"sets", std::move(sets)});
+    sets = std::move(document);
+  }
+  if (sets.kind != ScriptValue::Kind::Map)
+    throw ScriptError(file.string() + ": returns no sets; expected a list of sets, or {sets = {...}}");
+  return toConfigNode(sets, ConfigSource(file.string()));
 }
 
 namespace {

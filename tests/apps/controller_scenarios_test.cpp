@@ -1,6 +1,7 @@
 // Every controller kind from a scenario file (tests/scenarios/), run as a user runs it:
 // force feedback with the type-2 loops, the SR's joint servo, HIL tracking of a logged
-// free-floating run, and the spatial laws with the SR's joints compensated for gravity.
+// free-floating run, the spatial laws with the SR's joints compensated for gravity, and FF PID
+// written in Lua against the C++ one.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -127,6 +128,53 @@ TEST(ControllerScenarios, SpatialForceFeedbackHoldsTheSrBothWays) {
     for (const char* axis : {"ft_x", "ft_y", "ft_z"})
       EXPECT_LT(std::abs(finalValue(j, std::string("/q/") + axis)), 1e-3) << file;
   }
+}
+
+// scenarios/planar_testbed_lua.yaml's Lua FF PID computes what control/force_feedback.cpp does in
+// the same order: the logs differ by rounding only (the C++ build may fuse multiply-adds, the
+// Lua interpreter does not), 3e-14 at most over 5 s, in a closed loop that does not amplify it.
+TEST(ControllerScenarios, LuaForceFeedbackGivesTheLogOfTheCppController) {
+  const fs::path dir = fs::temp_directory_path() / "freefloat_lua_ff";
+  fs::create_directories(dir);
+  const std::string scenario =
+      std::string(FREEFLOAT_SOURCE_DIR) + "/scenarios/planar_testbed_lua.yaml --quiet";
+  const CommandResult lua =
+      runFreefloat("run " + scenario + " --duration 2 --log " + (dir / "lua.csv").string());
+  ASSERT_EQ(lua.status, 0) << lua.out;
+  EXPECT_THAT(lua.out, HasSubstr("emulation_watch: completed; peak SR momentum"));
+  const CommandResult cpp =
+      runFreefloat("run " + scenario + " --duration 2 --log " + (dir / "cpp.csv").string() +
+                   " --set 'controller=~' --set 'controller.force_feedback={force: {kp: 0.1, ki: 1500, "
+                   "input_filter: 0.02}, "
+                   "torque: {kp: 4, ki: 1200}}'");
+  ASSERT_EQ(cpp.status, 0) << cpp.out;
+  const auto a = readLog(dir / "lua.csv"), b = readLog(dir / "cpp.csv");
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_TRUE(a.contains("/controller/ff/force_inertial/x") && a.contains("/u/voltage/rp_x"));
+  for (const auto& [name, column] : a) {
+    ASSERT_TRUE(b.contains(name)) << name;
+    ASSERT_EQ(column.size(), 2001u) << name;
+    for (std::size_t k = 0; k < column.size(); ++k)
+      ASSERT_NEAR(column[k], b.at(name)[k], 1e-12) << name << " at row " << k;
+  }
+  fs::remove_all(dir);
+}
+
+// A Lua error stops the run at its tick, names the script's line, and keeps the log.
+TEST(ControllerScenarios, ALuaErrorStopsTheRunWithItsFileAndLine) {
+  const fs::path dir = fs::temp_directory_path() / "freefloat_lua_error";
+  fs::create_directories(dir);
+  std::ofstream(dir / "fail.lua") << "function on_tick(t)\n  if t >= 0.02 then error('bad tick') end\nend\n";
+  const CommandResult r =
+      runFreefloat("run " + std::string(FREEFLOAT_SOURCE_DIR) +
+                   "/scenarios/planar_testbed.yaml --quiet --set script=" + (dir / "fail.lua").string() +
+                   " --log " + (dir / "log.csv").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.out, HasSubstr("freefloat run: stopped at t = 0.02 s by an error: "));
+  EXPECT_THAT(r.out, HasSubstr("fail.lua:2: bad tick"));
+  EXPECT_THAT(r.out, HasSubstr("log.csv.partial"));
+  EXPECT_EQ(readLog(dir / "log.csv.partial").at("time").size(), 20u);  // t = 0 .. 0.019
+  fs::remove_all(dir);
 }
 
 TEST(ControllerScenarios, AnUnknownKindNamesTheKinds) {

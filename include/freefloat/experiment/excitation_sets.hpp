@@ -3,6 +3,7 @@
 // run, the same free-floating and on the testbed: excitations on its inputs (arm and wheel
 // voltages, thrusts) and, for the tracking tests, targets for its own joint servo. The file
 // format is in docs/campaign.md.
+#include <cstdint>
 #include <filesystem>
 #include <span>
 #include <string>
@@ -29,9 +30,10 @@ struct ExcitationSet {
 
 /// Reads a sets file. `inputs` are the SR's input names and `joints` its driven joints: a set
 /// that names another, or both excites and targets one joint, is a ConfigError naming file,
-/// line and key, raised before anything runs.
+/// line and key, raised before anything runs. A FILE.lua generates the sets (io's generateSets,
+/// docs/scripting.md) with `seed`.
 std::vector<ExcitationSet> loadExcitationSets(const std::filesystem::path& file,
                                               std::span<const std::string> inputs,
-                                              std::span<const std::string> joints);
+                                              std::span<const std::string> joints, std::uint64_t seed = 1);
 
 }  // namespace freefloat
