@@ -47,3 +47,8 @@ target_link_libraries(freefloat_integrator_study PRIVATE freefloat_scenario free
 add_executable(freefloat_campaign_bench campaign_bench.cpp)
 target_compile_definitions(freefloat_campaign_bench PRIVATE FREEFLOAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(freefloat_campaign_bench PRIVATE freefloat_experiment benchmark::benchmark freefloat_warnings)
+
+# freefloat_script_bench: a Lua controller's cost per tick beside the C++ one (docs/benchmarks.md).
+add_executable(freefloat_script_bench script_bench.cpp)
+target_compile_definitions(freefloat_script_bench PRIVATE FREEFLOAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(freefloat_script_bench PRIVATE freefloat_script benchmark::benchmark freefloat_warnings)

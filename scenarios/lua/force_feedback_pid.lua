@@ -5,6 +5,7 @@
 -- agree to rounding (scenarios/planar_testbed_lua.yaml; docs/scripting.md).
 local params, context = ...
 local period = context.period
+local cos, sin, min, max = math.cos, math.sin, math.min, math.max  -- locals: no table look-up per tick
 
 local joints = params.platform_joints or {"rp_x", "rp_y", "rp_psi"}
 local inputs = {"V:" .. joints[1], "V:" .. joints[2], "V:" .. joints[3]}
@@ -16,7 +17,7 @@ assert(psi_encoder, "no encoder on " .. joints[3] .. " (the scenario's instrumen
 local function pid(gains, input)
   local kp, ki, kd = gains.kp or 0, gains.ki or 0, gains.kd or 0
   local tf = gains.derivative_filter or 0
-  local min, max = context.input[input].min, context.input[input].max
+  local lo, hi = context.input[input].min, context.input[input].max
   local integral, derivative, previous, first = 0, 0, 0, true
   local channel = {}
   function channel.update(e)
@@ -28,8 +29,8 @@ local function pid(gains, input)
     previous = e
     local candidate = integral + ki * e * period
     local u = kp * e + candidate + derivative
-    if (u < max or e < 0) and (u > min or e > 0) then integral = candidate end
-    return math.min(math.max(kp * e + integral + derivative, min), max)
+    if (u < hi or e < 0) and (u > lo or e > 0) then integral = candidate end
+    return min(max(kp * e + integral + derivative, lo), hi)
   end
   function channel.reset()
     integral, derivative, previous, first = 0, 0, 0, true
@@ -47,6 +48,7 @@ local tare_samples = params.tare or 0
 local ticks, first = 0, true
 local tare = {0, 0, 0}        -- F_x, F_y, tau_z at rest
 local filtered = {0, 0, 0, 0, 0, 0}
+local reading = {0, 0, 0, 0, 0, 0}  -- reused: a tick allocates nothing
 
 local controller = {
   outputs = inputs,
@@ -70,7 +72,8 @@ function controller.update(m, u, s)
     s[1], s[2], s[3] = 0, 0, 0
     return
   end
-  local reading = {w[1] - tare[1], w[2] - tare[2], w[3], w[4], w[5], w[6] - tare[3]}
+  reading[1], reading[2], reading[3] = w[1] - tare[1], w[2] - tare[2], w[3]
+  reading[4], reading[5], reading[6] = w[4], w[5], w[6] - tare[3]
   if first then
     for k = 1, 6 do filtered[k] = reading[k] end
     first = false
@@ -81,7 +84,7 @@ function controller.update(m, u, s)
   end
   -- III.34: the in-plane force into the inertial frame, psi_RP from the encoder.
   local psi = m.encoders[psi_encoder]
-  local c, sn = math.cos(psi), math.sin(psi)
+  local c, sn = cos(psi), sin(psi)
   local fx = c * filtered[1] - sn * filtered[2]
   local fy = sn * filtered[1] + c * filtered[2]
   local tz = filtered[6]
