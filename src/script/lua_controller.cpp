@@ -18,7 +18,7 @@ void pushContext(lua_State* L, const ControlContext& c) {
     lua_newtable(L);
     lua_pushstring(L, c.inputs[k].c_str());
     lua_setfield(L, -2, "name");
-    lua_pushinteger(L, static_cast<lua_Integer>(k + 1));
+    lua_pushinteger(L, static_cast<lua_Integer>(k) + 1);
     lua_setfield(L, -2, "index");
     lua_pushnumber(L, c.input_min[k]);
     lua_setfield(L, -2, "min");
@@ -26,17 +26,17 @@ void pushContext(lua_State* L, const ControlContext& c) {
     lua_setfield(L, -2, "max");
     lua_pushvalue(L, -1);
     lua_setfield(L, -3, c.inputs[k].c_str());
-    lua_rawseti(L, -3, static_cast<lua_Integer>(k + 1));
+    lua_rawseti(L, -3, static_cast<lua_Integer>(k) + 1);
   }
   lua_setfield(L, -3, "input");
   lua_setfield(L, -2, "inputs");
   lua_createtable(L, static_cast<int>(c.encoders.size()), 0);  // encoders
   lua_newtable(L);                                             // encoder
   for (std::size_t k = 0; k < c.encoders.size(); ++k) {
-    lua_pushinteger(L, static_cast<lua_Integer>(k + 1));
+    lua_pushinteger(L, static_cast<lua_Integer>(k) + 1);
     lua_setfield(L, -2, c.encoders[k].c_str());
     lua_pushstring(L, c.encoders[k].c_str());
-    lua_rawseti(L, -3, static_cast<lua_Integer>(k + 1));
+    lua_rawseti(L, -3, static_cast<lua_Integer>(k) + 1);
   }
   lua_setfield(L, -3, "encoder");
   lua_setfield(L, -2, "encoders");
@@ -167,13 +167,13 @@ void LuaController::update(const Measurement& m, std::span<double> command) {
   lua_rawgeti(L, LUA_REGISTRYINDEX, u_);
   for (std::size_t k = 0; k < outputs_.size(); ++k) {  // an output left unset is an error, not the last value
     lua_pushnil(L);
-    lua_rawseti(L, -2, static_cast<lua_Integer>(k + 1));
+    lua_rawseti(L, -2, static_cast<lua_Integer>(k) + 1);
   }
   lua_rawgeti(L, LUA_REGISTRYINDEX, s_);
   lua_.call(3, 0);
   lua_rawgeti(L, LUA_REGISTRYINDEX, u_);
   for (std::size_t k = 0; k < outputs_.size(); ++k) {
-    if (lua_rawgeti(L, -1, static_cast<lua_Integer>(k + 1)) != LUA_TNUMBER) {
+    if (lua_rawgeti(L, -1, static_cast<lua_Integer>(k) + 1) != LUA_TNUMBER) {
       const std::string got = luaL_typename(L, -1);
       lua_settop(L, 0);
       lua_rawgeti(L, LUA_REGISTRYINDEX, update_);
@@ -189,7 +189,7 @@ void LuaController::update(const Measurement& m, std::span<double> command) {
   if (values_.empty()) return;
   lua_rawgeti(L, LUA_REGISTRYINDEX, s_);
   for (std::size_t k = 0; k < values_.size(); ++k) {
-    lua_rawgeti(L, -1, static_cast<lua_Integer>(k + 1));
+    lua_rawgeti(L, -1, static_cast<lua_Integer>(k) + 1);
     values_[k] = lua_type(L, -1) == LUA_TNUMBER ? lua_tonumber(L, -1) : 0.0;
     lua_pop(L, 1);
   }

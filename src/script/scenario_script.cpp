@@ -180,7 +180,7 @@ void openApi(State& s) {
   lua_createtable(L, static_cast<int>(s.context.inputs.size()), 0);
   for (std::size_t k = 0; k < s.context.inputs.size(); ++k) {
     lua_pushstring(L, s.context.inputs[k].c_str());
-    lua_rawseti(L, -2, static_cast<lua_Integer>(k + 1));
+    lua_rawseti(L, -2, static_cast<lua_Integer>(k) + 1);
   }
   lua_setfield(L, -2, "inputs");
   lua_pushnumber(L, s.context.period);

@@ -26,7 +26,7 @@ void pushScriptValue(lua_State* L, const ScriptValue& value) {
       lua_createtable(L, static_cast<int>(value.items.size()), 0);
       for (std::size_t k = 0; k < value.items.size(); ++k) {
         pushScriptValue(L, value.items[k]);
-        lua_rawseti(L, -2, static_cast<lua_Integer>(k + 1));
+        lua_rawseti(L, -2, static_cast<lua_Integer>(k) + 1);
       }
       return;
     case ScriptValue::Kind::Map:

@@ -223,7 +223,9 @@ void Simulation::stopHooks(const std::string& reason) noexcept {
   for (const auto& hook : hooks_) {
     try {
       hook->stop(reason);
-    } catch (...) {  // the run already has its outcome
+      // The run already failed: its own error is the one to report.
+      // NOLINTNEXTLINE(bugprone-empty-catch)
+    } catch (...) {
     }
   }
 }

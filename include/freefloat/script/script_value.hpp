@@ -16,7 +16,7 @@ struct ScriptValue {
   bool boolean = false;
   double number = 0.0;
   std::string string;
-  std::vector<ScriptValue> items;                            ///< List
+  std::vector<ScriptValue> items;    ///< List
   std::vector<ScriptEntry> entries;  ///< Map, in order
 };
 
