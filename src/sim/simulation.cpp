@@ -232,7 +232,7 @@ void Simulation::stopHooks(const std::string& reason) noexcept {
 
 namespace {
 
-// A controller's or a hook's exception as the run's: the time it was raised at, the hook's own message.
+// A controller's or a hook's exception as the run's: the time it was raised at, its own message.
 template <class F>
 void guardedCall(double t, F&& f) {
   try {
@@ -246,6 +246,42 @@ void guardedCall(double t, F&& f) {
 
 }  // namespace
 
+void Simulation::controlTick(double t) {
+  const std::span<double> inputs(u_.data(), static_cast<std::size_t>(u_.size()));
+  for (std::size_t k = 0; k < spec_.inputs.size(); ++k) inputs[k] = spec_.inputs[k].excitation.at(t);
+  try {
+    measure(t);
+    publishState(t);
+    for (const auto& hook : hooks_) guardedCall(t, [&] { hook->beforeControl(t, tree_, inputs); });
+    // The controllers read the sample and command their inputs; the loop saturates.
+    for (const bool additive : {false, true})
+      for (const auto& c : controllers_) {
+        if (c->additive() != additive) continue;
+        const std::span<const int> out = c->outputs();
+        const std::span<double> command(command_.data(), out.size());
+        guardedCall(t, [&] { c->update(measurement_, command); });
+        for (std::size_t k = 0; k < out.size(); ++k)
+          inputs[out[k]] = additive ? inputs[out[k]] + command[k] : command[k];
+      }
+    commanded_ = u_;
+    for (std::size_t k = 0; k < spec_.inputs.size(); ++k)
+      inputs[k] = std::clamp(inputs[k], spec_.inputs[k].min, spec_.inputs[k].max);
+    plant_.setInput(u_);
+    publishInputs();
+    for (const auto& hook : hooks_) guardedCall(t, [&] { hook->afterTick(t, tree_); });
+  } catch (const InstrumentRangeError& e) {  // finite, but past what an instrument can read
+    throw SimulationError(
+        "at t = " + std::to_string(t) + " s: /q/" + e.joint() + " ran away (" + e.what() + ")", t);
+  }
+  for (int k = 0; k < tree_.size(); ++k)
+    if (!std::isfinite(tree_.value({k})))
+      throw SimulationError("at t = " + std::to_string(t) + " s: " + tree_.path({k}) + " is not finite", t);
+  if (std::abs(tree_.value(total_)) > spec_.simulation.max_energy)
+    throw SimulationError("at t = " + std::to_string(t) + " s: /energy/total = " +
+                              std::to_string(tree_.value(total_)) + " J is past simulation.max_energy",
+                          t);
+}
+
 RunSummary Simulation::run(const std::function<void(double)>& progress) {
   const double h = spec_.simulation.control_period;
   const long ticks = std::lround(spec_.simulation.duration / h);
@@ -253,48 +289,12 @@ RunSummary Simulation::run(const std::function<void(double)>& progress) {
   RunSummary summary;
   double t = 0.0;
   long n = 0;
-  const std::span<double> inputs(u_.data(), static_cast<std::size_t>(u_.size()));
   bool stopping = false;  // the hooks' stop() is under way
   try {
     for (const auto& hook : hooks_) guardedCall(t, [&] { hook->start(tree_); });
     for (;; ++n) {
       t = static_cast<double>(n) * h;  // counted, not summed
-      for (std::size_t k = 0; k < spec_.inputs.size(); ++k)
-        u_[static_cast<Eigen::Index>(k)] = spec_.inputs[k].excitation.at(t);
-      try {
-        measure(t);
-        publishState(t);
-        for (const auto& hook : hooks_) guardedCall(t, [&] { hook->beforeControl(t, tree_, inputs); });
-        // The controllers read the sample and command their inputs; the loop saturates.
-        for (const bool additive : {false, true})
-          for (const auto& c : controllers_) {
-            if (c->additive() != additive) continue;
-            const std::span<const int> out = c->outputs();
-            const std::span<double> command(command_.data(), out.size());
-            guardedCall(t, [&] { c->update(measurement_, command); });
-            for (std::size_t k = 0; k < out.size(); ++k)
-              u_[out[k]] = additive ? u_[out[k]] + command[k] : command[k];
-          }
-        commanded_ = u_;
-        for (std::size_t k = 0; k < spec_.inputs.size(); ++k) {
-          const InputSpec& in = spec_.inputs[k];
-          u_[static_cast<Eigen::Index>(k)] = std::clamp(u_[static_cast<Eigen::Index>(k)], in.min, in.max);
-        }
-        plant_.setInput(u_);
-        publishInputs();
-        for (const auto& hook : hooks_) guardedCall(t, [&] { hook->afterTick(t, tree_); });
-      } catch (const InstrumentRangeError& e) {  // finite, but past what an instrument can read
-        throw SimulationError(
-            "at t = " + std::to_string(t) + " s: /q/" + e.joint() + " ran away (" + e.what() + ")", t);
-      }
-      for (int k = 0; k < tree_.size(); ++k)
-        if (!std::isfinite(tree_.value({k})))
-          throw SimulationError("at t = " + std::to_string(t) + " s: " + tree_.path({k}) + " is not finite",
-                                t);
-      if (std::abs(tree_.value(total_)) > spec_.simulation.max_energy)
-        throw SimulationError("at t = " + std::to_string(t) + " s: /energy/total = " +
-                                  std::to_string(tree_.value(total_)) + " J is past simulation.max_energy",
-                              t);
+      controlTick(t);
       const int crossed = limits_->check(t, q_, v_, commanded_);
       if (log_) log_->sample(t);
       if (crossed > 0 && spec_.simulation.on_limit == SimulationSpec::OnLimit::Stop)

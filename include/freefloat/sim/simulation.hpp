@@ -106,6 +106,9 @@ class Simulation {
   PropertyBlock addBlock(const std::string& prefix, const std::vector<std::string>& names,
                          const std::vector<std::string>& units);
   void measure(double t);
+  // One control tick at t: excitation, instruments, hooks, controllers, saturation, publishing,
+  // and the divergence checks (SimulationError).
+  void controlTick(double t);
   void publishState(double t);
   void publishInputs();
   // Every hook's stop(reason); what they throw is not the run's outcome.
