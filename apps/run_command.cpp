@@ -13,6 +13,7 @@
 #include "freefloat/io/scenario.hpp"
 #include "freefloat/io/scenario_simulation.hpp"
 #include "freefloat/io/urdf_writer.hpp"
+#include "freefloat/script/lua_controller.hpp"
 #include "freefloat/sim/simulation.hpp"
 #include "progress.hpp"
 
@@ -87,6 +88,7 @@ std::string describeControllers(const Scenario& s) {
       name = sff->config.law == SpatialForceFeedbackConfig::Law::OperationalSpace
                  ? "spatial_force_feedback (operational space, FF-OS)"
                  : "spatial_force_feedback (transpose Jacobian, FF-TJ)";
+    if (const auto* lua = spec.configAs<LuaControllerConfig>()) name = "lua (" + lua->file.string() + ")";
     out += (out.empty() ? "" : ", ") + name;
   }
   return out.empty() ? "none" : out;
@@ -168,10 +170,11 @@ int validateCommand(std::span<const std::string> args) {
               << (s.plant.sensor_joints.empty() ? std::string("no")
                                                 : std::to_string(s.plant.sensor_joints.size()) + "-axis")
               << " sensor\n"
-              << "  controller " << describeControllers(s) << "\n  run " << s.run.simulation.duration
-              << " s, control period " << s.run.simulation.control_period << " s, "
-              << toString(s.run.simulation.integrator.kind) << " step " << s.run.simulation.integrator.step
-              << " s\n"
+              << "  controller " << describeControllers(s) << "\n"
+              << (s.script ? "  script " + s.script->file.string() + "\n" : std::string()) << "  run "
+              << s.run.simulation.duration << " s, control period " << s.run.simulation.control_period
+              << " s, " << toString(s.run.simulation.integrator.kind) << " step "
+              << s.run.simulation.integrator.step << " s\n"
               << "  " << sim.properties().size() << " signals";
     if (!s.run.log.file.empty())
       std::cout << "; log " << s.run.log.file << " every " << s.run.log.period << " s";

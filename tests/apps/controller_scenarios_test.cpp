@@ -160,6 +160,16 @@ TEST(ControllerScenarios, LuaForceFeedbackGivesTheLogOfTheCppController) {
   fs::remove_all(dir);
 }
 
+TEST(ControllerScenarios, ValidateNamesTheLuaControllerAndScript) {
+  const CommandResult r =
+      runFreefloat("validate " + std::string(FREEFLOAT_SOURCE_DIR) + "/scenarios/planar_testbed_lua.yaml");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("controller lua ("));
+  EXPECT_THAT(r.out, HasSubstr("lua/force_feedback_pid.lua)"));
+  EXPECT_THAT(r.out, HasSubstr("script "));
+  EXPECT_THAT(r.out, HasSubstr("lua/emulation_watch.lua"));
+}
+
 // A Lua error stops the run at its tick, names the script's line, and keeps the log.
 TEST(ControllerScenarios, ALuaErrorStopsTheRunWithItsFileAndLine) {
   const fs::path dir = fs::temp_directory_path() / "freefloat_lua_error";
