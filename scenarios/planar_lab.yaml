@@ -26,11 +26,12 @@ controller:
     force:  {kp: 0.1, ki: 1500, input_filter: 0.02}   # ki 1200 go unstable with it, as do kp 1 or ki 200
     torque: {kp: 0.25, ki: 100}
     com:    {kp: 1000, ki: 0, kd: 0, mass: 0, height: 0}   # V/m; 300 leaves 14 cm of drift in 20 s, 3000 goes unstable
-inputs:                        # the arm, 1-2 rad/s; below ~1.3 V the MX-28's friction holds it, so it
-                               # stays still through the 0.2 s tare
-  V:sr_joint1: {min: -12, max: 12, excitation: {sine: {amplitude: 3, omega: 1.0}}}
-  V:sr_joint2: {min: -12, max: 12, excitation: {sine: {amplitude: 2.5, omega: 1.5}}}
-  V:sr_joint3: {min: -12, max: 12, excitation: {sine: {amplitude: 2, omega: 2.0}}}
+inputs:                        # the arm, 1-2 rad/s, from 0.3 s: the 0.2 s tare sees the SR at rest (a tare
+                               # that overlapped the arm's first motion learnt its reaction as an offset,
+                               # and the yaw loop then spun the SR up: docs/campaign.md)
+  V:sr_joint1: {min: -12, max: 12, excitation: {sine: {amplitude: 3, omega: 1.0, start: 0.3}}}
+  V:sr_joint2: {min: -12, max: 12, excitation: {sine: {amplitude: 2.5, omega: 1.5, start: 0.3}}}
+  V:sr_joint3: {min: -12, max: 12, excitation: {sine: {amplitude: 2, omega: 2.0, start: 0.3}}}
   V:rp_x: {min: -48, max: 48}
   V:rp_y: {min: -48, max: 48}
   V:rp_psi: {min: -48, max: 48}
@@ -40,8 +41,8 @@ simulation:
   integrator: dopri5
   rtol: 1.0e-6
   atol: 1.0e-8
-  on_limit: warn               # the SR's yaw winds the rotary axis onto its two-turn stop at ~18 s
-                               # (docs/campaign.md): the run goes on and says so at the end
+  on_limit: warn               # pure FF drifts onto the rails' end stops (docs/campaign.md): the run
+                               # goes on and says so at the end
 log:
   file: planar_lab.csv
   period: 0.01

@@ -12,7 +12,7 @@ Excitation readExcitation(const ConfigReader& r) {
   if (auto c = r.optional("constant")) {
     e.value = c->number();
   } else if (auto s = r.optional("sine")) {
-    s->expectKeys({"amplitude", "frequency", "omega", "phase", "offset"});
+    s->expectKeys({"amplitude", "frequency", "omega", "phase", "offset", "start"});
     e.kind = Excitation::Kind::Sine;
     e.amplitude = s->at("amplitude").number();
     const auto f = s->optional("frequency"), w = s->optional("omega");
@@ -21,6 +21,7 @@ Excitation readExcitation(const ConfigReader& r) {
     e.frequency = f ? f->nonNegative("Hz") : w->nonNegative("rad/s") / (2.0 * std::numbers::pi);
     if (auto p = s->optional("phase")) e.phase = p->number();
     if (auto o = s->optional("offset")) e.offset = o->number();
+    if (auto t0 = s->optional("start")) e.start = t0->nonNegative("s");
   } else {
     const ConfigReader st = r.at("step");
     st.expectKeys({"time", "value", "initial"});

@@ -114,16 +114,17 @@ TEST(CampaignPhysics, TheLabRunsRegulatorsHoldTheCentreOfMass) {
       EXPECT_NEAR(documented[r][k], run[keys[k]].get<double>(), 0.05 * run[keys[k]].get<double>())
           << "docs/campaign.md, 20 s, " << run["name"] << ": " << keys[k];
   }
-  // The leaked weight pushes pure FF onto the rails' end stops (0.2 m, 0.16 m: it drifted a
-  // metre in 20 s before they were enforced), and the report says so; as docs/campaign.md says,
-  // every variant winds the rotary axis onto its two-turn stop.
+  // The leaked weight pushes pure FF onto a rail's end stop (0.16 m in y: it drifted a metre in
+  // 20 s before the stops were enforced), and the report says so. No variant winds the rotary
+  // axis onto its stop: the tare sees the SR at rest (docs/campaign.md), where one that overlapped
+  // the arm's first motion spun the SR up by its learnt offset, to the stop in 17-19 s.
   const auto warned = [&](std::size_t run, const std::string& what) {
     for (const auto& w : j["runs"][run]["warnings"])
       if (w.get<std::string>().find(what) != std::string::npos) return true;
     return false;
   };
-  EXPECT_TRUE(warned(0, "/q/rp_x = -0.2")) << j["runs"][0]["warnings"];
-  for (std::size_t r = 0; r < 3; ++r) EXPECT_TRUE(warned(r, "/q/rp_psi = 6.28")) << j["runs"][r]["warnings"];
+  EXPECT_TRUE(warned(0, "/q/rp_y = -0.16")) << j["runs"][0]["warnings"];
+  for (std::size_t r = 0; r < 3; ++r) EXPECT_FALSE(warned(r, "/q/rp_psi")) << j["runs"][r]["warnings"];
   const double pure = j["runs"][0]["com_drift_final"].get<double>();
   EXPECT_GT(pure, 0.15);
   EXPECT_LT(j["runs"][1]["com_drift_final"].get<double>(), 0.5 * pure);

@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -64,6 +65,28 @@ TEST(Scenario, ShippedScenariosBuildTheShippedPlants) {
   EXPECT_NEAR(re65.motor.coulomb_friction, 0.123 * 0.289, 1e-15);  // the 0.289 A no-load current
   EXPECT_EQ(tb.plant.sensor_joints, (std::vector<std::string>{"ft_x", "ft_y", "ft_rz"}));
   EXPECT_EQ(tb.run.inputs[0].name, "V:rp_x");  // the URDF's order, whatever the include order
+}
+
+// A sine that starts late is 0 before its start and begins at its phase (the lab's arm, after the tare).
+TEST(Scenario, ASineStartsAtItsStart) {
+  const Scenario s = loadScenarioString(
+      "include: planar_testbed.yaml\n"
+      "inputs: {V:sr_joint3: {excitation: {sine: {amplitude: 3, omega: 2, phase: 0.5, offset: 1, start: "
+      "0.3}}}}\n",
+      "inline.yaml", source("scenarios"));
+  const auto input = std::find_if(s.run.inputs.begin(), s.run.inputs.end(),
+                                  [](const InputSpec& in) { return in.name == "V:sr_joint3"; });
+  ASSERT_NE(input, s.run.inputs.end());
+  const Excitation& e = input->excitation;
+  EXPECT_EQ(e.at(0.0), 0.0);
+  EXPECT_EQ(e.at(0.2999), 0.0);
+  EXPECT_DOUBLE_EQ(e.at(0.3), 1.0 + 3.0 * std::sin(0.5));
+  EXPECT_NEAR(e.at(1.3), 1.0 + 3.0 * std::sin(2.0 * 1.0 + 0.5), 1e-14);
+  EXPECT_THROW((void)loadScenarioString(
+                   "include: planar_testbed.yaml\n"
+                   "inputs: {V:sr_joint3: {excitation: {sine: {amplitude: 3, omega: 2, start: -1}}}}\n",
+                   "inline.yaml", source("scenarios")),
+               ConfigError);
 }
 
 TEST(Scenario, TheSpatialPlantFileBuildsTheSpatialTestbed) {

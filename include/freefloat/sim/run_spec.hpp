@@ -9,12 +9,13 @@
 
 namespace freefloat {
 
-/// An input's excitation: u(t) = offset + amplitude sin(2π f t + phase) (sine), value for
-/// t ≥ time else initial (step), or value (constant).
+/// An input's excitation: u(t) = offset + amplitude sin(2π f (t − start) + phase) from `start`
+/// on and 0 before it (sine), value for t ≥ time else initial (step), or value (constant).
 struct Excitation {
   enum class Kind { Constant, Sine, Step };
   Kind kind = Kind::Constant;
   double value = 0.0, amplitude = 0.0, frequency = 0.0, phase = 0.0, offset = 0.0, time = 0.0, initial = 0.0;
+  double start = 0.0;  ///< s: a sine's first instant (a lab tares the sensor before the SR moves)
   [[nodiscard]] double at(double t) const;
 };
 
