@@ -270,7 +270,11 @@ void writePlanarLabReport(const PlanarLab& lab, const std::vector<LabRun>& runs,
     });
     for (std::size_t i = 0; i < order.size(); ++i) {
       const std::size_t k = order[i];
-      gp << (i ? ", " : "") << "'lab_figure_" << k + 1 << ".csv' using 1:" << panels[p].column << " "
+      // On the log axis a drift below its 0.1 mm floor (a short run, the SR still at rest) is
+      // drawn on the floor: gnuplot fails on a plot whose every point is outside its range.
+      const std::string column = std::to_string(panels[p].column);
+      gp << (i ? ", " : "") << "'lab_figure_" << k + 1
+         << ".csv' using 1:" << (last ? "($" + column + " > 1e-4 ? $" + column + " : 1e-4)" : column) << " "
          << experiment_detail::lineStyle(styles[k % styles.size()]) << " title "
          << experiment_detail::quoted(runs[k].name);
     }

@@ -296,8 +296,10 @@ RunSummary Simulation::run(const std::function<void(double)>& progress) {
       t = static_cast<double>(n) * h;  // counted, not summed
       controlTick(t);
       const int crossed = limits_->check(t, q_, v_, commanded_);
-      if (log_) log_->sample(t);
-      if (crossed > 0 && spec_.simulation.on_limit == SimulationSpec::OnLimit::Stop)
+      const bool stop_here = crossed > 0 && spec_.simulation.on_limit == SimulationSpec::OnLimit::Stop;
+      // The tick that crossed is logged even between log times: the log ends where the error says.
+      if (log_ && !log_->sample(t) && stop_here) log_->log(t);
+      if (stop_here)
         throw LimitError(limits_->events()[limits_->events().size() - static_cast<std::size_t>(crossed)]);
       if (progress) progress(t);
       for (const auto& hook : hooks_)

@@ -113,7 +113,7 @@ TEST(CampaignCommand, LabRunWritesItsTableSeriesAndFigure) {
     EXPECT_EQ(figure.substr(0, figure.find('\n')),
               "time[s],fx[N],fy[N],tz[N.m],com_x[m],com_y[m],com_speed[m/s],com_drift[m]");
   }
-  EXPECT_THAT(fileText(dir / "lab_figure.gp"), HasSubstr("'lab_figure_1.csv' using 1:8"));
+  EXPECT_THAT(fileText(dir / "lab_figure.gp"), HasSubstr("'lab_figure_1.csv' using 1:($8 > 1e-4"));
   fs::remove_all(dir);
 }
 

@@ -104,7 +104,7 @@ TEST(RunCommand, AnUnstableEmulationStopsAtTheSensorsOverloadAndKeepsItsLog) {
   const auto log = std::filesystem::temp_directory_path() / "freefloat_run_overload.csv";
   std::filesystem::remove(log.string() + ".partial");
   const std::string unstable = "run " + scenario("planar_lab.yaml") +
-                               " --set controller.force_feedback.torque.kp=4 --duration 0.6 --quiet";
+                               " --set controller.force_feedback.torque.kp=4 --duration 1 --quiet";
   const CommandResult r = runFreefloat(unstable + " --set simulation.on_limit=stop --log " + log.string());
   EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_THAT(r.out, HasSubstr("stopped at a limit at t = "));
