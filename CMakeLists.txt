@@ -15,6 +15,7 @@ option(FREEFLOAT_BUILD_DOC_EXAMPLES "Build and test the README's and docs/' C++ 
 option(FREEFLOAT_BUILD_BENCH "Build the Google Benchmark programs (needs libmujoco-dev)" ON)
 option(FREEFLOAT_WERROR "Treat warnings in the project's own code as errors" ON)
 option(FREEFLOAT_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang; the `fuzz` preset)" OFF)
+option(FREEFLOAT_BUILD_PYTHON "Build the Python module (python/, pybind11; docs/python.md)" ON)
 set(FREEFLOAT_SANITIZE "" CACHE STRING "Sanitizers for every target: 'address,undefined' or 'thread'")
 include(GNUInstallDirs)
 
@@ -46,6 +47,10 @@ target_compile_options(freefloat_tuning INTERFACE
   $<$<CONFIG:Release>:-O3>
   $<$<BOOL:${FREEFLOAT_NATIVE}>:-march=native>)
 
+# The Python module is a shared object that links the static libraries: they must be PIC.
+if(FREEFLOAT_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 add_subdirectory(src)
 add_subdirectory(apps)
 # `cmake --install`: libraries, headers, the binary, its data and freefloatConfig.cmake.
@@ -64,4 +69,7 @@ if(FREEFLOAT_BUILD_BENCH)
 endif()
 if(FREEFLOAT_BUILD_FUZZ)
   add_subdirectory(fuzz)
+endif()
+if(FREEFLOAT_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()

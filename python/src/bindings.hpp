@@ -1,0 +1,14 @@
+#pragma once
+// The parts of the Python module, one concept a file; module.cpp calls each once.
+#include <pybind11/pybind11.h>
+
+namespace freefloat::python {
+
+namespace py = pybind11;
+
+/// freefloat.Error and its subclasses, one per C++ error type, what() kept as the message.
+void bindErrors(py::module_& m);
+/// Model, Data, load_urdf and the algorithms on numpy arrays.
+void bindDynamics(py::module_& m);
+
+}  // namespace freefloat::python
