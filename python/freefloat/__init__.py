@@ -1,10 +1,12 @@
 """freefloat: space robots on lab testbeds, from Python (docs/python.md).
 
 The dynamics (load_urdf, Model, Data, aba, crba, rnea, ...) and the errors come from the
-compiled module; this layer adds what is easier in Python: the shipped data folder. numpy is imported by the
+compiled module; this layer adds what is easier in Python: overrides as a dict and the
+shipped data folder. numpy is imported by the
 compiled part when an array first crosses, so `import freefloat` works without it.
 """
 
+import json as _json
 import os as _os
 import pathlib as _pathlib
 
@@ -20,6 +22,7 @@ from ._freefloat import (  # noqa: F401 (re-exported)
     PlantError,
     PropertyError,
     RunHookError,
+    Scenario,
     SimulationError,
     UrdfCompositionError,
     UrdfError,
@@ -40,12 +43,13 @@ from ._freefloat import (  # noqa: F401 (re-exported)
     passive_forces,
     potential_energy,
     rnea,
+    signal_units,
 )
 from . import _freefloat
 
 # Shown as freefloat.ConfigError, freefloat.Model, ... (the compiled module is an implementation detail).
 for _type in (ConfigError, Data, Error, IntegrationError, LimitError, LogError, Model, ModelError, PlantError,
-              PropertyError, RunHookError, SimulationError, UrdfCompositionError, UrdfError):
+              PropertyError, RunHookError, Scenario, SimulationError, UrdfCompositionError, UrdfError):
     _type.__module__ = __name__
 del _type
 
@@ -90,6 +94,59 @@ def data_path(relative):
     return data_directory() / relative
 
 
+def _yaml_value(value):
+    # What `--set KEY=VALUE` would say: scalars as YAML reads them, lists and maps as JSON
+    # (which YAML reads too).
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, (int, float)):
+        return repr(value)
+    if isinstance(value, (str, _os.PathLike)):
+        return _os.fspath(value)
+    if value is None:
+        return "null"
+    return _json.dumps(value)
+
+
+def _overrides(overrides):
+    """{"simulation.duration": 2} or ["simulation.duration=2"] -> ["simulation.duration=2"]."""
+    if overrides is None:
+        return []
+    if isinstance(overrides, dict):
+        return [f"{key}={_yaml_value(value)}" for key, value in overrides.items()]
+    if isinstance(overrides, str):
+        raise TypeError("overrides: expected a dict {key.path: value} or a list of 'key.path=value'")
+    return [str(item) for item in overrides]
+
+
+def load_scenario(path, overrides=None):
+    """Loads SCENARIO.yaml with its includes, then applies the overrides in order.
+
+    overrides: {"simulation.duration": 2, ...} (each as `freefloat run --set`). Raises
+    ConfigError ("FILE:LINE:COL: key: problem; expected WHAT") or UrdfError.
+    """
+    return _freefloat._load_scenario(_os.fspath(path), _overrides(overrides))
+
+
+def run(scenario, signals=None, period=None, progress=None):
+    """Runs a Scenario; returns {"time": array, "/signal/path": array, ...} (numpy float64).
+
+    signals: property globs (docs/properties.md), default the scenario's log.signals (all
+    when it has none); period: s between rows, default its log.period (0: every tick).
+    progress(t) is called at each row. The GIL is released while it runs. Limits crossed
+    under simulation.on_limit: warn are RuntimeWarnings; a run that diverges raises
+    SimulationError (LimitError at a limit under on_limit: stop).
+    """
+    if isinstance(signals, str):
+        signals = [signals]
+    return _freefloat._run(scenario, None if signals is None else list(signals), period, progress)
+
+
+def run_scenario(path, overrides=None, signals=None, period=None, progress=None):
+    """load_scenario(path, overrides), then run(): `freefloat run SCENARIO --set ...` in memory."""
+    return run(load_scenario(path, overrides), signals=signals, period=period, progress=progress)
+
+
 __all__ = [
     "ConfigError",
     "Data",
@@ -102,6 +159,7 @@ __all__ = [
     "PlantError",
     "PropertyError",
     "RunHookError",
+    "Scenario",
     "SimulationError",
     "UrdfCompositionError",
     "UrdfError",
@@ -117,6 +175,7 @@ __all__ = [
     "generalized_gravity",
     "joint_jacobians",
     "kinetic_energy",
+    "load_scenario",
     "load_urdf",
     "load_urdf_string",
     "momentum",
@@ -124,4 +183,7 @@ __all__ = [
     "passive_forces",
     "potential_energy",
     "rnea",
+    "run",
+    "run_scenario",
+    "signal_units",
 ]

@@ -10,5 +10,7 @@ namespace py = pybind11;
 void bindErrors(py::module_& m);
 /// Model, Data, load_urdf and the algorithms on numpy arrays.
 void bindDynamics(py::module_& m);
+/// Scenario, load_scenario and its runs, recorded into numpy arrays.
+void bindScenarioRuns(py::module_& m);
 
 }  // namespace freefloat::python

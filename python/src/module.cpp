@@ -7,4 +7,5 @@ PYBIND11_MODULE(_freefloat, m) {
   m.attr("__version__") = FREEFLOAT_VERSION;
   freefloat::python::bindErrors(m);
   freefloat::python::bindDynamics(m);
+  freefloat::python::bindScenarioRuns(m);
 }
