@@ -22,7 +22,8 @@ pybind11_add_module(freefloat_python MODULE NO_EXTRAS
   src/module.cpp
   src/errors.cpp
   src/dynamics.cpp
-  src/scenario_run.cpp)
+  src/scenario_run.cpp
+  src/campaigns.cpp)
 set_target_properties(freefloat_python PROPERTIES
   OUTPUT_NAME _freefloat
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/freefloat)
@@ -35,7 +36,7 @@ endforeach()
 
 if(FREEFLOAT_BUILD_TESTS)
   # One ctest entry per test file, so that `ctest -j` spreads them.
-  foreach(_test dynamics scenario errors)
+  foreach(_test dynamics scenario campaign errors)
     add_test(NAME python_${_test}
              COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
                      ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${_test}.py

@@ -1,14 +1,15 @@
 """freefloat: space robots on lab testbeds, from Python (docs/python.md).
 
 The dynamics (load_urdf, Model, Data, aba, crba, rnea, ...) and the errors come from the
-compiled module; this layer adds what is easier in Python: overrides as a dict and the
-shipped data folder. numpy is imported by the
+compiled module; this layer adds what is easier in Python: overrides as a dict, the shipped
+data folder, and a campaign's summary.json read back as a dict. numpy is imported by the
 compiled part when an array first crosses, so `import freefloat` works without it.
 """
 
 import json as _json
 import os as _os
 import pathlib as _pathlib
+import tempfile as _tempfile
 
 from ._freefloat import (  # noqa: F401 (re-exported)
     ConfigError,
@@ -52,6 +53,12 @@ for _type in (ConfigError, Data, Error, IntegrationError, LimitError, LogError, 
               PropertyError, RunHookError, Scenario, SimulationError, UrdfCompositionError, UrdfError):
     _type.__module__ = __name__
 del _type
+
+_CAMPAIGN_FILES = {
+    "planar": "planar_campaign.yaml",
+    "planar-lab": "planar_lab.yaml",
+    "spatial": "spatial_campaign.yaml",
+}
 
 
 def _is_source_tree(folder):
@@ -147,6 +154,41 @@ def run_scenario(path, overrides=None, signals=None, period=None, progress=None)
     return run(load_scenario(path, overrides), signals=signals, period=period, progress=progress)
 
 
+def run_campaign(
+    name="planar",
+    file=None,
+    overrides=None,
+    only=None,
+    jobs=None,
+    out=None,
+    figures=False,
+    figure_format="svg",
+):
+    """Runs a campaign as `freefloat campaign NAME` does; returns its summary.json as a dict.
+
+    name: planar, planar-lab (returns lab.json) or spatial. file: the campaign (or lab) file,
+    default the shipped one. overrides: as `--set`, e.g. {"duration": 0.2}. only (planar):
+    set numbers. jobs: threads, default the cores. out: the report folder (kept); default a
+    temporary one, removed. figures: run gnuplot on the figures' scripts. The GIL is released
+    while it runs.
+    """
+    if name not in _CAMPAIGN_FILES:
+        raise ValueError(f"campaign '{name}'; expected planar, planar-lab or spatial")
+    if file is None:
+        file = data_directory() / "experiments" / _CAMPAIGN_FILES[name]
+    if jobs is None:
+        jobs = _os.cpu_count() or 1
+    result = "lab.json" if name == "planar-lab" else "summary.json"
+    args = (name, _os.path.abspath(file), _overrides(overrides), list(only or []), int(jobs))
+    if out is not None:
+        _freefloat._run_campaign(*args, _os.path.abspath(out), figures, figure_format)
+        return _json.loads((_pathlib.Path(out) / result).read_text())
+    with _tempfile.TemporaryDirectory(prefix="freefloat-campaign-") as tmp:
+        report = _pathlib.Path(tmp) / "report"
+        _freefloat._run_campaign(*args, str(report), figures, figure_format)
+        return _json.loads((report / result).read_text())
+
+
 __all__ = [
     "ConfigError",
     "Data",
@@ -184,6 +226,7 @@ __all__ = [
     "potential_energy",
     "rnea",
     "run",
+    "run_campaign",
     "run_scenario",
     "signal_units",
 ]

@@ -12,5 +12,7 @@ void bindErrors(py::module_& m);
 void bindDynamics(py::module_& m);
 /// Scenario, load_scenario and its runs, recorded into numpy arrays.
 void bindScenarioRuns(py::module_& m);
+/// The campaigns, run to a report folder.
+void bindCampaigns(py::module_& m);
 
 }  // namespace freefloat::python

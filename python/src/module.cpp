@@ -8,4 +8,5 @@ PYBIND11_MODULE(_freefloat, m) {
   freefloat::python::bindErrors(m);
   freefloat::python::bindDynamics(m);
   freefloat::python::bindScenarioRuns(m);
+  freefloat::python::bindCampaigns(m);
 }
