@@ -47,3 +47,11 @@ def test_campaign_arguments_are_checked():
     assert str(error.value).startswith("--set duration=-1: duration: ")
     cli = run_cli("campaign", "planar", "--set", "duration=-1", "--no-figures", check=False)
     assert cli.returncode == 1 and cli.stderr == f"freefloat campaign: {error.value}\n"
+
+
+def test_lab_run_gives_the_clis_lab_json(tmp_path):
+    lab = ff.run_campaign("planar-lab", overrides={"duration": 0.5}, jobs=2)
+    out = tmp_path / "cli"
+    run_cli("campaign", "planar-lab", "--set", "duration=0.5", "--jobs", "2", "--no-figures", "--quiet", "--out", out)
+    assert without_wall(lab) == without_wall(json.loads((out / "lab.json").read_text()))
+    assert lab["duration"] == 0.5 and len(lab["runs"]) >= 2
