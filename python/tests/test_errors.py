@@ -65,3 +65,28 @@ def test_a_diverging_run_raises_simulation_error(tmp_path):
     stderr = run_cli("run", SR, "--set", "simulation.duration=0.5", "--set", "simulation.max_energy=1e-12",
                      "--quiet", "--log", tmp_path / "log.csv", check=False).stderr
     assert f"freefloat run: the run diverged {error.value}" in stderr
+
+
+# Joint 1 driven past its end stop, and its input held at saturation.
+PAST_THE_STOP = {"simulation.duration": 2, "inputs.V:sr_joint1.excitation.sine.amplitude": 50}
+
+
+def cli_run_stderr(tmp_path, overrides):
+    sets = [arg for key, value in overrides.items() for arg in ("--set", f"{key}={value}")]
+    return run_cli("run", SR, *sets, "--quiet", "--log", tmp_path / "log.csv", check=False).stderr
+
+
+def test_a_limit_under_on_limit_stop_raises_limit_error(tmp_path):
+    with pytest.raises(ff.LimitError) as error:
+        ff.run_scenario(SR, PAST_THE_STOP)
+    assert "past its upper limit" in str(error.value)
+    assert f"freefloat run: stopped at a limit {error.value};" in cli_run_stderr(tmp_path, PAST_THE_STOP)
+
+
+def test_limits_under_on_limit_warn_are_warnings(tmp_path):
+    overrides = dict(PAST_THE_STOP, **{"simulation.on_limit": "warn"})
+    with pytest.warns(RuntimeWarning) as warnings:
+        ff.run_scenario(SR, overrides, signals=["/time"])
+    cli = [line[len("WARNING: ") :] for line in cli_run_stderr(tmp_path, overrides).splitlines()
+           if line.startswith("WARNING: ")]
+    assert [str(w.message) for w in warnings] == cli and len(cli) == 2
