@@ -36,7 +36,7 @@ endforeach()
 
 if(FREEFLOAT_BUILD_TESTS)
   # One ctest entry per test file, so that `ctest -j` spreads them.
-  foreach(_test dynamics scenario campaign errors)
+  foreach(_test dynamics scenario campaign errors example)
     add_test(NAME python_${_test}
              COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
                      ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${_test}.py

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 import freefloat as ff
-from conftest import SOURCE, run_cli
+from conftest import SOURCE, cli_path, run_cli
 
 # Each shipped URDF on the root it is used with, and the SRs on the others too.
 MODELS = [
@@ -149,3 +149,13 @@ def test_import_needs_no_numpy():
     assert result.stdout.strip() == ff.__version__
     project = re.search(r"project\(freefloat VERSION (\S+)", (SOURCE / "CMakeLists.txt").read_text())
     assert ff.__version__ == project.group(1)
+
+
+def test_the_benchmark_script_runs():
+    # bench/python_aba.py, docs/benchmarks.md "From Python": that it runs, not how fast.
+    cli = cli_path()
+    result = subprocess.run([sys.executable, SOURCE / "bench/python_aba.py", "--quick", "--cli", cli],
+                            capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    assert "spatial_testbed: nq 19, nv 19" in result.stdout
+    assert "numpy float64 arrays (read in place)" in result.stdout
