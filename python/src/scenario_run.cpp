@@ -68,11 +68,12 @@ class SignalRecorder final : public RunHook {
   std::vector<std::vector<double>> values_;
 };
 
-// A numpy array that owns the vector moved into it.
+// A numpy array that owns the vector moved into it: the capsule deletes it with the array.
 py::array_t<double> ownedArray(std::vector<double>&& values) {
-  auto* owned = new std::vector<double>(std::move(values));
-  const py::capsule owner(owned, [](void* p) { delete static_cast<std::vector<double>*>(p); });
-  return py::array_t<double>(static_cast<py::ssize_t>(owned->size()), owned->data(), owner);
+  auto owned = std::make_unique<std::vector<double>>(std::move(values));
+  const py::capsule owner(owned.get(), [](void* p) { delete static_cast<std::vector<double>*>(p); });
+  const std::vector<double>& column = *owned.release();  // the capsule's from here
+  return py::array_t<double>(static_cast<py::ssize_t>(column.size()), column.data(), owner);
 }
 
 const char* rootName(RootJoint root) {

@@ -9,12 +9,11 @@ SR = SOURCE / "scenarios/planar_space_robot.yaml"
 
 
 def cli_message(command, *args):
+    """What a failing `freefloat COMMAND ARGS...` prints after "freefloat COMMAND: "."""
     result = run_cli(command, *args, check=False)
-    assert result.returncode != 0
     prefix = f"freefloat {command}: "
-    line = result.stderr.strip().splitlines()[-1] if command != "eval" else result.stderr.strip()
-    assert result.stderr.startswith(prefix), result.stderr
-    return result.stderr[len(prefix) :].rstrip("\n") if command == "eval" else line[len(prefix) :]
+    assert result.returncode != 0 and result.stderr.startswith(prefix), result.stderr
+    return result.stderr[len(prefix) :].removesuffix("\n")
 
 
 def test_exception_classes():
