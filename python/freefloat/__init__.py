@@ -12,6 +12,7 @@ import pathlib as _pathlib
 import tempfile as _tempfile
 
 from ._freefloat import (  # noqa: F401 (re-exported)
+    CallbackError,
     ConfigError,
     Data,
     Error,
@@ -22,7 +23,6 @@ from ._freefloat import (  # noqa: F401 (re-exported)
     ModelError,
     PlantError,
     PropertyError,
-    RunHookError,
     Scenario,
     SimulationError,
     UrdfCompositionError,
@@ -49,8 +49,8 @@ from ._freefloat import (  # noqa: F401 (re-exported)
 from . import _freefloat
 
 # Shown as freefloat.ConfigError, freefloat.Model, ... (the compiled module is an implementation detail).
-for _type in (ConfigError, Data, Error, IntegrationError, LimitError, LogError, Model, ModelError, PlantError,
-              PropertyError, RunHookError, Scenario, SimulationError, UrdfCompositionError, UrdfError):
+for _type in (CallbackError, ConfigError, Data, Error, IntegrationError, LimitError, LogError, Model, ModelError,
+              PlantError, PropertyError, Scenario, SimulationError, UrdfCompositionError, UrdfError):
     _type.__module__ = __name__
 del _type
 
@@ -190,6 +190,7 @@ def run_campaign(
 
 
 __all__ = [
+    "CallbackError",
     "ConfigError",
     "Data",
     "Error",
@@ -200,7 +201,6 @@ __all__ = [
     "ModelError",
     "PlantError",
     "PropertyError",
-    "RunHookError",
     "Scenario",
     "SimulationError",
     "UrdfCompositionError",

@@ -28,7 +28,7 @@ void bindErrors(py::module_& m) {
   py::register_exception<IntegrationError>(m, "IntegrationError", error);
   auto& simulation = py::register_exception<SimulationError>(m, "SimulationError", error);
   py::register_exception<LimitError>(m, "LimitError", simulation);
-  py::register_exception<RunHookError>(m, "RunHookError", simulation);
+  py::register_exception<CallbackError>(m, "CallbackError", simulation);
 }
 
 }  // namespace freefloat::python

@@ -89,3 +89,14 @@ def test_limits_under_on_limit_warn_are_warnings(tmp_path):
     cli = [line[len("WARNING: ") :] for line in cli_run_stderr(tmp_path, overrides).splitlines()
            if line.startswith("WARNING: ")]
     assert [str(w.message) for w in warnings] == cli and len(cli) == 2
+
+
+def test_a_lua_error_stops_the_run_with_callback_error(tmp_path):
+    (tmp_path / "late.lua").write_text('function on_tick(t)\n  if t >= 0.05 then error("too late") end\nend\n')
+    scenario = tmp_path / "scripted.yaml"
+    scenario.write_text(f"include: {SR}\nscript: late.lua\nsimulation: {{duration: 0.2}}\nlog: {{file: ''}}\n")
+    with pytest.raises(ff.CallbackError) as error:
+        ff.run_scenario(scenario)
+    assert "late.lua:2: too late" in str(error.value)
+    stderr = run_cli("run", scenario, "--quiet", check=False).stderr
+    assert f"by an error: {error.value}\n" in stderr
