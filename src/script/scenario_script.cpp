@@ -30,7 +30,6 @@ struct ScenarioScript::State {
   Phase phase = Phase::Load;
   std::optional<std::string> stop_reason;
   int on_tick = LUA_NOREF;
-  double t = 0.0;
 
   State(const LuaOptions& options, PropertyTree& properties, ControlContext c)
       : lua(options), tree(&properties), context(std::move(c)) {}
@@ -230,7 +229,6 @@ void ScenarioScript::beforeControl(double t, PropertyTree& tree, std::span<doubl
   lua_State* L = s.lua.get();
   s.tree = &tree;
   s.inputs = inputs;
-  s.t = t;
   s.lua.resetBudget();  // one budget for the whole tick
   for (const auto& [k, ref] : s.excitations) {
     lua_rawgeti(L, LUA_REGISTRYINDEX, ref);
