@@ -197,10 +197,7 @@ int exportUrdfCommand(std::span<const std::string> args) {
       return kOk;
     }
     writeUrdf(s.plant.model, *o.output);
-    std::cerr << "wrote " << *o.output << " (load it with --base "
-              << (s.root == RootJoint::Fixed ? "fixed"
-                                             : (s.root == RootJoint::Planar ? "planar" : "floating"))
-              << ")\n";
+    std::cerr << "wrote " << *o.output << " (load it with --base " << toString(s.root) << ")\n";
     return kOk;
   });
 }

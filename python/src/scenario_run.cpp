@@ -76,18 +76,6 @@ py::array_t<double> ownedArray(std::vector<double>&& values) {
   return py::array_t<double>(static_cast<py::ssize_t>(column.size()), column.data(), owner);
 }
 
-const char* rootName(RootJoint root) {
-  switch (root) {
-    case RootJoint::Fixed:
-      return "fixed";
-    case RootJoint::Planar:
-      return "planar";
-    case RootJoint::FreeFlyer:
-      return "floating";
-  }
-  return "fixed";
-}
-
 py::dict runScenario(const Scenario& scenario, const std::optional<std::vector<std::string>>& signals,
                      std::optional<double> period, const std::function<void(double)>& progress) {
   const SimulationSpec& sim_spec = scenario.run.simulation;
@@ -147,7 +135,7 @@ void bindScenarioRuns(py::module_& m) {
       .def_readonly("name", &Scenario::name)
       .def_readonly("file", &Scenario::file)
       .def_readonly("urdf", &Scenario::urdf)
-      .def_property_readonly("root", [](const Scenario& s) { return rootName(s.root); })
+      .def_property_readonly("root", [](const Scenario& s) { return toString(s.root); })
       .def_property_readonly(
           "model", [](const Scenario& s) { return s.plant.model; }, "the plant's model (a copy)")
       .def_property_readonly("duration", [](const Scenario& s) { return s.run.simulation.duration; })

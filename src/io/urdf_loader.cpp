@@ -95,18 +95,6 @@ enum class Sign { Any, NonNegative, Positive, NonZero };
 
 std::string inQuotes(std::string_view s) { return "'" + std::string(s) + "'"; }
 
-std::string rootJointWord(RootJoint r) {
-  switch (r) {
-    case RootJoint::Fixed:
-      return "fixed";
-    case RootJoint::Planar:
-      return "planar";
-    case RootJoint::FreeFlyer:
-      return "floating";
-  }
-  return "fixed";
-}
-
 /// The checking pass over the tinyxml2 document. Gathers every error it finds.
 class UrdfScanner {
  public:
@@ -805,7 +793,7 @@ class UrdfScanner {
     const LinkRecord& root = scan_.links[scan_.root];
     scan_.world_root = root.name == "world";
     if (options_.root == RootJoint::Fixed) return;
-    const std::string base = rootJointWord(options_.root);
+    const std::string base = toString(options_.root);
     if (const auto it = scan_.joint_index.find("root"); it != scan_.joint_index.end())
       diag_.error({scan_.joints[it->second].line, elementLabel("joint", "root")},
                   "the name 'root' is reserved for the " + base + " root joint", "another joint name");
@@ -1105,7 +1093,7 @@ Model buildModel(const urdf::ModelInterface& urdf_model, const UrdfScan& scan, c
       body_of.push_back(0);
       bodies.push_back({builder.addBody(base.name, 0, spec, linkInertia(base)),
                         scan.base,
-                        "the " + rootJointWord(options.root) + " base joint",
+                        "the " + std::string(toString(options.root)) + " base joint",
                         {}});
       pushChildren(scan.base, bodies.back().builder_id);
     }
@@ -1217,6 +1205,18 @@ RootJoint parseRootJoint(const std::string& text) {
   if (text == "planar") return RootJoint::Planar;
   if (text == "floating") return RootJoint::FreeFlyer;
   throw std::invalid_argument("unknown root joint '" + text + "'; expected fixed, planar or floating");
+}
+
+const char* toString(RootJoint root) {
+  switch (root) {
+    case RootJoint::Fixed:
+      return "fixed";
+    case RootJoint::Planar:
+      return "planar";
+    case RootJoint::FreeFlyer:
+      return "floating";
+  }
+  return "fixed";
 }
 
 }  // namespace freefloat

@@ -168,7 +168,7 @@ class Writer {
 
     out_ = "<?xml version=\"1.0\"?>\n";
     out_ += "<!-- Written by freefloat's URDF export. Load it with the root joint ";
-    out_ += root_ == RootJoint::Fixed ? "fixed" : (root_ == RootJoint::Planar ? "planar" : "floating");
+    out_ += toString(root_);
     out_ += " (UrdfOptions::root, --base). -->\n";
     const std::string robot = model_.name().empty() ? "robot" : model_.name();
     out_ += "<robot name=\"" + xmlEscaped(robot) + "\" xmlns:freefloat=\"urn:freefloat\">\n";

@@ -57,5 +57,7 @@ Model loadUrdfString(const std::string& xml, const UrdfOptions& options = {},
 
 /// Parses "fixed", "planar" or "floating" (the CLI's --base); throws std::invalid_argument.
 RootJoint parseRootJoint(const std::string& text);
+/// The word parseRootJoint reads: "fixed", "planar" or "floating".
+const char* toString(RootJoint root);
 
 }  // namespace freefloat
