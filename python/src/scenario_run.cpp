@@ -18,6 +18,7 @@
 #include "freefloat/io/scenario.hpp"
 #include "freefloat/io/scenario_simulation.hpp"
 #include "freefloat/sim/run_hook.hpp"
+#include "freefloat/sim/sample_clock.hpp"
 
 #include "bindings.hpp"
 
@@ -31,7 +32,7 @@ class SignalRecorder final : public RunHook {
   /// `tree` is the run's, complete; every glob must match something (as the CSV log's).
   SignalRecorder(const PropertyTree& tree, const std::vector<std::string>& globs, double period,
                  long expected_rows)
-      : period_(period) {
+      : clock_(period) {
     for (const std::string& glob : globs) {
       const std::vector<Property> matched = tree.match(glob);
       if (matched.empty())
@@ -46,12 +47,7 @@ class SignalRecorder final : public RunHook {
   }
 
   void afterTick(double t, const PropertyTree& tree) override {
-    // CsvLogger::sample's rule: row n at n * period, reached within a millionth of a period.
-    if (period_ > 0.0) {
-      const double tolerance = 1e-6 * period_;
-      if (t < static_cast<double>(next_) * period_ - tolerance) return;
-      next_ = std::max(next_ + 1, static_cast<long>(std::floor((t + tolerance) / period_)) + 1);
-    }
+    if (!clock_.due(t)) return;  // the CSV log's rows
     time_.push_back(t);
     for (std::size_t k = 0; k < columns_.size(); ++k) values_[k].push_back(tree.value(columns_[k]));
   }
@@ -61,8 +57,7 @@ class SignalRecorder final : public RunHook {
   [[nodiscard]] std::vector<double>& column(std::size_t k) { return values_[k]; }
 
  private:
-  double period_;
-  long next_ = 0;
+  SampleClock clock_;
   std::vector<Property> columns_;
   std::vector<double> time_;
   std::vector<std::vector<double>> values_;

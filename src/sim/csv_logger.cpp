@@ -79,7 +79,7 @@ std::string logFileProblem(const std::filesystem::path& file) {
 
 CsvLogger::CsvLogger(const PropertyTree& tree, std::filesystem::path file, Patterns patterns,
                      const CsvLoggerOptions& options)
-    : tree_(&tree), file_(std::move(file)), options_(options) {
+    : tree_(&tree), file_(std::move(file)), options_(options), clock_(options.period, options.start) {
   if (const std::string problem = logFileProblem(file_); !problem.empty())
     throw LogError("CSV log " + file_.string() + ": cannot be written: " + problem);
   if (!(options_.period >= 0.0) || !std::isfinite(options_.period))
@@ -118,7 +118,7 @@ CsvLogger::CsvLogger(CsvLogger&& other) noexcept
       used_(other.used_),
       buffered_rows_(other.buffered_rows_),
       rows_(other.rows_),
-      next_sample_(other.next_sample_),
+      clock_(other.clock_),
       fd_(std::exchange(other.fd_, -1)) {}
 
 CsvLogger::~CsvLogger() {
@@ -168,19 +168,8 @@ void CsvLogger::log(double t) {
 }
 
 bool CsvLogger::sample(double t) {
-  const double period = options_.period;
-  if (period == 0.0) {
-    log(t);
-    return true;
-  }
-  // A time within a millionth of a period of the log time counts as reached: the caller's
-  // clock (k * dt or a sum of dt) may land an ulp short of start + n * period.
-  const double tolerance = 1e-6 * period;
-  if (t < options_.start + static_cast<double>(next_sample_) * period - tolerance) return false;
+  if (!clock_.due(t)) return false;
   log(t);
-  // The next log time after t, by counting periods: never a burst of rows for a slow caller.
-  const double periods_done = std::floor((t - options_.start + tolerance) / period);
-  next_sample_ = std::max(next_sample_ + 1, static_cast<long>(periods_done) + 1);
   return true;
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "freefloat/sim/property_tree.hpp"
+#include "freefloat/sim/sample_clock.hpp"
 
 namespace freefloat {
 
@@ -94,7 +95,7 @@ class CsvLogger {
   std::size_t used_ = 0;
   int buffered_rows_ = 0;
   long rows_ = 0;
-  long next_sample_ = 0;  // index n of the next log time start + n * period
+  SampleClock clock_;  // the log times start + n·period
   int fd_ = -1;
 };
 
