@@ -1,8 +1,11 @@
 #pragma once
 // What the campaign files (planar, spatial) read alike: name lists, plant files, the integrator.
+#include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
+#include "freefloat/experiment/excitation_sets.hpp"
 #include "freefloat/io/config_reader.hpp"
 #include "freefloat/io/scenario.hpp"
 
@@ -23,6 +26,23 @@ inline PlantDescription readPlant(const ConfigReader& r) {
   } catch (const std::exception& e) {
     throw r.error(e.what());
   }
+}
+
+/// `sets` (a sets file or a Lua generator, relative to the campaign file) and `sets_seed` (a
+/// whole number, default 1), checked against the SR's inputs and driven joints.
+inline std::vector<ExcitationSet> readSets(const ConfigReader& campaign, const PlantDescription& space_robot,
+                                           std::filesystem::path& file) {
+  file = campaign.at("sets").filePath();
+  std::vector<std::string> driven;
+  driven.reserve(space_robot.drives.size());
+  for (const DriveSpec& d : space_robot.drives) driven.push_back(d.joint);
+  std::uint64_t seed = 1;
+  if (auto s = campaign.optional("sets_seed")) {
+    const double n = s->number(0, 9.0e15, "");
+    if (n != std::floor(n)) throw s->error("is not a whole number", "a seed: an integer >= 0");
+    seed = static_cast<std::uint64_t>(n);
+  }
+  return loadExcitationSets(file, Plant(space_robot).inputNames(), driven, seed);
 }
 
 /// `integrator: {kind, step, rtol, atol}`, over the defaults in `options`.

@@ -10,6 +10,7 @@ namespace freefloat {
 using experiment_detail::readIntegrator;
 using experiment_detail::readNames;
 using experiment_detail::readPlant;
+using experiment_detail::readSets;
 
 PlanarCampaign loadPlanarCampaign(const std::filesystem::path& file, std::span<const std::string> overrides) {
   ConfigNode root = loadConfigFile(file);
@@ -97,16 +98,7 @@ PlanarCampaign loadPlanarCampaign(const std::filesystem::path& file, std::span<c
   servo.expectKeys({"kp", "kd"});
   c.servo_kp = servo.at("kp").nonNegative("V/rad");
   c.servo_kd = servo.at("kd").nonNegative("V s/rad");
-  const ConfigReader sets = r.at("sets");
-  c.sets_file = sets.filePath();
-  const Plant sr(c.space_robot);
-  std::vector<std::string> driven;
-  driven.reserve(c.space_robot.drives.size());
-  for (const DriveSpec& d : c.space_robot.drives) driven.push_back(d.joint);
-  // A generator's draws (sets: FILE.lua) repeat for its seed.
-  const auto seed = r.optional("sets_seed");
-  c.sets = loadExcitationSets(c.sets_file, sr.inputNames(), driven,
-                              seed ? static_cast<std::uint64_t>(seed->number(0, 9.0e15, "")) : 1);
+  c.sets = readSets(r, c.space_robot, c.sets_file);
   if (auto f = r.optional("figures")) {
     f->expectKeys({"low", "high"});
     const auto count = static_cast<double>(c.sets.size());

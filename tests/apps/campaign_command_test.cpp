@@ -117,6 +117,16 @@ TEST(CampaignCommand, LabRunWritesItsTableSeriesAndFigure) {
   fs::remove_all(dir);
 }
 
+TEST(CampaignCommand, ASetsSeedIsAWholeNumber) {
+  const fs::path dir = fs::temp_directory_path() / "freefloat_campaign_bad_seed";
+  fs::remove_all(dir);
+  const CommandResult r = runFreefloat("campaign planar --campaign " + campaign() +
+                                       " --set sets_seed=1.5 --no-figures --out " + dir.string());
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("sets_seed: is not a whole number; expected a seed: an integer >= 0"));
+  EXPECT_FALSE(fs::exists(dir)) << "nothing written";
+}
+
 TEST(CampaignCommand, ABadSetsFileIsAnErrorBeforeAnythingRuns) {
   const fs::path dir = fs::temp_directory_path() / "freefloat_campaign_bad";
   const fs::path sets = fs::temp_directory_path() / "freefloat_bad_sets.yaml";
