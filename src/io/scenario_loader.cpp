@@ -9,6 +9,7 @@
 #include "freefloat/io/urdf_compose.hpp"
 #include "freefloat/multibody/body_scaling.hpp"
 #include "freefloat/sim/csv_logger.hpp"
+#include "freefloat/sim/simulation.hpp"
 
 namespace freefloat {
 
@@ -555,13 +556,9 @@ Scenario interpretScenario(const ConfigNode& root, const std::filesystem::path& 
     if (!s.instruments)
       throw c->error("reads instruments the scenario does not have", "an `instruments` section");
     s.controllers = readControllers(*c, s.plant);
-    // The names must be the plant's: each is built as the run would build it.
-    ControlContext context;
-    context.period = s.run.simulation.control_period;
-    context.inputs = Plant(s.plant).inputNames();
-    context.input_min.assign(context.inputs.size(), -1.0);
-    context.input_max.assign(context.inputs.size(), 1.0);
-    for (const EncoderSpec& e : s.instruments->encoders) context.encoders.push_back(e.joint);
+    // The names must be the plant's: each is built as the run will build it, against the same
+    // context, so that a mistake is reported at its line in the file.
+    const ControlContext context = controlContext(s.run, &*s.instruments);
     for (const ControllerSpec& spec : s.controllers) {
       try {
         (void)spec.build(context);

@@ -129,17 +129,21 @@ Simulation::Simulation(PlantDescription plant, RunSpec spec,
   commanded_ = VectorX::Zero(plant_.nu());
 }
 
-ControlContext Simulation::controlContext() const {
+ControlContext controlContext(const RunSpec& spec, const InstrumentsDescription* instruments) {
   ControlContext c;
-  c.period = spec_.simulation.control_period;
-  for (const InputSpec& in : spec_.inputs) {
+  c.period = spec.simulation.control_period;
+  for (const InputSpec& in : spec.inputs) {
     c.inputs.push_back(in.name);
     c.input_min.push_back(in.min);
     c.input_max.push_back(in.max);
   }
-  if (instruments_)
-    for (const EncoderSpec& e : instruments_->description().encoders) c.encoders.push_back(e.joint);
+  if (instruments != nullptr)
+    for (const EncoderSpec& e : instruments->encoders) c.encoders.push_back(e.joint);
   return c;
+}
+
+ControlContext Simulation::controlContext() const {
+  return freefloat::controlContext(spec_, instruments_ ? &instruments_->description() : nullptr);
 }
 
 void Simulation::addController(std::unique_ptr<Controller> controller) {

@@ -63,6 +63,10 @@ struct RunSummary {
   std::optional<std::string> stop_reason;
 };
 
+/// What a controller of a run of `spec` is built against: the control period, the inputs with
+/// their saturation, the encoders of `instruments` (none without them).
+ControlContext controlContext(const RunSpec& spec, const InstrumentsDescription* instruments);
+
 class Simulation {
  public:
   /// Builds the plant, its integrator and its property tree (docs/properties.md lists the
