@@ -2,6 +2,8 @@
 add_library(freefloat_cli STATIC
   arguments.cpp
   campaign_command.cpp
+  montecarlo_command.cpp
+  slurm_script.cpp
   data_directory.cpp
   eval_command.cpp
   run_command.cpp)

@@ -15,6 +15,7 @@
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "data_directory.hpp"
+#include "montecarlo_commands.hpp"
 #include "freefloat/experiment/planar_campaign.hpp"
 #include "freefloat/experiment/planar_lab.hpp"
 #include "freefloat/experiment/planar_report.hpp"
@@ -28,11 +29,16 @@ namespace {
 constexpr const char* kCampaignHelp = R"(Usage: freefloat campaign planar [OPTIONS]
        freefloat campaign planar-lab [OPTIONS]
        freefloat campaign spatial [OPTIONS]
+       freefloat campaign montecarlo [FILE] [OPTIONS]
+       freefloat campaign merge DIR... [OPTIONS]
 
 planar      the 55-set planar campaign: HIL and force-feedback emulations against the SR's
             free-floating motion, Tables 4.1-4.2, Figures 4.1-4.6
 planar-lab  the thesis's hardware experiment in simulation, with the lab's imperfections
 spatial     the 19-coordinate spatial testbed: FF-TJ and FF-OS against the free SR, Figure 4.11
+montecarlo  N planar emulations under drawn model errors, sensor and lab imperfections, with
+            statistics; in shards, or as Slurm job arrays (--slurm)
+merge       joins a Monte Carlo campaign's shards into its whole report
 
 `freefloat campaign NAME --help` lists NAME's options (docs/campaign.md). Each exits 0, 1 on
 an error (a bad campaign or sets file is reported before anything runs), 2 on a bad command
@@ -137,7 +143,7 @@ CampaignOptions parseCampaignArguments(ArgumentCursor& cursor, const std::string
   const bool planar = campaign == "planar", lab = campaign == "planar-lab";
   if (!planar && !lab && campaign != "spatial")
     throw UsageError("unknown campaign '" + campaign +
-                     "'; expected planar, planar-lab or spatial (see --help)");
+                     "'; expected planar, planar-lab, spatial, montecarlo or merge (see --help)");
   const std::string file_flag = lab ? "--lab" : "--campaign";
   const char* shipped = planar ? "planar_campaign.yaml" : lab ? "planar_lab.yaml" : "spatial_campaign.yaml";
   CampaignOptions o{.out = "campaign-" + campaign};
@@ -245,6 +251,8 @@ int campaignCommand(std::span<const std::string> args) {
     }
     if (cursor.name() == "planar-lab") return labCommand(cursor);
     if (cursor.name() == "spatial") return spatialCommand(cursor);
+    if (cursor.name() == "montecarlo") return monteCarloCommand(cursor);
+    if (cursor.name() == "merge") return mergeCommand(cursor);
     const std::string name = cursor.name();  // a copy: the cursor moves on
     const CampaignOptions o = parseCampaignArguments(cursor, name);
     if (o.help) {

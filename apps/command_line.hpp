@@ -51,4 +51,35 @@ struct CampaignOptions {
 /// `campaign` is planar, planar-lab or spatial; the cursor stands after it.
 CampaignOptions parseCampaignArguments(ArgumentCursor& cursor, const std::string& campaign);
 
+/// `freefloat campaign montecarlo [FILE] [OPTIONS]` (docs/montecarlo.md).
+struct MonteCarloOptions {
+  std::string file;                    ///< default: the shipped experiments/planar_montecarlo.yaml
+  std::vector<std::string> overrides;  ///< --set, on the Monte Carlo file
+  std::vector<int> runs;               ///< --run: only these (a part)
+  int shard = 0, shards = 0;           ///< --shard i/N (a part)
+  std::string out = "campaign-montecarlo";
+  int jobs = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+  ReportOptions report;
+  bool help = false, quiet = false;
+  // --slurm: write the job scripts instead of running.
+  bool slurm = false;
+  int slurm_shards = 0;           ///< --shards; 0: one per 10 runs
+  int array_max = 1000;           ///< --array-max: no job array has more tasks
+  int throttle = 0;               ///< --throttle: an array's tasks at once (%K); 0: no limit
+  int cpus_per_task = 1;          ///< --cpus-per-task: each shard's --jobs
+  std::string partition;          ///< --partition; empty: the cluster's default
+  std::string time = "01:00:00";  ///< --time, each shard's limit
+};
+/// The cursor stands after `montecarlo`.
+MonteCarloOptions parseMonteCarloArguments(ArgumentCursor& cursor);
+
+/// `freefloat campaign merge DIR... [--out DIR] [--figures F] [--no-figures]`.
+struct MergeOptions {
+  std::vector<std::string> parts;
+  std::string out = "campaign-montecarlo";
+  ReportOptions report;
+  bool help = false;
+};
+MergeOptions parseMergeArguments(ArgumentCursor& cursor);
+
 }  // namespace freefloat::apps

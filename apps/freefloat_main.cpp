@@ -24,6 +24,8 @@ Commands:
   campaign planar-lab     The planar lab run: noise, bias, latency, a tilted platform; the
                           centre of mass's drift with and without its regulators
   campaign spatial        The spatial testbed: the free SR against FF-TJ and FF-OS (Fig. 4.11)
+  campaign montecarlo     N planar emulations under drawn model and lab errors: statistics,
+                          CDFs; --run K, --shard I/N, --slurm (job arrays); campaign merge
 
 Options:
   -h, --help        Show this help; `freefloat COMMAND --help` shows a command's

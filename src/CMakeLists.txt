@@ -56,6 +56,7 @@ add_library(freefloat_scenario
   io/config_tree.cpp
   io/controller_reader.cpp
   io/excitation_reader.cpp
+  io/instruments_reader.cpp
   io/scenario_loader.cpp
   io/scenario_simulation.cpp
   io/script_reader.cpp)

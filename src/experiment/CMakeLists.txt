@@ -4,6 +4,10 @@ add_library(freefloat_experiment
   emulation_quality.cpp
   envelope.cpp
   excitation_sets.cpp
+  distribution.cpp
+  monte_carlo.cpp
+  monte_carlo_file.cpp
+  monte_carlo_report.cpp
   planar_campaign.cpp
   planar_campaign_file.cpp
   planar_report.cpp

@@ -2,11 +2,13 @@
 // What the campaign files (planar, spatial) read alike: name lists, plant files, the integrator.
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "freefloat/experiment/excitation_sets.hpp"
 #include "freefloat/io/config_reader.hpp"
+#include "freefloat/io/config_tree.hpp"
 #include "freefloat/io/scenario.hpp"
 
 namespace freefloat::experiment_detail {
@@ -17,15 +19,32 @@ inline std::vector<std::string> readNames(const ConfigReader& r) {
   return names;
 }
 
-inline PlantDescription readPlant(const ConfigReader& r) {
+/// The plant file `r` names; `patch` (a map, the campaign's `testbed_plant`) is merged over
+/// its `plant:` section first, as a scenario's own keys are over an included file's.
+inline PlantDescription readPlant(const ConfigReader& r, const std::optional<ConfigReader>& patch = {}) {
   const std::filesystem::path file = r.filePath();
   try {
-    return loadPlantFile(file);
+    if (!patch) return loadPlantFile(file);
+    if (!patch->node().isMap()) throw patch->error("is not a map", "plant keys (docs/scenario.md, plant)");
+    ConfigNode root = loadConfigFile(file);
+    ConfigNode over;
+    over.kind = ConfigNode::Kind::Map;
+    over.source = patch->node().source;
+    over.entries.push_back({"plant", patch->node()});
+    mergeConfig(root, over);
+    return interpretScenario(root, file).plant;
   } catch (const ConfigError&) {
     throw;  // already names its own file and line
   } catch (const std::exception& e) {
     throw r.error(e.what());
   }
+}
+
+/// A seed: a whole number in [0, 9e15] (a double holds it exactly).
+inline std::uint64_t wholeNumber(const ConfigReader& r) {
+  const double n = r.number(0, 9.0e15, "");
+  if (n != std::floor(n)) throw r.error("is not a whole number", "a seed: an integer >= 0");
+  return static_cast<std::uint64_t>(n);
 }
 
 /// `sets` (a sets file or a Lua generator, relative to the campaign file) and `sets_seed` (a
@@ -37,11 +56,7 @@ inline std::vector<ExcitationSet> readSets(const ConfigReader& campaign, const P
   driven.reserve(space_robot.drives.size());
   for (const DriveSpec& d : space_robot.drives) driven.push_back(d.joint);
   std::uint64_t seed = 1;
-  if (auto s = campaign.optional("sets_seed")) {
-    const double n = s->number(0, 9.0e15, "");
-    if (n != std::floor(n)) throw s->error("is not a whole number", "a seed: an integer >= 0");
-    seed = static_cast<std::uint64_t>(n);
-  }
+  if (auto s = campaign.optional("sets_seed")) seed = wholeNumber(*s);
   return loadExcitationSets(file, Plant(space_robot).inputNames(), driven, seed);
 }
 

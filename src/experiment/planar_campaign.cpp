@@ -193,7 +193,12 @@ SrTrajectory simulate(const PlanarCampaign& c, const ExcitationSet& set, PlanarR
   spec.simulation.control_period = c.control_period;
   spec.simulation.integrator = c.integrator;
   spec.simulation.on_limit = SimulationSpec::OnLimit::Warn;  // every run completes; the report warns
-  Simulation sim(description, spec, idealInstruments(description));
+  InstrumentsDescription instruments = idealInstruments(description);
+  if (!free) {
+    instruments.wrench = c.sensor;
+    instruments.seed = c.sensor_seed;
+  }
+  Simulation sim(description, spec, std::move(instruments));
   const ControlContext context = sim.controlContext();
   if (!hil && !set.targets.empty())
     sim.addController(makeController(jointServoSpec(set.targets, c.servo_kp, c.servo_kd), context));

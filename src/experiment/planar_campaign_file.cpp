@@ -3,6 +3,7 @@
 #include "freefloat/experiment/planar_campaign.hpp"
 #include "freefloat/io/config_reader.hpp"
 #include "freefloat/io/controller_reader.hpp"
+#include "freefloat/io/instruments_reader.hpp"
 #include "freefloat/io/scenario.hpp"
 
 namespace freefloat {
@@ -11,17 +12,39 @@ using experiment_detail::readIntegrator;
 using experiment_detail::readNames;
 using experiment_detail::readPlant;
 using experiment_detail::readSets;
+using experiment_detail::wholeNumber;
 
 PlanarCampaign loadPlanarCampaign(const std::filesystem::path& file, std::span<const std::string> overrides) {
   ConfigNode root = loadConfigFile(file);
   for (const std::string& o : overrides) applyOverride(root, o);
+  return interpretPlanarCampaign(root, file);
+}
+
+PlanarCampaign interpretPlanarCampaign(const ConfigNode& root, const std::filesystem::path& file) {
   const ConfigReader r(root, "");
-  r.expectKeys({"name", "testbed", "space_robot", "sets", "sets_seed", "model_error", "msr2", "duration",
-                "control_period", "integrator", "space_robot_frame", "platform_joints", "hil", "ff", "ff2",
-                "servo", "figures"});
+  r.expectKeys({"name",
+                "testbed",
+                "space_robot",
+                "sets",
+                "sets_seed",
+                "model_error",
+                "msr2",
+                "sensor",
+                "testbed_plant",
+                "excitation_start",
+                "duration",
+                "control_period",
+                "integrator",
+                "space_robot_frame",
+                "platform_joints",
+                "hil",
+                "ff",
+                "ff2",
+                "servo",
+                "figures"});
   PlanarCampaign c;
   c.file = file;
-  c.testbed = readPlant(r.at("testbed"));
+  c.testbed = readPlant(r.at("testbed"), r.optional("testbed_plant"));
   c.space_robot = readPlant(r.at("space_robot"));
   const ConfigReader frame = r.at("space_robot_frame");
   frame.expectKeys({"base", "joints"});
@@ -71,6 +94,14 @@ PlanarCampaign loadPlanarCampaign(const std::filesystem::path& file, std::span<c
       c.msr2.push_back(std::move(be));
     }
   }
+  // The force-torque sensor as the testbed runs' controllers read it: perfect unless set.
+  if (auto s = r.optional("sensor")) {
+    ConfigNode channels = s->node();
+    std::erase_if(channels.entries, [](const ConfigEntry& e) { return e.key == "seed"; });
+    readChannelImperfections(ConfigReader(channels, s->path()), c.sensor.channels, c.sensor.misalignment_rpy,
+                             "N, N m");
+    if (auto seed = s->optional("seed")) c.sensor_seed = wholeNumber(*seed);
+  }
   c.duration = r.at("duration").positive("s");
   c.control_period = r.at("control_period").positive("s");
   if (auto i = r.optional("integrator")) readIntegrator(*i, c.integrator);
@@ -99,6 +130,15 @@ PlanarCampaign loadPlanarCampaign(const std::filesystem::path& file, std::span<c
   c.servo_kp = servo.at("kp").nonNegative("V/rad");
   c.servo_kd = servo.at("kd").nonNegative("V s/rad");
   c.sets = readSets(r, c.space_robot, c.sets_file);
+  // Every set's sines and steps later by this much: a force loop that tares sees the SR at rest.
+  if (auto start = r.optional("excitation_start")) {
+    const double t0 = start->nonNegative("s");
+    for (ExcitationSet& set : c.sets)
+      for (InputExcitation& in : set.inputs) {
+        if (in.excitation.kind == Excitation::Kind::Sine) in.excitation.start += t0;
+        if (in.excitation.kind == Excitation::Kind::Step) in.excitation.time += t0;
+      }
+  }
   if (auto f = r.optional("figures")) {
     f->expectKeys({"low", "high"});
     const auto count = static_cast<double>(c.sets.size());

@@ -4,6 +4,7 @@
 #include "freefloat/io/config_reader.hpp"
 #include "freefloat/io/controller_reader.hpp"
 #include "freefloat/io/excitation_reader.hpp"
+#include "freefloat/io/instruments_reader.hpp"
 #include "freefloat/io/scenario.hpp"
 #include "freefloat/io/script_reader.hpp"
 #include "freefloat/io/urdf_compose.hpp"
@@ -454,39 +455,6 @@ void readVisuals(const ConfigReader& r, Scenario& s) {
   }
 }
 
-Vector6 vector6(const ConfigReader& r, const char* unit) {
-  const auto x = r.numbers(6);
-  Vector6 v;
-  for (int k = 0; k < 6; ++k) {
-    if (x[static_cast<std::size_t>(k)] < 0.0)
-      throw r.error("has a negative entry", std::string("6 numbers >= 0 ") + unit);
-    v[k] = x[static_cast<std::size_t>(k)];
-  }
-  return v;
-}
-
-// Imperfections of one path: six channels each (ATI order Fx Fy Fz Tx Ty Tz, or the six gauges).
-void readChannels(const ConfigReader& r, ChannelImperfections& c, Vector3& misalignment, const char* unit) {
-  r.expectKeys({"noise", "bias", "drift", "saturation", "resolution", "latency", "misalignment"});
-  if (auto x = r.optional("noise")) c.noise_sigma = vector6(*x, unit);
-  if (auto x = r.optional("bias")) {
-    const auto b = x->numbers(6);
-    for (int k = 0; k < 6; ++k) c.bias[k] = b[static_cast<std::size_t>(k)];
-  }
-  if (auto x = r.optional("drift")) {
-    const auto d = x->numbers(6);
-    for (int k = 0; k < 6; ++k) c.drift_rate[k] = d[static_cast<std::size_t>(k)];
-  }
-  if (auto x = r.optional("saturation")) c.saturation = vector6(*x, unit);
-  if (auto x = r.optional("resolution")) c.resolution = vector6(*x, unit);
-  if (auto x = r.optional("latency")) {
-    const double n = x->number(0.0, kMaxLatencySamples, "samples");
-    if (n != std::floor(n)) throw x->error("is not a whole number of samples", "an integer >= 0");
-    c.latency_samples = static_cast<int>(n);
-  }
-  if (auto x = r.optional("misalignment")) misalignment = vector3(*x);
-}
-
 void readInstruments(const ConfigReader& r, Scenario& s) {
   r.expectKeys({"seed", "wrench", "gauge", "encoders"});
   const Model& m = s.plant.model;
@@ -495,10 +463,11 @@ void readInstruments(const ConfigReader& r, Scenario& s) {
   if ((r.has("wrench") || r.has("gauge")) && s.plant.sensor_joints.empty())
     throw r.error("has a sensor path but plant.sensor lists no joints",
                   "plant.sensor.joints for a wrench or gauge path");
-  if (auto w = r.optional("wrench")) readChannels(*w, d.wrench.channels, d.wrench.misalignment_rpy, "N, N m");
+  if (auto w = r.optional("wrench"))
+    readChannelImperfections(*w, d.wrench.channels, d.wrench.misalignment_rpy, "N, N m");
   if (auto g = r.optional("gauge")) {
     GaugeImperfections imp;
-    readChannels(*g, imp.channels, imp.misalignment_rpy, "V");
+    readChannelImperfections(*g, imp.channels, imp.misalignment_rpy, "V");
     d.gauge = GaugePathSpec{GaugeCalibration::mini40(), imp};
   }
   if (auto e = r.optional("encoders")) {

@@ -11,5 +11,6 @@ freefloat_long_test(spatial_long_tests
   spatial_long_test.cpp)
 target_link_libraries(spatial_long_tests PRIVATE freefloat_experiment)
 freefloat_test(figure_tests
-  envelope_test.cpp)
+  envelope_test.cpp
+  monte_carlo_test.cpp)
 target_link_libraries(figure_tests PRIVATE freefloat_experiment)

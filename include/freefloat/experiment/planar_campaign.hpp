@@ -5,6 +5,7 @@
 // regulator (FF-COM-ASR), and our type-2 force feedback (FF2-ASR); every run compared with AT
 // (IV.1, IV.2).
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -17,7 +18,9 @@
 #include "freefloat/experiment/body_errors.hpp"
 #include "freefloat/experiment/excitation_sets.hpp"
 #include "freefloat/integrate/integrator.hpp"
+#include "freefloat/io/config_tree.hpp"
 #include "freefloat/plant/plant.hpp"
+#include "freefloat/sensing/wrench_sampler.hpp"
 #include "freefloat/sim/limit_monitor.hpp"
 
 namespace freefloat {
@@ -30,6 +33,10 @@ struct PlanarCampaign {
   std::vector<std::string> msr_bodies;  ///< the MSR: these bodies' mass moments scaled
   double msr_scale = 1.1;
   std::vector<BodyError> msr2;  ///< MT2 and HIL-ASR-MT2's model: per-body mass, CoM and inertia errors
+  /// The sensor as the testbed runs' controllers read it (`sensor`, docs/campaign.md); perfect
+  /// by default, as in the thesis's simulations.
+  WrenchImperfections sensor;
+  std::uint64_t sensor_seed = 1;
   std::filesystem::path sets_file;
   std::vector<ExcitationSet> sets;
   double duration = 10.0;        ///< s per run
@@ -50,6 +57,8 @@ struct PlanarCampaign {
 /// Throws ConfigError (file, line, key, expected) for anything wrong, the sets file included.
 PlanarCampaign loadPlanarCampaign(const std::filesystem::path& file,
                                   std::span<const std::string> overrides = {});
+/// The same for a campaign file already read (and overridden): the Monte Carlo campaign's runs.
+PlanarCampaign interpretPlanarCampaign(const ConfigNode& root, const std::filesystem::path& file);
 
 enum class PlanarRun { AT, MT, HilAt, HilMt, Ff, FfCom, Ff2, MT2, HilMt2 };
 /// Every run of a set, in SetOutcome::runs order (MT2 and HIL-ASR-MT2 last: the figures'

@@ -1,0 +1,51 @@
+# A Monte Carlo campaign (docs/montecarlo.md): `freefloat campaign montecarlo` runs it. 1000
+# runs of force feedback against HIL tracking of a mis-modelled SR, each with its own
+# non-uniform model error (every body's mass, CoM and inertia off by its own draw), its own
+# sensor imperfections and a platform levelled to within a millimetre per metre. Every key of
+# the campaign file can be drawn; paths are relative to this file.
+name: FF against HIL-MT2 under random model and sensor errors
+campaign: planar_campaign.yaml
+overrides:                  # merged over the campaign file: the nominal values the draws replace
+  excitation_start: 0.3     # s: the SR starts moving after the force loops' tare (as in the lab)
+  ff: {tare: 200}           # ticks: the force loops learn the sensor's bias and the tilt's load
+  ff2: {tare: 200}          #   with the SR at rest, as a lab does (a Net F/T "bias")
+  sensor:                   # the Mini40 as the force loops read it (docs/sensing.md)
+    noise: [0.01, 0.01, 0.02, 0.00025, 0.00025, 0.00025]     # N, N m: one count, SI-40-2
+    bias: [0, 0, 0, 0, 0, 0]                                  # N, N m: drawn below
+    misalignment: [0, 0, 0]                                   # rad: roll, pitch, yaw of the sensor frame
+  testbed_plant:
+    platform_tilt: [0, 0, 0]                                  # rad: drawn below
+runs: 1000
+seed: 2026
+sets: [1, 2, 3, 4, 5, 6, 7, 8]   # a run's set, drawn uniformly: arm group A, 0.5 to 4 rad/s
+emulations: [HIL-ASR-MT2, FF-ASR, FF2-ASR]   # each against AT; the first is the reductions' baseline
+variables:
+  body_mass:                # each body's mass scale on its own: a lab scale's ±3 % (1σ)
+    keys: [msr2.sr_base.mass, msr2.sr_wheel_link.mass, msr2.sr_link1.mass, msr2.sr_link2.mass,
+           msr2.sr_link3.mass, msr2.sr_link4.mass]
+    normal: {mean: 1, std: 0.03}
+    min: 0.9
+    max: 1.1
+  body_inertia:             # inertia about the CoM: CAD against the built robot, ±10 % (1σ)
+    keys: [msr2.sr_base.inertia, msr2.sr_wheel_link.inertia, msr2.sr_link1.inertia,
+           msr2.sr_link2.inertia, msr2.sr_link3.inertia, msr2.sr_link4.inertia]
+    lognormal: {median: 1, sigma: 0.1}
+  body_com:                 # CoM offsets in the plane, m: ±3 mm (1σ) on each body
+    keys: ["msr2.sr_base.com[0]", "msr2.sr_base.com[1]", "msr2.sr_link1.com[0]", "msr2.sr_link1.com[1]",
+           "msr2.sr_link2.com[0]", "msr2.sr_link2.com[1]", "msr2.sr_link3.com[0]", "msr2.sr_link3.com[1]",
+           "msr2.sr_link4.com[0]", "msr2.sr_link4.com[1]"]   # quoted: [ ] inside a YAML flow list
+    normal: {mean: 0, std: 0.003}
+    min: -0.01
+    max: 0.01
+  force_bias:               # N: offsets since the last tare
+    keys: ["sensor.bias[0]", "sensor.bias[1]"]
+    normal: {mean: 0, std: 0.05}
+  torque_bias:              # N m
+    keys: ["sensor.bias[5]"]
+    normal: {mean: 0, std: 0.002}
+  sensor_yaw:               # rad: the sensor mounted off its nominal yaw
+    keys: ["sensor.misalignment[2]"]
+    uniform: {min: -0.01, max: 0.01}
+  tilt:                     # rad: roll and pitch of the platform, 1 mm per metre (1σ)
+    keys: ["testbed_plant.platform_tilt[0]", "testbed_plant.platform_tilt[1]"]
+    normal: {mean: 0, std: 0.001}

@@ -1,0 +1,120 @@
+#include "freefloat/experiment/monte_carlo.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <stdexcept>
+
+#include "parallel_sets.hpp"
+
+namespace freefloat {
+
+namespace {
+
+// The streams a run draws from, apart from the variables' (named by their keys).
+constexpr std::uint64_t kSetStream = 0x5e7;
+constexpr std::uint64_t kSensorStream = 0x5e45;
+
+// The shortest text that reads back as the same double: a run's campaign gets the drawn value
+// exactly, and runs.csv can be read back to the bit.
+std::string exactText(double x) {
+  std::array<char, 32> buffer{};
+  const auto [end, error] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), x);
+  if (error != std::errc()) throw std::runtime_error("cannot format a drawn value");
+  return {buffer.data(), end};
+}
+
+ConfigNode& keyNode(ConfigNode& root, const DrawnKey& k) {
+  ConfigNode* node = &root;
+  for (const std::string& key : k.keys) {
+    node = node->find(key);
+    if (node == nullptr) throw std::logic_error("drawn key '" + k.path + "' vanished from the campaign");
+  }
+  return k.index ? node->items.at(*k.index) : *node;
+}
+
+}  // namespace
+
+MonteCarloDraw drawRun(const MonteCarlo& mc, int run) {
+  if (run < 1 || run > mc.runs)
+    throw std::out_of_range("run " + std::to_string(run) + " is not in 1.." + std::to_string(mc.runs));
+  MonteCarloDraw d;
+  d.run = run;
+  const auto r = static_cast<std::uint64_t>(run);
+  const auto pick = static_cast<std::size_t>(uniformOpen(streamSeed(mc.seed, r, kSetStream)) *
+                                             static_cast<double>(mc.sets.size()));
+  d.set = mc.sets[std::min(pick, mc.sets.size() - 1)];
+  d.sensor_seed = streamSeed(mc.seed, r, kSensorStream);
+  for (const MonteCarloVariable& v : mc.variables)
+    for (const DrawnKey& k : v.keys) {
+      // A group draws once, from its name's stream; a key alone from its own path's.
+      const std::uint64_t stream = nameHash(v.shared ? "group:" + v.name : k.path);
+      const double x = v.distribution.quantile(uniformOpen(streamSeed(mc.seed, r, stream)));
+      d.values.push_back(v.whole ? std::round(x) : x);
+    }
+  return d;
+}
+
+std::vector<std::string> drawnColumns(const MonteCarlo& mc) {
+  std::vector<std::string> out;
+  for (const MonteCarloVariable& v : mc.variables)
+    for (const DrawnKey& k : v.keys) out.push_back(k.path);
+  return out;
+}
+
+PlanarCampaign runCampaign(const MonteCarlo& mc, const MonteCarloDraw& draw) {
+  ConfigNode root = mc.campaign_root;
+  std::size_t i = 0;
+  for (const MonteCarloVariable& v : mc.variables)
+    for (const DrawnKey& k : v.keys) keyNode(root, k).scalar = exactText(draw.values.at(i++));
+  PlanarCampaign c = interpretPlanarCampaign(root, mc.campaign_file);
+  c.sensor_seed = draw.sensor_seed;
+  return c;
+}
+
+std::array<std::optional<double>, kRunValues> values(const EmulationResult& r) {
+  const auto m = values(r.metrics);
+  return {m[0], m[1], m[2], m[3], m[4], m[5], r.dr_frac, r.dpsi_frac, r.dtheta_frac};
+}
+
+MonteCarloRun runMonteCarloRun(const MonteCarlo& mc, int run) {
+  MonteCarloRun out;
+  out.draw = drawRun(mc, run);
+  const PlanarCampaign c = runCampaign(mc, out.draw);
+  const auto set = std::find_if(c.sets.begin(), c.sets.end(),
+                                [&](const ExcitationSet& s) { return s.number == out.draw.set; });
+  if (set == c.sets.end()) throw std::runtime_error("no set " + std::to_string(out.draw.set));
+  const SrTrajectory at = runPlanar(c, *set, PlanarRun::AT);
+  out.limits = static_cast<int>(at.limit_events.size());
+  for (const PlanarRun e : mc.emulations) {
+    const SrTrajectory t = runPlanar(c, *set, e);
+    // In HIL the platform supplies the reference's thrusts: no added mass to identify.
+    const bool hil = e == PlanarRun::HilAt || e == PlanarRun::HilMt || e == PlanarRun::HilMt2;
+    const EmulationQuality q = emulationQuality(t, at, !hil);
+    out.results.push_back({compare(t, at), q.dr_frac, q.dpsi_frac, q.dtheta_frac});
+    out.limits += static_cast<int>(t.limit_events.size());
+  }
+  return out;
+}
+
+std::vector<MonteCarloRun> runMonteCarlo(const MonteCarlo& mc, std::span<const int> runs, int jobs,
+                                         const std::function<void(int, int)>& progress) {
+  std::vector<MonteCarloRun> out(runs.size());
+  runSetsInParallel(
+      static_cast<int>(runs.size()), jobs,
+      [&](int i) {
+        out[static_cast<std::size_t>(i)] = runMonteCarloRun(mc, runs[static_cast<std::size_t>(i)]);
+      },
+      [&](int i) { return "run " + std::to_string(runs[static_cast<std::size_t>(i)]); }, progress);
+  return out;
+}
+
+std::vector<int> shardRuns(int runs, int shard, int shards) {
+  if (shards < 1 || shard < 1 || shard > shards)
+    throw std::invalid_argument("shard " + std::to_string(shard) + "/" + std::to_string(shards) +
+                                ": expected i/N with 1 <= i <= N");
+  std::vector<int> out;
+  for (int k = shard; k <= runs; k += shards) out.push_back(k);
+  return out;
+}
+
+}  // namespace freefloat
