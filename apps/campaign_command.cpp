@@ -15,11 +15,11 @@
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "data_directory.hpp"
-#include "montecarlo_commands.hpp"
 #include "freefloat/experiment/planar_campaign.hpp"
 #include "freefloat/experiment/planar_lab.hpp"
 #include "freefloat/experiment/planar_report.hpp"
 #include "freefloat/experiment/spatial_report.hpp"
+#include "montecarlo_commands.hpp"
 #include "progress.hpp"
 
 namespace freefloat::apps {

@@ -20,6 +20,7 @@ packages=(
   python3-pytest python3-matplotlib        # its tests, and docs/python.md's plotting example
   clang-format cppcheck
   clang-tidy-22            # skips system headers: 3x faster than Debian's default 14 here
+  slurmctld slurmd slurm-client munge   # Slurm for the cluster round-trip test (scripts/slurm-local.sh)
 )
 
 missing=()
