@@ -103,7 +103,8 @@ double simulatedPerRun(const MonteCarlo& mc) {
 }
 
 void printRun(const MonteCarlo& mc, const MonteCarloRun& r) {
-  std::cout << "run " << r.draw.run << " (set " << r.draw.set << "):";
+  std::cout << "run " << r.draw.run << " (set " << r.draw.set << "):" << std::defaultfloat
+            << std::setprecision(6);
   const std::vector<std::string> columns = drawnColumns(mc);
   for (std::size_t k = 0; k < columns.size(); ++k) std::cout << " " << columns[k] << "=" << r.draw.values[k];
   std::cout << "\n";

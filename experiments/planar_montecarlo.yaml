@@ -7,6 +7,7 @@ name: FF against HIL-MT2 under random model and sensor errors
 campaign: planar_campaign.yaml
 overrides:                  # merged over the campaign file: the nominal values the draws replace
   excitation_start: 0.3     # s: the SR starts moving after the force loops' tare (as in the lab)
+  excitation_scale: 1       # the sets' voltages as written: drawn below
   ff: {tare: 200}           # ticks: the force loops learn the sensor's bias and the tilt's load
   ff2: {tare: 200}          #   with the SR at rest, as a lab does (a Net F/T "bias")
   sensor:                   # the Mini40 as the force loops read it (docs/sensing.md)
@@ -46,6 +47,9 @@ variables:
   sensor_yaw:               # rad: the sensor mounted off its nominal yaw
     keys: ["sensor.misalignment[2]"]
     uniform: {min: -0.01, max: 0.01}
-  tilt:                     # rad: roll and pitch of the platform, 1 mm per metre (1σ)
+  tilt:                     # rad: roll and pitch of the platform, 0.5 mm per metre (1σ, EST)
     keys: ["testbed_plant.platform_tilt[0]", "testbed_plant.platform_tilt[1]"]
-    normal: {mean: 0, std: 0.001}
+    normal: {mean: 0, std: 0.0005}
+  excitation:               # the arm's drive voltages: the set's, from half to one and a half times
+    keys: [excitation_scale]
+    uniform: {min: 0.5, max: 1.5}

@@ -1,5 +1,5 @@
 // libFuzzer target: arbitrary bytes as a command line. The first byte picks the parser (eval,
-// run, validate, export-urdf, or one of the campaigns), the rest is split into arguments at
+// run, validate, export-urdf, one of the campaigns, montecarlo or merge), the rest is split into arguments at
 // newlines. Parsing only: nothing is loaded or run. A UsageError (or any std::exception) is a
 // rejection, as it should be; a crash, a sanitizer report, a leak or a hang is a finding.
 #include <cstddef>
@@ -14,7 +14,7 @@ namespace {
 
 void parse(std::uint8_t which, std::vector<std::string>& args) {
   using namespace freefloat::apps;
-  switch (which % 7U) {
+  switch (which % 9U) {
     case 0:
       (void)parseEvalArguments(args);
       break;
@@ -27,10 +27,20 @@ void parse(std::uint8_t which, std::vector<std::string>& args) {
     case 3:
       (void)parseScenarioArguments(args, ScenarioCommand::ExportUrdf);
       break;
+    case 7: {
+      ArgumentCursor cursor(args);
+      (void)parseMonteCarloArguments(cursor);
+      break;
+    }
+    case 8: {
+      ArgumentCursor cursor(args);
+      (void)parseMergeArguments(cursor);
+      break;
+    }
     default: {
       static const char* const kCampaigns[] = {"planar", "planar-lab", "spatial"};
       ArgumentCursor cursor(args);
-      (void)parseCampaignArguments(cursor, kCampaigns[which % 7U - 4U]);
+      (void)parseCampaignArguments(cursor, kCampaigns[which % 9U - 4U]);
     }
   }
 }

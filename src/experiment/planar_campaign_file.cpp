@@ -130,15 +130,20 @@ PlanarCampaign interpretPlanarCampaign(const ConfigNode& root, const std::filesy
   c.servo_kp = servo.at("kp").nonNegative("V/rad");
   c.servo_kd = servo.at("kd").nonNegative("V s/rad");
   c.sets = readSets(r, c.space_robot, c.sets_file);
-  // Every set's sines and steps later by this much: a force loop that tares sees the SR at rest.
-  if (auto start = r.optional("excitation_start")) {
-    const double t0 = start->nonNegative("s");
-    for (ExcitationSet& set : c.sets)
-      for (InputExcitation& in : set.inputs) {
-        if (in.excitation.kind == Excitation::Kind::Sine) in.excitation.start += t0;
-        if (in.excitation.kind == Excitation::Kind::Step) in.excitation.time += t0;
-      }
-  }
+  // Every set's sines and steps later by `excitation_start` (a force loop that tares sees the
+  // SR at rest), and every excitation's size times `excitation_scale` (a Monte Carlo draw).
+  const double t0 = r.has("excitation_start") ? r.at("excitation_start").nonNegative("s") : 0.0;
+  const double scale = r.has("excitation_scale") ? r.at("excitation_scale").positive("") : 1.0;
+  for (ExcitationSet& set : c.sets)
+    for (InputExcitation& in : set.inputs) {
+      Excitation& e = in.excitation;
+      if (e.kind == Excitation::Kind::Sine) e.start += t0;
+      if (e.kind == Excitation::Kind::Step) e.time += t0;
+      e.value *= scale;
+      e.amplitude *= scale;
+      e.offset *= scale;
+      e.initial *= scale;
+    }
   if (auto f = r.optional("figures")) {
     f->expectKeys({"low", "high"});
     const auto count = static_cast<double>(c.sets.size());
