@@ -22,10 +22,10 @@ namespace {
 
 constexpr const char* kHelp = R"(Usage: freefloat campaign montecarlo [FILE] [OPTIONS]
 
-Runs a Monte Carlo campaign (docs/montecarlo.md): N runs of the planar campaign's emulations,
-each under values drawn from the file's distributions (model errors per body, sensor noise,
-bias, misalignment, latency, the platform's tilt and friction, gains), each compared with the
-SR's free-floating motion (AT). A run's draws depend on (seed, run number) only: --run K and
+Runs a Monte Carlo campaign (docs/montecarlo.md): N runs of a campaign's emulations (the
+planar one's, or the spatial one's), each under values drawn from the file's distributions
+(model errors per body, sensor noise, bias, misalignment, latency, the platform's tilt and
+friction, gains, the excitation), each compared with the SR's free-floating motion (AT, FREE). A run's draws depend on (seed, run number) only: --run K and
 any shard give the numbers of the whole campaign. Writes to DIR: runs.csv (one row per run:
 its set, its draws, every emulation's metrics), statistics.csv, summary.md, summary.json
 (mean, std, 95 % confidence interval of the mean, percentiles; reductions against the first
@@ -94,14 +94,6 @@ bool reportOption(ArgumentCursor& cursor, ReportOptions& report) {
   return true;
 }
 
-// Simulated seconds of one run: AT, each emulation, a HIL run's model run before it.
-double simulatedPerRun(const MonteCarlo& mc) {
-  double runs = 1.0;
-  for (PlanarRun e : mc.emulations)
-    runs += e == PlanarRun::HilAt || e == PlanarRun::HilMt || e == PlanarRun::HilMt2 ? 2.0 : 1.0;
-  return runs * mc.nominal.duration;
-}
-
 void printRun(const MonteCarlo& mc, const MonteCarloRun& r) {
   std::cout << "run " << r.draw.run << " (set " << r.draw.set << "):" << std::defaultfloat
             << std::setprecision(6);
@@ -109,10 +101,10 @@ void printRun(const MonteCarlo& mc, const MonteCarloRun& r) {
   for (std::size_t k = 0; k < columns.size(); ++k) std::cout << " " << columns[k] << "=" << r.draw.values[k];
   std::cout << "\n";
   for (std::size_t e = 0; e < mc.emulations.size(); ++e) {
-    std::cout << "  " << std::left << std::setw(12) << runKey(mc.emulations[e]) << std::right;
-    const auto v = values(r.results[e].metrics);
-    for (std::size_t q = 0; q < 6; ++q)
-      std::cout << " " << kMetricKeys[q] << " " << std::scientific << std::setprecision(3) << v[q];
+    std::cout << "  " << std::left << std::setw(12) << mc.emulations[e] << std::right;
+    for (std::size_t q = 0; q < mc.errors; ++q)
+      std::cout << " " << mc.value_keys[q] << " " << std::scientific << std::setprecision(3)
+                << r.results[e].values[q].value_or(0.0);
     std::cout << std::defaultfloat << "\n";
   }
   if (r.limits > 0) std::cout << "  WARNING: " << r.limits << " limit crossings\n";
@@ -273,7 +265,7 @@ int monteCarloCommand(ArgumentCursor& cursor) {
     std::ifstream summary(std::filesystem::path(o.out) / "summary.md");
     std::cout << summary.rdbuf() << "\n";
   }
-  const double simulated = simulatedPerRun(mc) * static_cast<double>(runs.size());
+  const double simulated = mc.simulations_per_run * mc.duration * static_cast<double>(runs.size());
   std::cout << "written to " << o.out << "/ (" << runs.size() << " runs"
             << (o.shards > 0 ? ", shard " + std::to_string(o.shard) + "/" + std::to_string(o.shards) : "")
             << ", " << std::setprecision(4) << simulated << " simulated s in " << wall << " s wall, "

@@ -1,5 +1,6 @@
 #include "freefloat/experiment/monte_carlo.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
@@ -61,38 +62,94 @@ std::vector<std::string> drawnColumns(const MonteCarlo& mc) {
   return out;
 }
 
-PlanarCampaign runCampaign(const MonteCarlo& mc, const MonteCarloDraw& draw) {
+ConfigNode runCampaignRoot(const MonteCarlo& mc, const MonteCarloDraw& draw) {
   ConfigNode root = mc.campaign_root;
   std::size_t i = 0;
   for (const MonteCarloVariable& v : mc.variables)
     for (const DrawnKey& k : v.keys) keyNode(root, k).scalar = exactText(draw.values.at(i++));
-  PlanarCampaign c = interpretPlanarCampaign(root, mc.campaign_file);
+  return root;
+}
+
+namespace {
+
+PlanarCampaign planarCampaign(const MonteCarlo& mc, const MonteCarloDraw& draw) {
+  PlanarCampaign c = interpretPlanarCampaign(runCampaignRoot(mc, draw), mc.campaign_file);
   c.sensor_seed = draw.sensor_seed;
   return c;
 }
 
-std::array<std::optional<double>, kRunValues> values(const EmulationResult& r) {
-  const auto m = values(r.metrics);
-  return {m[0], m[1], m[2], m[3], m[4], m[5], r.dr_frac, r.dpsi_frac, r.dtheta_frac};
+const ExcitationSet& findSet(const std::vector<ExcitationSet>& sets, int number) {
+  const auto it =
+      std::find_if(sets.begin(), sets.end(), [&](const ExcitationSet& s) { return s.number == number; });
+  if (it == sets.end()) throw std::runtime_error("no set " + std::to_string(number));
+  return *it;
+}
+
+// An error over the reference's own motion in the same norm; none where it does not move.
+std::optional<double> fraction(double error, double motion) {
+  if (!(motion > kMinExcursion)) return std::nullopt;
+  return error / motion;
+}
+
+void runPlanarEmulations(const MonteCarlo& mc, MonteCarloRun& out) {
+  const PlanarCampaign c = planarCampaign(mc, out.draw);
+  const ExcitationSet& set = findSet(c.sets, out.draw.set);
+  const SrTrajectory at = runPlanar(c, set, PlanarRun::AT);
+  out.limits = static_cast<int>(at.limit_events.size());
+  for (const std::string& name : mc.emulations) {
+    const PlanarRun e = *planarRun(name);
+    const SrTrajectory t = runPlanar(c, set, e);
+    // In HIL the platform supplies the reference's thrusts: no added mass to identify.
+    const bool hil = e == PlanarRun::HilAt || e == PlanarRun::HilMt || e == PlanarRun::HilMt2;
+    const EmulationQuality q = emulationQuality(t, at, !hil);
+    EmulationResult r;
+    for (double x : values(compare(t, at))) r.values.emplace_back(x);
+    r.values.insert(r.values.end(), {q.dr_frac, q.dpsi_frac, q.dtheta_frac});
+    out.results.push_back(std::move(r));
+    out.limits += static_cast<int>(t.limit_events.size());
+  }
+}
+
+void runSpatialEmulations(const MonteCarlo& mc, MonteCarloRun& out) {
+  const SpatialCampaign c = interpretSpatialCampaign(runCampaignRoot(mc, out.draw), mc.campaign_file);
+  const ExcitationSet& set = findSet(c.sets, out.draw.set);
+  const SpatialTrajectory free = runSpatial(c, set, SpatialRun::Free);
+  const SpatialMetrics own = motion(free);
+  out.limits = static_cast<int>(free.limit_events.size());
+  for (const std::string& name : mc.emulations) {
+    const SpatialTrajectory t = runSpatial(c, set, name == "FF-TJ" ? SpatialRun::FfTj : SpatialRun::FfOs);
+    const SpatialMetrics m = compare(t, free);
+    EmulationResult r;
+    for (double x : values(m)) r.values.emplace_back(x);
+    r.values.insert(r.values.end(), {fraction(m.pos_rms, own.pos_rms), fraction(m.euler_rms, own.euler_rms),
+                                     fraction(m.joint_rms, own.joint_rms)});
+    out.results.push_back(std::move(r));
+    out.limits += static_cast<int>(t.limit_events.size());
+  }
+}
+
+}  // namespace
+
+std::optional<PlanarRun> planarRun(const std::string& name) {
+  for (PlanarRun r : kComparedRuns)
+    if (name == runKey(r)) return r;
+  return std::nullopt;
+}
+
+void checkRunCampaign(const MonteCarlo& mc, const MonteCarloDraw& draw) {
+  if (mc.kind == MonteCarloKind::Planar)
+    static_cast<void>(planarCampaign(mc, draw));
+  else
+    static_cast<void>(interpretSpatialCampaign(runCampaignRoot(mc, draw), mc.campaign_file));
 }
 
 MonteCarloRun runMonteCarloRun(const MonteCarlo& mc, int run) {
   MonteCarloRun out;
   out.draw = drawRun(mc, run);
-  const PlanarCampaign c = runCampaign(mc, out.draw);
-  const auto set = std::find_if(c.sets.begin(), c.sets.end(),
-                                [&](const ExcitationSet& s) { return s.number == out.draw.set; });
-  if (set == c.sets.end()) throw std::runtime_error("no set " + std::to_string(out.draw.set));
-  const SrTrajectory at = runPlanar(c, *set, PlanarRun::AT);
-  out.limits = static_cast<int>(at.limit_events.size());
-  for (const PlanarRun e : mc.emulations) {
-    const SrTrajectory t = runPlanar(c, *set, e);
-    // In HIL the platform supplies the reference's thrusts: no added mass to identify.
-    const bool hil = e == PlanarRun::HilAt || e == PlanarRun::HilMt || e == PlanarRun::HilMt2;
-    const EmulationQuality q = emulationQuality(t, at, !hil);
-    out.results.push_back({compare(t, at), q.dr_frac, q.dpsi_frac, q.dtheta_frac});
-    out.limits += static_cast<int>(t.limit_events.size());
-  }
+  if (mc.kind == MonteCarloKind::Planar)
+    runPlanarEmulations(mc, out);
+  else
+    runSpatialEmulations(mc, out);
   return out;
 }
 

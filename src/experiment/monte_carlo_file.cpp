@@ -113,15 +113,42 @@ MonteCarlo loadMonteCarlo(const std::filesystem::path& file, std::span<const std
     if (!o->node().isMap()) throw o->error("is not a map", "campaign keys and values merged over its file");
     mergeConfig(mc.campaign_root, o->node());
   }
-  mc.nominal = interpretPlanarCampaign(mc.campaign_root, mc.campaign_file);
+  // The campaign's kind, from its file: the spatial one is the one with the FF-TJ law.
+  const bool spatial = ConfigReader(mc.campaign_root, "").has("ff_tj");
+  mc.kind = spatial ? MonteCarloKind::Spatial : MonteCarloKind::Planar;
+  const std::vector<ExcitationSet>* sets = nullptr;
+  if (spatial) {
+    mc.spatial = interpretSpatialCampaign(mc.campaign_root, mc.campaign_file);
+    mc.duration = mc.spatial.duration;
+    sets = &mc.spatial.sets;
+    mc.reference = runKey(SpatialRun::Free);
+    for (std::size_t q = 0; q < kSpatialMetricKeys.size(); ++q) {
+      mc.value_keys.emplace_back(kSpatialMetricKeys[q]);
+      mc.value_units.emplace_back(kSpatialMetricUnits[q]);
+    }
+    mc.errors = mc.value_keys.size();
+    mc.value_keys.insert(mc.value_keys.end(), {"pos_frac", "euler_frac", "joint_frac"});
+  } else {
+    mc.planar = interpretPlanarCampaign(mc.campaign_root, mc.campaign_file);
+    mc.duration = mc.planar.duration;
+    sets = &mc.planar.sets;
+    mc.reference = runKey(PlanarRun::AT);
+    for (std::size_t q = 0; q < kMetricKeys.size(); ++q) {
+      mc.value_keys.emplace_back(kMetricKeys[q]);
+      mc.value_units.emplace_back(kMetricUnits[q]);
+    }
+    mc.errors = mc.value_keys.size();
+    mc.value_keys.insert(mc.value_keys.end(), {"dr_frac", "dpsi_frac", "dtheta_frac"});
+  }
+  mc.value_units.resize(mc.value_keys.size(), "1");
   mc.runs = static_cast<int>(r.at("runs").number(1, 1e7, "runs"));
   if (r.at("runs").number() != mc.runs) throw r.at("runs").error("is not a whole number", "a count >= 1");
   if (auto s = r.optional("seed")) mc.seed = experiment_detail::wholeNumber(*s);
 
-  const int nsets = static_cast<int>(mc.nominal.sets.size());
+  const int nsets = static_cast<int>(sets->size());
   if (auto s = r.optional("sets")) {
     if (s->node().isScalar() && s->string() == "all") {
-      for (const ExcitationSet& set : mc.nominal.sets) mc.sets.push_back(set.number);
+      for (const ExcitationSet& set : *sets) mc.sets.push_back(set.number);
     } else {
       for (const ConfigReader& item : s->items()) {
         const double n = item.number(1, nsets, "set number");
@@ -132,16 +159,18 @@ MonteCarlo loadMonteCarlo(const std::filesystem::path& file, std::span<const std
   }
   if (mc.sets.empty()) throw r.at("sets").error("lists no set", "`all` or a list of set numbers");
 
+  mc.simulations_per_run = 1;
   for (const ConfigReader& item : r.at("emulations").items()) {
     const std::string key = item.string();
-    const auto it = std::find_if(kComparedRuns.begin(), kComparedRuns.end(),
-                                 [&](PlanarRun run) { return key == runKey(run); });
-    if (it == kComparedRuns.end())
-      throw item.error("is not an emulation of the planar campaign",
-                       "one of HIL-ASR-AT, HIL-ASR-MT, HIL-ASR-MT2, FF-ASR, FF-COM-ASR, FF2-ASR");
-    if (std::find(mc.emulations.begin(), mc.emulations.end(), *it) != mc.emulations.end())
+    if (spatial ? key != "FF-TJ" && key != "FF-OS" : !planarRun(key))
+      throw item.error(
+          "is not an emulation of the " + std::string(spatial ? "spatial" : "planar") + " campaign",
+          spatial ? "FF-TJ or FF-OS"
+                  : "one of HIL-ASR-AT, HIL-ASR-MT, HIL-ASR-MT2, FF-ASR, FF-COM-ASR, FF2-ASR");
+    if (std::find(mc.emulations.begin(), mc.emulations.end(), key) != mc.emulations.end())
       throw item.error("is listed twice", "each emulation once");
-    mc.emulations.push_back(*it);
+    mc.emulations.push_back(key);
+    mc.simulations_per_run += key.starts_with("HIL") ? 2 : 1;  // a HIL run tracks its model's free run
   }
   if (mc.emulations.empty()) throw r.at("emulations").error("lists none", "at least one emulation");
 
@@ -182,7 +211,7 @@ MonteCarlo loadMonteCarlo(const std::filesystem::path& file, std::span<const std
         probe.values[k] = var.whole ? std::round(x) : x;
       }
     try {
-      static_cast<void>(runCampaign(mc, probe));
+      checkRunCampaign(mc, probe);
     } catch (const std::exception& e) {
       throw r.at("variables")
           .error(std::string("make a campaign that does not read at their ") + (u < 0.5 ? "lower" : "upper") +

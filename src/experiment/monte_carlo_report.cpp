@@ -67,15 +67,15 @@ std::string fixed(double x, int digits) {
   return out.str();
 }
 
-std::string column(PlanarRun e, std::size_t q) {
-  return std::string(runKey(e)) + "." + kRunValueKeys[q] + "[" + kRunValueUnits[q] + "]";
+std::string column(const MonteCarlo& mc, std::size_t e, std::size_t q) {
+  return mc.emulations[e] + "." + mc.value_keys[q] + "[" + mc.value_units[q] + "]";
 }
 
 std::string header(const MonteCarlo& mc) {
   std::string h = "run[1],set[1],sensor_seed[1]";
   for (const std::string& c : drawnColumns(mc)) h += "," + c;
-  for (PlanarRun e : mc.emulations)
-    for (std::size_t q = 0; q < kRunValues; ++q) h += "," + column(e, q);
+  for (std::size_t e = 0; e < mc.emulations.size(); ++e)
+    for (std::size_t q = 0; q < mc.value_keys.size(); ++q) h += "," + column(mc, e, q);
   return h + ",limits[1]";
 }
 
@@ -86,7 +86,7 @@ void writeRuns(const MonteCarlo& mc, std::span<const MonteCarloRun> runs, const 
     f << r.draw.run << "," << r.draw.set << "," << std::to_string(r.draw.sensor_seed);
     for (double v : r.draw.values) f << "," << exact(v);
     for (const EmulationResult& e : r.results)
-      for (const std::optional<double>& v : values(e)) f << "," << (v ? exact(*v) : std::string());
+      for (const std::optional<double>& v : e.values) f << "," << (v ? exact(*v) : std::string());
     f << "," << r.limits << "\n";
   }
   f.close();
@@ -96,7 +96,7 @@ void writeRuns(const MonteCarlo& mc, std::span<const MonteCarloRun> runs, const 
 std::vector<double> series(std::span<const MonteCarloRun> runs, std::size_t e, std::size_t q) {
   std::vector<double> out;
   for (const MonteCarloRun& r : runs)
-    if (const auto v = values(r.results[e])[q]) out.push_back(*v);
+    if (const std::optional<double>& v = r.results[e].values[q]) out.push_back(*v);
   return out;
 }
 
@@ -106,7 +106,7 @@ std::vector<double> pairedReductions(std::span<const MonteCarloRun> runs, std::s
   std::vector<double> out;
   wins = 0;
   for (const MonteCarloRun& r : runs) {
-    const double b = values(r.results[0].metrics)[q], x = values(r.results[e].metrics)[q];
+    const double b = r.results[0].values[q].value(), x = r.results[e].values[q].value();
     if (x < b) ++wins;
     if (b > 0.0) out.push_back(100.0 * (1.0 - x / b));
   }
@@ -122,13 +122,15 @@ void writeStatistics(const MonteCarlo& mc, std::span<const MonteCarloRun> runs, 
   TextFile csv(dir / "statistics.csv");
   csv << "emulation,value,unit,n[1],mean,std,ci95,min,p05,p50,p95,max\n";
   nlohmann::ordered_json j;
-  j["montecarlo"] = mc.file.string();
-  j["campaign"] = mc.campaign_file.string();
+  // Whole paths: a merged report names the files as the one run from anywhere does.
+  j["montecarlo"] = fs::weakly_canonical(fs::absolute(mc.file)).string();
+  j["campaign"] = fs::weakly_canonical(fs::absolute(mc.campaign_file)).string();
   j["name"] = mc.name;
   j["runs"] = mc.runs;
   j["seed"] = mc.seed;
   j["sets"] = mc.sets;
-  j["duration_per_run"] = mc.nominal.duration;
+  j["reference"] = mc.reference;
+  j["duration_per_run"] = mc.duration;
   nlohmann::ordered_json variables = nlohmann::ordered_json::object();
   for (const MonteCarloVariable& v : mc.variables) {
     nlohmann::ordered_json keys = nlohmann::ordered_json::array();
@@ -140,38 +142,40 @@ void writeStatistics(const MonteCarlo& mc, std::span<const MonteCarloRun> runs, 
   }
   j["variables"] = variables;
 
-  std::vector<std::array<ValueStats, kRunValues>> stats(mc.emulations.size());
+  const std::size_t nv = mc.value_keys.size();
+  std::vector<std::vector<ValueStats>> stats(mc.emulations.size(), std::vector<ValueStats>(nv));
   for (std::size_t e = 0; e < mc.emulations.size(); ++e) {
     nlohmann::ordered_json m;
-    for (std::size_t q = 0; q < kRunValues; ++q) {
+    for (std::size_t q = 0; q < nv; ++q) {
       stats[e][q] = valueStats(series(runs, e, q));
       const ValueStats& s = stats[e][q];
-      csv << runKey(mc.emulations[e]) << "," << kRunValueKeys[q] << "," << kRunValueUnits[q] << "," << s.n;
+      csv << mc.emulations[e] << "," << mc.value_keys[q] << "," << mc.value_units[q] << "," << s.n;
       for (double x : {s.mean, s.std, s.ci95, s.min, s.p05, s.p50, s.p95, s.max}) csv << "," << exact(x);
       csv << "\n";
-      m[kRunValueKeys[q]] = statsJson(s);
+      m[mc.value_keys[q]] = statsJson(s);
     }
-    j["emulations"][runKey(mc.emulations[e])] = m;
+    j["emulations"][mc.emulations[e]] = m;
   }
   csv.close();
 
   // Against the baseline: the reduction of the means (as the planar campaign reports), the
   // per-run reductions' statistics, and how often the emulation's error is the smaller.
-  const std::string baseline = runKey(mc.emulations[0]);
+  const std::string& baseline = mc.emulations[0];
   j["baseline"] = baseline;
-  std::vector<std::array<std::pair<ValueStats, int>, 6>> paired(mc.emulations.size());
+  std::vector<std::vector<std::pair<ValueStats, int>>> paired(
+      mc.emulations.size(), std::vector<std::pair<ValueStats, int>>(mc.errors));
   for (std::size_t e = 1; e < mc.emulations.size(); ++e) {
     nlohmann::ordered_json m;
-    for (std::size_t q = 0; q < 6; ++q) {
+    for (std::size_t q = 0; q < mc.errors; ++q) {
       int wins = 0;
       paired[e][q] = {valueStats(pairedReductions(runs, e, q, wins)), wins};
       const double b = stats[0][q].mean;
-      m[kMetricKeys[q]] = {
+      m[mc.value_keys[q]] = {
           {"reduction_of_mean_pct", b > 0.0 ? 100.0 * (1.0 - stats[e][q].mean / b) : 0.0},
           {"paired_reduction_pct", statsJson(paired[e][q].first)},
           {"smaller_fraction", static_cast<double>(wins) / static_cast<double>(runs.size())}};
     }
-    j["against_baseline"][runKey(mc.emulations[e])] = m;
+    j["against_baseline"][mc.emulations[e]] = m;
   }
   std::vector<int> limited;
   for (const MonteCarloRun& r : runs)
@@ -183,10 +187,10 @@ void writeStatistics(const MonteCarlo& mc, std::span<const MonteCarloRun> runs, 
 
   TextFile md(dir / "summary.md");
   md << "# Monte Carlo: " << mc.name << "\n\n"
-     << mc.runs << " runs of " << mc.nominal.duration << " s (seed " << mc.seed << "), "
+     << mc.runs << " runs of " << mc.duration << " s (seed " << mc.seed << "), "
      << (mc.sets.size() == 1 ? "set " + std::to_string(mc.sets[0])
                              : "each on a set drawn from " + std::to_string(mc.sets.size()))
-     << "; every emulation compared with the SR's free-floating motion (AT).\n\n";
+     << "; every emulation compared with the SR's free-floating motion (" << mc.reference << ").\n\n";
   if (!mc.variables.empty()) {
     md << "| variable | keys | distribution |\n|---|---|---|\n";
     for (const MonteCarloVariable& v : mc.variables) {
@@ -203,12 +207,11 @@ void writeStatistics(const MonteCarlo& mc, std::span<const MonteCarloRun> runs, 
   md << "Mean ± 95 % confidence interval of the mean, median and 95th percentile over the runs.\n\n"
      << "| emulation | value | mean ± ci95 | p50 | p95 |\n|---|---|---|---|---|\n";
   for (std::size_t e = 0; e < mc.emulations.size(); ++e)
-    for (std::size_t q = 0; q < kRunValues; ++q) {
+    for (std::size_t q = 0; q < nv; ++q) {
       const ValueStats& s = stats[e][q];
       if (s.n == 0) continue;
-      md << "| " << runKey(mc.emulations[e]) << " | " << kRunValueKeys[q] << " [" << kRunValueUnits[q]
-         << "] | " << sci(s.mean) << " ± " << sci(s.ci95) << " | " << sci(s.p50) << " | " << sci(s.p95)
-         << " |\n";
+      md << "| " << mc.emulations[e] << " | " << mc.value_keys[q] << " [" << mc.value_units[q] << "] | "
+         << sci(s.mean) << " ± " << sci(s.ci95) << " | " << sci(s.p50) << " | " << sci(s.p95) << " |\n";
     }
   if (mc.emulations.size() > 1) {
     md << "\nAgainst " << baseline
@@ -216,10 +219,10 @@ void writeStatistics(const MonteCarlo& mc, std::span<const MonteCarloRun> runs, 
           "whose error is the smaller.\n\n| emulation | value | of the mean | per run | smaller |\n"
           "|---|---|---|---|---|\n";
     for (std::size_t e = 1; e < mc.emulations.size(); ++e)
-      for (std::size_t q = 0; q < 6; ++q) {
+      for (std::size_t q = 0; q < mc.errors; ++q) {
         const double b = stats[0][q].mean;
         const auto& [p, wins] = paired[e][q];
-        md << "| " << runKey(mc.emulations[e]) << " | " << kMetricKeys[q] << " | "
+        md << "| " << mc.emulations[e] << " | " << mc.value_keys[q] << " | "
            << (b > 0.0 ? fixed(100.0 * (1.0 - stats[e][q].mean / b), 1) : std::string("–")) << " | "
            << fixed(p.mean, 1) << " ± " << fixed(p.ci95, 1) << " | "
            << fixed(static_cast<double>(wins) / static_cast<double>(runs.size()), 3) << " |\n";
@@ -250,8 +253,8 @@ void writeFigures(const MonteCarlo& mc, std::span<const MonteCarloRun> runs, con
   cdf << "fraction[1]";
   std::vector<std::vector<double>> sorted;
   for (std::size_t e = 0; e < ne; ++e)
-    for (std::size_t q = 0; q < 6; ++q) {
-      cdf << "," << column(mc.emulations[e], q);
+    for (std::size_t q = 0; q < mc.errors; ++q) {
+      cdf << "," << column(mc, e, q);
       sorted.push_back(series(runs, e, q));
       std::sort(sorted.back().begin(), sorted.back().end());
     }
@@ -275,26 +278,27 @@ void writeFigures(const MonteCarlo& mc, std::span<const MonteCarloRun> runs, con
   hist_gp << figureHead("montecarlo_histograms", 1100, 700) << "set multiplot title "
           << quoted("Monte Carlo: " + mc.name + ", runs per tenth of a decade") << "\n"
           << keyAbove(0.93) << "set style fill transparent solid 0.35 noborder\n";
-  for (std::size_t q = 0; q < 6; ++q) {
+  for (std::size_t q = 0; q < mc.errors; ++q) {
     const int row = static_cast<int>(q / 3), col = static_cast<int>(q % 3);
-    const std::string title = std::string(kMetricKeys[q]) + " (" + kMetricUnits[q] + ")";
+    const std::string title = mc.value_keys[q] + " (" + mc.value_units[q] + ")";
     gp << grid.margins(row, col) << "set xlabel " << quoted(title) << "\n"
        << "set ylabel " << (col == 0 ? "'fraction of runs'" : "''") << "\n"
        << (q == 0 ? "" : "unset key\n") << "plot ";
     for (std::size_t e = 0; e < ne; ++e)
-      gp << (e ? ", " : "") << "'cdf.csv' skip 1 using " << 2 + e * 6 + q << ":1 with steps lw 1.5 lc rgb '"
-         << kColors[e % kColors.size()] << "' title " << quoted(runKey(mc.emulations[e]));
+      gp << (e ? ", " : "") << "'cdf.csv' skip 1 using " << 2 + e * mc.errors + q
+         << ":1 with steps lw 1.5 lc rgb '" << kColors[e % kColors.size()] << "' title "
+         << quoted(mc.emulations[e]);
     gp << "\n";
 
     // Bins shared by every emulation, over the decades the positive values span.
     double lo = HUGE_VAL, hi = -HUGE_VAL;
     for (std::size_t e = 0; e < ne; ++e)
-      for (double v : sorted[e * 6 + q])
+      for (double v : sorted[e * mc.errors + q])
         if (v > 0.0) lo = std::min(lo, std::log10(v)), hi = std::max(hi, std::log10(v));
-    const std::string file = "hist_" + std::string(kMetricKeys[q]) + ".csv";
+    const std::string file = "hist_" + mc.value_keys[q] + ".csv";
     TextFile h(dir / file);
-    h << "log10_" << kMetricKeys[q] << "_center[1]";
-    for (PlanarRun e : mc.emulations) h << "," << runKey(e) << "[1]";
+    h << "log10_" << mc.value_keys[q] << "_center[1]";
+    for (const std::string& e : mc.emulations) h << "," << e << "[1]";
     h << "\n";
     if (lo <= hi) {
       const auto first = static_cast<int>(std::floor(lo / kBin)),
@@ -303,7 +307,7 @@ void writeFigures(const MonteCarlo& mc, std::span<const MonteCarloRun> runs, con
         h << exact((b + 0.5) * kBin);
         for (std::size_t e = 0; e < ne; ++e) {
           int count = 0;
-          for (double v : sorted[e * 6 + q])
+          for (double v : sorted[e * mc.errors + q])
             if (v > 0.0 && static_cast<int>(std::floor(std::log10(v) / kBin)) == b) ++count;
           h << "," << exact(count / n);
         }
@@ -316,7 +320,7 @@ void writeFigures(const MonteCarlo& mc, std::span<const MonteCarloRun> runs, con
             << (q == 0 ? "" : "unset key\n") << "set boxwidth " << kBin << "\nplot ";
     for (std::size_t e = 0; e < ne; ++e)
       hist_gp << (e ? ", " : "") << "'" << file << "' skip 1 using 1:" << 2 + e << " with boxes lc rgb '"
-              << kColors[e % kColors.size()] << "' title " << quoted(runKey(mc.emulations[e]));
+              << kColors[e % kColors.size()] << "' title " << quoted(mc.emulations[e]);
     hist_gp << "\n";
   }
   gp << "unset multiplot\n";
@@ -345,7 +349,7 @@ void writeMonteCarloReport(const MonteCarlo& mc, std::span<const MonteCarloRun> 
   writeRuns(mc, runs, partial / "runs.csv");
   if (part) {
     nlohmann::ordered_json j;
-    j["montecarlo"] = fs::absolute(mc.file).string();
+    j["montecarlo"] = fs::weakly_canonical(fs::absolute(mc.file)).string();
     j["overrides"] = std::vector<std::string>(overrides.begin(), overrides.end());
     j["fingerprint"] = hex(mc.fingerprint);
     j["runs_in_campaign"] = mc.runs;
@@ -375,7 +379,7 @@ std::vector<MonteCarloRun> readMonteCarloRuns(const MonteCarlo& mc, const fs::pa
   if (!std::getline(in, line) || line != expected)
     throw std::runtime_error(csv.string() + ":1: the header is not this campaign's runs.csv (expected '" +
                              expected + "')");
-  const std::size_t nv = drawnColumns(mc).size(), ne = mc.emulations.size();
+  const std::size_t nd = drawnColumns(mc).size(), ne = mc.emulations.size(), nv = mc.value_keys.size();
   std::vector<MonteCarloRun> out;
   for (int row = 2; std::getline(in, line); ++row) {
     const auto fail = [&](const std::string& what) {
@@ -385,9 +389,9 @@ std::vector<MonteCarloRun> readMonteCarloRuns(const MonteCarlo& mc, const fs::pa
     std::stringstream s(line);
     for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
     if (!line.empty() && line.back() == ',') cells.emplace_back();
-    if (cells.size() != 3 + nv + ne * kRunValues + 1)
+    if (cells.size() != 3 + nd + ne * nv + 1)
       throw fail("has " + std::to_string(cells.size()) + " cells, expected " +
-                 std::to_string(3 + nv + ne * kRunValues + 1));
+                 std::to_string(3 + nd + ne * nv + 1));
     const auto number = [&](const std::string& text) {
       double x = 0.0;
       const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), x);
@@ -407,19 +411,15 @@ std::vector<MonteCarloRun> readMonteCarloRuns(const MonteCarlo& mc, const fs::pa
     r.draw.set = static_cast<int>(integer(cells[1]));
     r.draw.sensor_seed = integer(cells[2]);
     std::size_t c = 3;
-    for (std::size_t k = 0; k < nv; ++k) r.draw.values.push_back(number(cells[c++]));
+    for (std::size_t k = 0; k < nd; ++k) r.draw.values.push_back(number(cells[c++]));
     for (std::size_t e = 0; e < ne; ++e) {
-      std::array<std::optional<double>, kRunValues> v;
-      for (std::size_t q = 0; q < kRunValues; ++q, ++c)
-        if (!cells[c].empty()) v[q] = number(cells[c]);
-      for (std::size_t q = 0; q < 6; ++q)
-        if (!v[q]) throw fail("has no " + column(mc.emulations[e], q));
       EmulationResult er;
-      er.metrics = {*v[0], *v[1], *v[2], *v[3], *v[4], *v[5]};
-      er.dr_frac = v[6];
-      er.dpsi_frac = v[7];
-      er.dtheta_frac = v[8];
-      r.results.push_back(er);
+      er.values.resize(nv);
+      for (std::size_t q = 0; q < nv; ++q, ++c)
+        if (!cells[c].empty()) er.values[q] = number(cells[c]);
+      for (std::size_t q = 0; q < mc.errors; ++q)
+        if (!er.values[q]) throw fail("has no " + column(mc, e, q));
+      r.results.push_back(std::move(er));
     }
     r.limits = static_cast<int>(integer(cells[c]));
     out.push_back(std::move(r));

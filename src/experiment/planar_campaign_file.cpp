@@ -32,6 +32,7 @@ PlanarCampaign interpretPlanarCampaign(const ConfigNode& root, const std::filesy
                 "sensor",
                 "testbed_plant",
                 "excitation_start",
+                "excitation_scale",
                 "duration",
                 "control_period",
                 "integrator",

@@ -33,6 +33,10 @@ SpatialCampaign loadSpatialCampaign(const std::filesystem::path& file,
                                     std::span<const std::string> overrides) {
   ConfigNode root = loadConfigFile(file);
   for (const std::string& o : overrides) applyOverride(root, o);
+  return interpretSpatialCampaign(root, file);
+}
+
+SpatialCampaign interpretSpatialCampaign(const ConfigNode& root, const std::filesystem::path& file) {
   const ConfigReader r(root, "");
   r.expectKeys({"name", "testbed", "space_robot", "sets", "sets_seed", "duration", "control_period",
                 "integrator", "space_robot_frame", "platform_joints", "start", "joint_gravity_compensation",

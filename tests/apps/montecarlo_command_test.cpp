@@ -151,6 +151,29 @@ TEST(MonteCarloCommand, SlurmJobSplitsItsArrays) {
   fs::remove_all(dir);
 }
 
+// The shipped files (experiments/*_montecarlo.yaml) read, and their runs, shortened, run.
+TEST(MonteCarloCommand, ShippedFilesRun) {
+  const fs::path out = fs::temp_directory_path() / "freefloat_mc_shipped";
+  fs::remove_all(out);
+  const CommandResult r = runFreefloat("campaign montecarlo " + std::string(FREEFLOAT_SOURCE_DIR) +
+                                       "/experiments/planar_montecarlo.yaml --set overrides.duration=0.4 "
+                                       "--run 3 --quiet --out " +
+                                       out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("excitation_scale="));
+  EXPECT_THAT(r.out, HasSubstr("FF2-ASR"));
+  // The spatial one: FF-TJ and FF-OS against FREE, in the spatial campaign's norms.
+  const CommandResult s = runFreefloat("campaign montecarlo " + std::string(FREEFLOAT_SOURCE_DIR) +
+                                       "/experiments/spatial_montecarlo.yaml --set overrides.duration=0.2 "
+                                       "--set runs=2 --no-figures --quiet --out " +
+                                       out.string());
+  ASSERT_EQ(s.status, 0) << s.out;
+  EXPECT_THAT(s.out, HasSubstr("motion (FREE)"));
+  EXPECT_THAT(s.out, HasSubstr("| FF-OS | pos_rms | "));
+  EXPECT_THAT(lines(out / "runs.csv")[0], HasSubstr(",FF-TJ.pos_rms[m],"));
+  fs::remove_all(out);
+}
+
 TEST(MonteCarloCommand, BadFilesAndArgumentsAreRefusedBeforeAnythingRuns) {
   const fs::path dir = fs::temp_directory_path() / "freefloat_mc_errors";
   fs::remove_all(dir);

@@ -1,8 +1,9 @@
 #pragma once
-// The Monte Carlo campaign (docs/montecarlo.md): N runs of the planar campaign's emulations of
-// one excitation set, each under values of the campaign's keys drawn from distributions (model
-// errors per body, sensor noise, bias, misalignment, latency, the platform's tilt and friction,
-// gains), each compared with the SR's free-floating motion (AT) by Tables 4.1-4.2's metrics.
+// The Monte Carlo campaign (docs/montecarlo.md): N runs of a campaign's emulations (planar or
+// spatial) of one excitation set, each under values of the campaign's keys drawn from
+// distributions (model errors per body, sensor noise, bias, misalignment, latency, the
+// platform's tilt and friction, gains, the excitation), each compared with the SR's free motion
+// (AT, or FREE) by the campaign's metrics.
 // A run's draws depend on (seed, run number) only, so a run re-run alone (`--run K`), a shard
 // (`--shard i/N`) and the whole campaign agree to the bit.
 #include <array>
@@ -16,6 +17,7 @@
 
 #include "freefloat/experiment/distribution.hpp"
 #include "freefloat/experiment/planar_campaign.hpp"
+#include "freefloat/experiment/spatial_campaign.hpp"
 #include "freefloat/io/config_tree.hpp"
 
 namespace freefloat {
@@ -38,17 +40,31 @@ struct MonteCarloVariable {
   bool whole = false;  ///< rounded to a whole number (a latency in samples)
 };
 
+/// Which campaign the runs vary: found from the campaign file (a spatial one has `ff_tj`).
+enum class MonteCarloKind { Planar, Spatial };
+
 struct MonteCarlo {
   std::filesystem::path file, campaign_file;
   std::string name;
+  MonteCarloKind kind = MonteCarloKind::Planar;
   /// The campaign file as the runs start from it: read, with the Monte Carlo file's `overrides`
   /// merged over it. Each run sets its drawn keys in a copy.
   ConfigNode campaign_root;
-  PlanarCampaign nominal;  ///< that file interpreted: sets, plants, checks
+  PlanarCampaign planar;    ///< that file interpreted (kind Planar): sets, plants, checks
+  SpatialCampaign spatial;  ///< the same (kind Spatial)
+  double duration = 0.0;    ///< s per simulation
   int runs = 0;
   std::uint64_t seed = 1;
-  std::vector<int> sets;              ///< set numbers a run's set is drawn from (one: that set)
-  std::vector<PlanarRun> emulations;  ///< compared with AT; the first is the baseline of the reductions
+  std::vector<int> sets;  ///< set numbers a run's set is drawn from (one: that set)
+  /// The reference ("AT", "FREE") and the emulations compared with it (the planar campaign's
+  /// runKey()s, or FF-TJ, FF-OS); the first emulation is the baseline of the reductions.
+  std::string reference;
+  std::vector<std::string> emulations;
+  /// Each emulation's values, their units, and how many of the first are errors (the metrics
+  /// the reductions and figures compare; the rest are the errors over the reference's motion).
+  std::vector<std::string> value_keys, value_units;
+  std::size_t errors = 0;
+  int simulations_per_run = 0;  ///< the reference, the emulations, a HIL run's model run
   std::vector<MonteCarloVariable> variables;
   /// What identifies the campaign when parts are merged: a hash of the files' text and the
   /// command line's overrides (parts of different campaigns are refused).
@@ -70,21 +86,16 @@ struct MonteCarloDraw {
 MonteCarloDraw drawRun(const MonteCarlo& mc, int run);
 /// The draw's columns: each DrawnKey's path, in MonteCarloDraw::values order.
 std::vector<std::string> drawnColumns(const MonteCarlo& mc);
-/// The campaign of one run: the nominal file with the draw's values set.
-PlanarCampaign runCampaign(const MonteCarlo& mc, const MonteCarloDraw& draw);
+/// The campaign file of one run: the nominal one with the draw's values set.
+ConfigNode runCampaignRoot(const MonteCarlo& mc, const MonteCarloDraw& draw);
+/// That file interpreted (throws what the campaign's reader throws): the load-time check.
+void checkRunCampaign(const MonteCarlo& mc, const MonteCarloDraw& draw);
 
-/// The metrics of one emulation in one run: Tables 4.1-4.2's errors against AT, and the errors
-/// as fractions of AT's own excursion (empty where undefined).
+/// One emulation's values in one run, in MonteCarlo::value_keys order: the errors (always
+/// there), then the errors over the reference's own motion (empty where it does not move).
 struct EmulationResult {
-  PlanarMetrics metrics;
-  std::optional<double> dr_frac, dpsi_frac, dtheta_frac;
+  std::vector<std::optional<double>> values;
 };
-inline constexpr std::size_t kRunValues = 9;  ///< kMetricKeys, then the three fractions
-[[nodiscard]] std::array<std::optional<double>, kRunValues> values(const EmulationResult& r);
-inline constexpr std::array<const char*, kRunValues> kRunValueKeys{
-    "dpx", "dpy", "dhz", "dr", "dpsi", "dtheta", "dr_frac", "dpsi_frac", "dtheta_frac"};
-inline constexpr std::array<const char*, kRunValues> kRunValueUnits{
-    "kg.m/s", "kg.m/s", "kg.m^2/s", "m", "rad", "rad", "1", "1", "1"};
 
 struct MonteCarloRun {
   MonteCarloDraw draw;
@@ -92,7 +103,10 @@ struct MonteCarloRun {
   int limits = 0;                        ///< limit crossings over the run's simulations
 };
 
-/// One run: AT and each emulation (a HIL run with its model's free run first).
+/// The planar run a name (runKey) names, of those compared with AT.
+std::optional<PlanarRun> planarRun(const std::string& name);
+
+/// One run: the reference and each emulation (a HIL run with its model's free run first).
 MonteCarloRun runMonteCarloRun(const MonteCarlo& mc, int run);
 
 /// Runs `runs` (numbers 1..mc.runs) on `jobs` threads; the result in `runs`' order, whatever

@@ -13,6 +13,7 @@
 #include "freefloat/control/spatial_force_feedback.hpp"
 #include "freefloat/experiment/excitation_sets.hpp"
 #include "freefloat/integrate/integrator.hpp"
+#include "freefloat/io/config_tree.hpp"
 #include "freefloat/sim/limit_monitor.hpp"
 
 namespace freefloat {
@@ -49,6 +50,8 @@ struct SpatialCampaign {
 /// Throws ConfigError (file, line, key, expected) for anything wrong.
 SpatialCampaign loadSpatialCampaign(const std::filesystem::path& file,
                                     std::span<const std::string> overrides = {});
+/// The same for a campaign file already read (and overridden): the Monte Carlo campaign's runs.
+SpatialCampaign interpretSpatialCampaign(const ConfigNode& root, const std::filesystem::path& file);
 
 enum class SpatialRun { Free, FfTj, FfOs };
 inline constexpr std::array<SpatialRun, 3> kSpatialRuns{SpatialRun::Free, SpatialRun::FfTj, SpatialRun::FfOs};
