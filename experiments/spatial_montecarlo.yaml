@@ -19,11 +19,14 @@ variables:
     min: 0.9
     max: 1.1
   shoulder:                 # rad: the iiwa's start posture about the tuned one (0.5, 1.4, 0.9)
+    unit: rad
     keys: ["start.platform[1]"]
     uniform: {min: 0.4, max: 0.6}
   elbow:
+    unit: rad
     keys: ["start.platform[3]"]
     uniform: {min: 1.3, max: 1.5}
   wrist:
+    unit: rad
     keys: ["start.platform[5]"]
     uniform: {min: 0.8, max: 1.0}

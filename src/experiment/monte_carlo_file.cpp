@@ -178,7 +178,7 @@ MonteCarlo loadMonteCarlo(const std::filesystem::path& file, std::span<const std
   if (auto vars = r.optional("variables")) {
     for (const std::string& name : vars->keys()) {
       const ConfigReader v = vars->at(name);
-      v.expectKeys({"keys", "normal", "uniform", "lognormal", "min", "max", "shared", "whole"});
+      v.expectKeys({"keys", "normal", "uniform", "lognormal", "min", "max", "shared", "whole", "unit"});
       MonteCarloVariable var{.name = name, .keys = {}, .distribution = readDistribution(v)};
       for (const ConfigReader& k : v.at("keys").items()) {
         DrawnKey key = parseKey(k);
@@ -191,6 +191,11 @@ MonteCarlo loadMonteCarlo(const std::filesystem::path& file, std::span<const std
       if (var.keys.empty()) throw v.at("keys").error("lists none", "the campaign keys drawn");
       if (auto s = v.optional("shared")) var.shared = s->choice({"true", "false"}) == "true";
       if (auto w = v.optional("whole")) var.whole = w->choice({"true", "false"}) == "true";
+      if (auto u = v.optional("unit")) {
+        var.unit = u->string();
+        if (var.unit.empty() || var.unit.find_first_of(",[] \"") != std::string::npos)
+          throw u->error("is not a unit as a CSV header writes it", "SI, dots for spaces: m, rad, N, kg.m^2");
+      }
       mc.variables.push_back(std::move(var));
     }
   }

@@ -73,7 +73,8 @@ std::string column(const MonteCarlo& mc, std::size_t e, std::size_t q) {
 
 std::string header(const MonteCarlo& mc) {
   std::string h = "run[1],set[1],sensor_seed[1]";
-  for (const std::string& c : drawnColumns(mc)) h += "," + c;
+  for (const MonteCarloVariable& v : mc.variables)
+    for (const DrawnKey& k : v.keys) h += "," + k.path + "[" + v.unit + "]";
   for (std::size_t e = 0; e < mc.emulations.size(); ++e)
     for (std::size_t q = 0; q < mc.value_keys.size(); ++q) h += "," + column(mc, e, q);
   return h + ",limits[1]";
@@ -137,6 +138,7 @@ void writeStatistics(const MonteCarlo& mc, std::span<const MonteCarloRun> runs, 
     for (const DrawnKey& k : v.keys) keys.push_back(k.path);
     variables[v.name] = {{"keys", keys},
                          {"distribution", v.distribution.describe()},
+                         {"unit", v.unit},
                          {"shared", v.shared},
                          {"whole", v.whole}};
   }
@@ -200,7 +202,8 @@ void writeStatistics(const MonteCarlo& mc, std::span<const MonteCarloRun> runs, 
                                  : "")
          << " | ";
       for (std::size_t k = 0; k < v.keys.size(); ++k) md << (k ? ", " : "") << "`" << v.keys[k].path << "`";
-      md << " | " << v.distribution.describe() << (v.whole ? ", rounded" : "") << " |\n";
+      md << " | " << v.distribution.describe() << (v.unit == "1" ? "" : " " + v.unit)
+         << (v.whole ? ", rounded" : "") << " |\n";
     }
     md << "\n";
   }

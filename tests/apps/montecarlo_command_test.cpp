@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -122,6 +124,62 @@ TEST(MonteCarloCommand, RunAloneAndMergedShardsMatchTheWholeCampaign) {
                    (dir / "other").string() + " --no-figures --out " + (dir / "bad").string());
   EXPECT_EQ(mixed.status, 1);
   EXPECT_THAT(mixed.out, HasSubstr("is a part of another campaign"));
+  fs::remove_all(dir);
+}
+
+std::vector<std::string> cells(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream s(line);
+  for (std::string cell; std::getline(s, cell, ',');) out.push_back(cell);
+  return out;
+}
+
+// With nothing drawn, a Monte Carlo run is the campaign's own run of that set: the metrics of
+// both paths agree to the digits the campaign's sets.csv prints (9 planar, 4 spatial).
+TEST(MonteCarloCommand, UndrawnRunsAreTheCampaignsRuns) {
+  const fs::path dir = fs::temp_directory_path() / "freefloat_mc_agree";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  struct Case {
+    std::string campaign, emulations, set, duration;
+    std::size_t metrics, first;  // metric columns, and the first in sets.csv
+    double tolerance;
+  };
+  const std::string source = FREEFLOAT_SOURCE_DIR;
+  for (const Case& c : {Case{"planar", "[HIL-ASR-MT2, FF-ASR, FF2-ASR]", "33", "0.5", 6, 4, 1e-8},
+                        Case{"spatial", "[FF-TJ, FF-OS]", "2", "0.3", 5, 3, 1e-3}}) {
+    const fs::path file = dir / (c.campaign + ".yaml");
+    std::ofstream(file) << "campaign: " << source << "/experiments/" << c.campaign << "_campaign.yaml\n"
+                        << "overrides: {duration: " << c.duration << "}\nruns: 1\nsets: [" << c.set
+                        << "]\nemulations: " << c.emulations << "\n";
+    const CommandResult mc =
+        runFreefloat("campaign montecarlo " + file.string() + " --no-figures --quiet --out " +
+                     (dir / (c.campaign + "-mc")).string());
+    ASSERT_EQ(mc.status, 0) << mc.out;
+    const std::string only = c.campaign == "planar" ? " --only " + c.set : "";
+    const CommandResult campaign =
+        runFreefloat("campaign " + c.campaign + only + " --set duration=" + c.duration +
+                     " --no-figures --quiet --out " + (dir / c.campaign).string());
+    ASSERT_EQ(campaign.status, 0) << campaign.out;
+    const std::vector<std::string> mc_header = cells(lines(dir / (c.campaign + "-mc") / "runs.csv")[0]);
+    const std::vector<std::string> mc_row = cells(lines(dir / (c.campaign + "-mc") / "runs.csv")[1]);
+    int compared = 0;
+    for (const std::string& line : lines(dir / c.campaign / "sets.csv")) {
+      const std::vector<std::string> row = cells(line);
+      if (row[0] != c.set) continue;
+      const std::string& run = row[c.campaign == "planar" ? 3 : 2];
+      const auto at = std::find_if(mc_header.begin(), mc_header.end(),
+                                   [&](const std::string& h) { return h.rfind(run + ".", 0) == 0; });
+      if (at == mc_header.end()) continue;
+      const auto k = static_cast<std::size_t>(at - mc_header.begin());
+      for (std::size_t q = 0; q < c.metrics; ++q) {
+        const double expected = std::stod(row[c.first + q]), got = std::stod(mc_row[k + q]);
+        EXPECT_NEAR(got, expected, c.tolerance * std::abs(expected)) << run << " " << mc_header[k + q];
+      }
+      ++compared;
+    }
+    EXPECT_EQ(compared, c.campaign == "planar" ? 3 : 2);
+  }
   fs::remove_all(dir);
 }
 

@@ -37,7 +37,8 @@ struct MonteCarloVariable {
   std::vector<DrawnKey> keys;
   Distribution distribution;
   bool shared = false;
-  bool whole = false;  ///< rounded to a whole number (a latency in samples)
+  bool whole = false;      ///< rounded to a whole number (a latency in samples)
+  std::string unit = "1";  ///< its keys' unit, as runs.csv's header writes it (`sensor.bias[0][N]`)
 };
 
 /// Which campaign the runs vary: found from the campaign file (a spatial one has `ff_tj`).
