@@ -55,7 +55,7 @@ std::string exact(double x) {
   return {buffer.data(), end};
 }
 
-std::string sci(double x) {
+std::string scientific2(double x) {
   std::ostringstream out;
   out << std::scientific << std::setprecision(2) << x + 0.0;
   return out.str();
@@ -214,7 +214,8 @@ void writeStatistics(const MonteCarlo& mc, std::span<const MonteCarloRun> runs, 
       const ValueStats& s = stats[e][q];
       if (s.n == 0) continue;
       md << "| " << mc.emulations[e] << " | " << mc.value_keys[q] << " [" << mc.value_units[q] << "] | "
-         << sci(s.mean) << " ± " << sci(s.ci95) << " | " << sci(s.p50) << " | " << sci(s.p95) << " |\n";
+         << scientific2(s.mean) << " ± " << scientific2(s.ci95) << " | " << scientific2(s.p50) << " | "
+         << scientific2(s.p95) << " |\n";
     }
   if (mc.emulations.size() > 1) {
     md << "\nAgainst " << baseline
@@ -245,7 +246,7 @@ using experiment_detail::PanelGrid;
 using experiment_detail::quoted;
 
 constexpr std::array<const char*, 5> kColors{"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00"};
-constexpr double kBin = 0.1;  // decades per histogram bin
+constexpr double kDecadesPerBin = 0.1;  // decades per histogram bin
 
 // cdf.csv: per emulation and error, its values sorted, against the fraction of runs at or below;
 // hist_KEY.csv: the fraction of runs per tenth of a decade of the error. gnuplot draws both.
@@ -304,14 +305,14 @@ void writeFigures(const MonteCarlo& mc, std::span<const MonteCarloRun> runs, con
     for (const std::string& e : mc.emulations) h << "," << e << "[1]";
     h << "\n";
     if (lo <= hi) {
-      const auto first = static_cast<int>(std::floor(lo / kBin)),
-                 last = static_cast<int>(std::floor(hi / kBin));
+      const auto first = static_cast<int>(std::floor(lo / kDecadesPerBin)),
+                 last = static_cast<int>(std::floor(hi / kDecadesPerBin));
       for (int b = first; b <= last; ++b) {
-        h << exact((b + 0.5) * kBin);
+        h << exact((b + 0.5) * kDecadesPerBin);
         for (std::size_t e = 0; e < ne; ++e) {
           int count = 0;
           for (double v : sorted[e * mc.errors + q])
-            if (v > 0.0 && static_cast<int>(std::floor(std::log10(v) / kBin)) == b) ++count;
+            if (v > 0.0 && static_cast<int>(std::floor(std::log10(v) / kDecadesPerBin)) == b) ++count;
           h << "," << exact(count / n);
         }
         h << "\n";
@@ -320,7 +321,7 @@ void writeFigures(const MonteCarlo& mc, std::span<const MonteCarloRun> runs, con
     h.close();
     hist_gp << grid.margins(row, col) << "set xlabel " << quoted("log_{10} " + title) << "\n"
             << "set ylabel " << (col == 0 ? "'fraction of runs'" : "''") << "\n"
-            << (q == 0 ? "" : "unset key\n") << "set boxwidth " << kBin << "\nplot ";
+            << (q == 0 ? "" : "unset key\n") << "set boxwidth " << kDecadesPerBin << "\nplot ";
     for (std::size_t e = 0; e < ne; ++e)
       hist_gp << (e ? ", " : "") << "'" << file << "' skip 1 using 1:" << 2 + e << " with boxes lc rgb '"
               << kColors[e % kColors.size()] << "' title " << quoted(mc.emulations[e]);
