@@ -83,6 +83,9 @@ quiet "$freefloat" --help
 quiet "$freefloat" campaign spatial --no-figures --out spatial --set duration=0.2
 [ -f spatial/summary.json ] || fail "campaign spatial wrote no summary.json"
 ok "PREFIX/bin/freefloat --help; campaign spatial --no-figures --set duration=0.2 in $tmp/run: its default campaign from PREFIX/share/freefloat, summary.json written"
+quiet "$freefloat" campaign montecarlo --run 2 --set overrides.duration=0.2 --out montecarlo
+[ -f montecarlo/runs.csv ] || fail "campaign montecarlo --run 2 wrote no runs.csv"
+ok "PREFIX/bin/freefloat campaign montecarlo --run 2: its default file (and the campaign it names) from PREFIX/share/freefloat"
 (cd "$prefix/share/freefloat" && quiet "$freefloat" validate scenarios/planar_testbed.yaml)
 ok "PREFIX/bin/freefloat validate scenarios/planar_testbed.yaml in PREFIX/share/freefloat: a typed path is relative to the current folder"
 
