@@ -95,6 +95,9 @@ Plant::Plant(PlantDescription description) : desc_(tilted(std::move(description)
     throw PlantError("limit stops: expected time_constant > 0 and damping_ratio >= 0");
   stops_ = makeLimitStops(model, data_, desc_.limit_stops);
   u_ = VectorX::Zero(nu());
+  memo_q_ = VectorX::Zero(model.nq());
+  memo_v_ = VectorX::Zero(model.nv());
+  memo_qdd_ = VectorX::Zero(model.nv());
   tau_ = VectorX::Zero(model.nv());
   tau_drive_ = VectorX::Zero(model.nv());
   external_.assign(model.nbodies(), Force::Zero());
@@ -112,9 +115,11 @@ void Plant::setInput(ConstVectorRef u) {
   if (u.size() != nu())
     throw PlantError("input: expected " + std::to_string(nu()) + " values, got " + std::to_string(u.size()));
   u_ = u;
+  memo_valid_ = false;
 }
 
 void Plant::driveForces(ConstVectorRef v, Eigen::Ref<VectorX> tau) {
+  memo_valid_ = false;  // driveOutputs() is no longer the remembered evaluation's
   tau.setZero();
   for (std::size_t k = 0; k < desc_.drives.size(); ++k) {
     const int dof = drive_dof_[k];
@@ -130,6 +135,12 @@ Force Plant::thrusterWrench() const {
 }
 
 void Plant::acceleration(double /*t*/, ConstVectorRef q, ConstVectorRef v, Eigen::Ref<VectorX> qdd) {
+  // The loop samples the sensor where the integrator's last evaluation was (DOPRI5's FSAL
+  // stage at the end of the period), under the same input: that q̈ is not computed twice.
+  if (memo_valid_ && q == memo_q_ && v == memo_v_) {
+    qdd = memo_qdd_;
+    return;
+  }
   passiveJointForces(desc_.model, q, v, tau_, coulomb_width_);
   addLimitStopForces(stops_, q, v, tau_);
   driveForces(v, tau_drive_);
@@ -140,6 +151,10 @@ void Plant::acceleration(double /*t*/, ConstVectorRef q, ConstVectorRef v, Eigen
   } else {
     qdd = aba(desc_.model, data_, q, v, tau_);
   }
+  memo_q_ = q;
+  memo_v_ = v;
+  memo_qdd_ = qdd;
+  memo_valid_ = true;
 }
 
 void Plant::dynamics(ConstVectorRef x, ConstVectorRef u, Eigen::Ref<VectorX> xdot) {

@@ -208,6 +208,34 @@ VectorX sensorEquilibrium(Plant& plant, VectorX q, std::span<const Force> ext, b
   return q;
 }
 
+TEST(Plant, RepeatsTheLastAccelerationOnlyAtTheSameStateAndInput) {
+  Plant plant(planarTestbedDescription());
+  const Model& model = plant.model();
+  std::mt19937 rng(5);
+  const VectorX q = randomConfiguration(model, rng), v = 0.1 * VectorX::Random(model.nv());
+  const VectorX u = VectorX::Constant(plant.nu(), 2.0);
+  plant.setInput(u);
+  VectorX first(model.nv()), again(model.nv());
+  plant.acceleration(0.0, q, v, first);
+  const double current = plant.driveOutputs().front().current;
+  plant.acceleration(0.0, q, v, again);  // the loop's sample after the integrator's last stage
+  EXPECT_EQ(again, first);
+  VectorX tau(model.nv());
+  plant.driveForces(VectorX::Zero(model.nv()), tau);  // driveOutputs() now at another velocity
+  plant.acceleration(0.0, q, v, again);
+  EXPECT_EQ(again, first);
+  EXPECT_EQ(plant.driveOutputs().front().current, current);
+  // Another input, or another state, is evaluated anew.
+  plant.setInput(-u);
+  plant.acceleration(0.0, q, v, again);
+  EXPECT_GT((again - first).norm(), 1e-3);
+  VectorX v2 = v;
+  v2[0] += 1e-3;
+  plant.setInput(u);
+  plant.acceleration(0.0, q, v2, again);
+  EXPECT_NE(again, first);
+}
+
 TEST(Plant, SensorReadsTheStaticLoadOnTheSpaceRobotInFrameE) {
   struct Case {
     PlantDescription description;

@@ -132,6 +132,9 @@ class Plant final : public SecondOrderSystem {
   std::vector<LimitStop> stops_;
   VectorX u_, tau_, tau_drive_;
   std::vector<Force> external_;
+  // The last acceleration() call's state and result, valid until the input or driveOutputs() change.
+  VectorX memo_q_, memo_v_, memo_qdd_;
+  bool memo_valid_ = false;
 };
 
 }  // namespace freefloat
