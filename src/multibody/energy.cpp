@@ -1,5 +1,7 @@
 #include "freefloat/multibody/energy.hpp"
 
+#include <utility>
+
 #include "freefloat/multibody/mimic.hpp"
 
 #include "mimic_projection.hpp"
@@ -16,6 +18,10 @@ double kineticEnergy(const Model& model, Data& data, ConstVectorRef q, ConstVect
     return T;
   }
   forwardKinematics(model, data, q, v);
+  return kineticEnergy(model, std::as_const(data), v);
+}
+
+double kineticEnergy(const Model& model, const Data& data, ConstVectorRef v) {
   double T = 0.0;
   for (int i = 1; i < model.nbodies(); ++i) {
     const Joint& j = model.joint(i);
@@ -39,6 +45,10 @@ double potentialEnergy(const Model& model, Data& data, ConstVectorRef q) {
     return V;
   }
   forwardKinematics(model, data, q);
+  return potentialEnergy(model, std::as_const(data), q);
+}
+
+double potentialEnergy(const Model& model, const Data& data, ConstVectorRef q) {
   double V = 0.0;
   for (int i = 1; i < model.nbodies(); ++i) {
     const Inertia& I = model.inertia(i);

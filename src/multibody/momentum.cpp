@@ -1,5 +1,7 @@
 #include "freefloat/multibody/momentum.hpp"
 
+#include <utility>
+
 #include "freefloat/multibody/mimic.hpp"
 
 #include "mimic_projection.hpp"
@@ -18,6 +20,10 @@ Force momentum(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef 
     return h;
   }
   forwardKinematics(model, data, q, v);
+  return momentum(model, std::as_const(data), v, root, point);
+}
+
+Force momentum(const Model& model, const Data& data, ConstVectorRef v, int root, const Vector3& point) {
   Force h_O;  // spatial momentum about the world origin, world coordinates
   const int first = std::max(root, 1);
   const int last = model.subtreeEnd(root);

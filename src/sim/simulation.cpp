@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "freefloat/multibody/center_of_mass.hpp"
 #include "freefloat/multibody/energy.hpp"
@@ -202,12 +203,25 @@ void Simulation::publishState(double t) {
     tree_.set(encoder_block_, measurement_.joint_positions);
   }
   Data& data = plant_.data();
-  const Force h = momentum(m, data, q_, v_, sr_body_);
+  Force h;
+  Vector3 com;
+  double T = 0.0, V = 0.0;
+  if (m.hasMimic()) [[unlikely]] {  // each through the model's own coordinates
+    h = momentum(m, data, q_, v_, sr_body_);
+    com = centerOfMass(m, data, q_, sr_body_);
+    T = kineticEnergy(m, data, q_, v_);
+    V = potentialEnergy(m, data, q_);
+  } else {  // one kinematics pass for all four
+    forwardKinematics(m, data, q_, v_);
+    h = momentum(m, std::as_const(data), v_, sr_body_);
+    com = centerOfMass(m, std::as_const(data), sr_body_);
+    T = kineticEnergy(m, std::as_const(data), v_);
+    V = potentialEnergy(m, std::as_const(data), q_);
+  }
   tree_.set(p_block_, h.linear);
   tree_.set(h_block_, h.angular);
-  tree_.set(com_block_, centerOfMass(m, data, q_, sr_body_));
+  tree_.set(com_block_, com);
   tree_.set(com_velocity_block_, Vector3(h.linear / sr_mass_));  // IV.1: p = m ṙ_cm
-  const double T = kineticEnergy(m, data, q_, v_), V = potentialEnergy(m, data, q_);
   tree_.set(kinetic_, T);
   tree_.set(potential_, V);
   tree_.set(total_, T + V);

@@ -5,6 +5,7 @@
 
 #include "freefloat/multibody/center_of_mass.hpp"
 #include "freefloat/multibody/crba.hpp"
+#include "freefloat/multibody/energy.hpp"
 #include "freefloat/multibody/jacobian.hpp"
 #include "freefloat/multibody/momentum.hpp"
 #include "test_support.hpp"
@@ -105,6 +106,23 @@ TEST_P(Kinematics, LinearMomentumIsMassTimesCenterOfMassVelocity) {
     return VectorX(centerOfMass(model, d, qq));
   });
   EXPECT_LT(test::relativeError(h.linear, model.totalMass() * dcom), kFd * 10);
+}
+
+TEST_P(Kinematics, MomentumAndEnergiesFromOneKinematicsPassAreTheSame) {
+  // The overloads on const Data (what the run loop publishes from one pass) repeat no kinematics
+  // and give the very same numbers.
+  const Model model = randomTree(GetParam());
+  Data data(model), fresh(model);
+  std::mt19937 rng(GetParam().seed + 4);
+  const VectorX q = randomConfiguration(model, rng);
+  const VectorX v = test::randomVector(model.nv(), rng);
+  const Vector3 point(0.3, -0.2, 0.1);
+  forwardKinematics(model, data, q, v);
+  const Data& kinematics = data;
+  EXPECT_EQ(momentum(model, kinematics, v, 1, point).vector(),
+            momentum(model, fresh, q, v, 1, point).vector());
+  EXPECT_EQ(kineticEnergy(model, kinematics, v), kineticEnergy(model, fresh, q, v));
+  EXPECT_EQ(potentialEnergy(model, kinematics, q), potentialEnergy(model, fresh, q));
 }
 
 TEST_P(Kinematics, AngularMomentumMatchesPointMassSumsOfDisplacements) {

@@ -9,5 +9,9 @@ namespace freefloat {
 /// mounted on them are counted. Runs forwardKinematics(q, v).
 Force momentum(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v, int root = 0,
                const Vector3& point = Vector3::Zero());
+/// The same from the placements and velocities a forwardKinematics at (q, v) left in data (no
+/// kinematics run; not for a model with mimic joints).
+Force momentum(const Model& model, const Data& data, ConstVectorRef v, int root = 0,
+               const Vector3& point = Vector3::Zero());
 
 }  // namespace freefloat
