@@ -7,7 +7,7 @@
 #                                   libraries under their in-tree names, freefloat::io, ...
 include(CMakePackageConfigHelpers)
 
-set(_freefloat_layers multibody io actuation sensing plant integrate control sim script scenario experiment)
+set(_freefloat_layers multibody io actuation sensing plant integrate control sim script station scenario experiment)
 set(_freefloat_libraries "")
 foreach(_layer IN LISTS _freefloat_layers)
   set(_target freefloat_${_layer})

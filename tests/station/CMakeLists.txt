@@ -1,0 +1,7 @@
+# Tests of layer station, named station.* (ctest -R station). The drivers run against their
+# emulators' threads, so the executable is labelled `parallel` (ThreadSanitizer in CI).
+set(FREEFLOAT_TEST_PREFIX "station.")
+freefloat_parallel_test(station_tests
+  netft_rdt_test.cpp
+  netft_driver_test.cpp)
+target_link_libraries(station_tests PRIVATE freefloat_station)
