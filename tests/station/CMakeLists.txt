@@ -4,5 +4,6 @@ set(FREEFLOAT_TEST_PREFIX "station.")
 freefloat_parallel_test(station_tests
   netft_rdt_test.cpp
   netft_driver_test.cpp
-  dynamixel_protocol_test.cpp)
+  dynamixel_protocol_test.cpp
+  dynamixel_bus_test.cpp)
 target_link_libraries(station_tests PRIVATE freefloat_station)
