@@ -121,7 +121,7 @@ std::size_t SerialPort::read(std::span<std::uint8_t> buffer, double timeout_s) {
 void SerialPort::discardInput() { ::tcflush(fd_, TCIFLUSH); }
 
 DynamixelBus::DynamixelBus(const std::string& path, std::vector<std::uint8_t> ids,
-                           DynamixelBusOptions options)
+                           const DynamixelBusOptions& options)
     : port_(path, options.baud), ids_(std::move(ids)), options_(options) {
   std::array<bool, 256> seen{};
   for (const std::uint8_t id : ids_) {

@@ -31,7 +31,7 @@ constexpr std::size_t kOperatingModeAddress = 11;
 
 }  // namespace
 
-DynamixelEmulator::DynamixelEmulator(std::vector<EmulatedServo> servos, RadioLink link)
+DynamixelEmulator::DynamixelEmulator(const std::vector<EmulatedServo>& servos, const RadioLink& link)
     : epoch_(std::chrono::steady_clock::now()), link_(link), random_(link.seed) {
   std::array<bool, 256> seen{};
   for (const EmulatedServo& s : servos) {

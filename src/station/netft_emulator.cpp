@@ -16,7 +16,7 @@
 
 namespace freefloat {
 
-NetFtEmulator::NetFtEmulator(WrenchSource source, NetFtEmulatorOptions options)
+NetFtEmulator::NetFtEmulator(WrenchSource source, const NetFtEmulatorOptions& options)
     : source_(std::move(source)), options_(options), epoch_(std::chrono::steady_clock::now()) {
   if (!source_) throw NetFtError("NetFtEmulator: no wrench source");
   if (!(options_.rate_hz > 0.0) || options_.rate_hz > 1e5)
@@ -254,7 +254,8 @@ void NetFtEmulator::emitRecord(double t) {
       send(record);
       break;
   }
-  if (held_for_ > 0 && --held_for_ == 0) {
+  if (held_for_ > 0) --held_for_;
+  if (held_for_ == 0) {
     send(held_);
     held_for_ = -1;
     const std::lock_guard lock(mutex_);

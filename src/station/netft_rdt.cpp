@@ -55,9 +55,8 @@ std::array<std::uint8_t, kRdtRecordSize> encodeRdtRecord(const RdtRecord& record
   putBigEndian32(bytes.data(), record.rdt_sequence);
   putBigEndian32(bytes.data() + 4, record.ft_sequence);
   putBigEndian32(bytes.data() + 8, record.status);
-  for (int i = 0; i < 6; ++i)
-    putBigEndian32(bytes.data() + 12 + 4 * i,
-                   static_cast<std::uint32_t>(record.counts[static_cast<std::size_t>(i)]));
+  for (std::size_t i = 0; i < 6; ++i)
+    putBigEndian32(bytes.data() + 12 + 4 * i, static_cast<std::uint32_t>(record.counts[i]));
   return bytes;
 }
 
@@ -68,8 +67,8 @@ std::optional<RdtRecord> decodeRdtRecord(std::span<const std::uint8_t> bytes) {
   r.ft_sequence = bigEndian32(bytes.data() + 4);
   r.status = bigEndian32(bytes.data() + 8);
   // Two's complement on the wire and in C++20, so the cast is exact.
-  for (int i = 0; i < 6; ++i)
-    r.counts[static_cast<std::size_t>(i)] = static_cast<std::int32_t>(bigEndian32(bytes.data() + 12 + 4 * i));
+  for (std::size_t i = 0; i < 6; ++i)
+    r.counts[i] = static_cast<std::int32_t>(bigEndian32(bytes.data() + 12 + 4 * i));
   return r;
 }
 

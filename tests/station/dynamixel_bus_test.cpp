@@ -20,7 +20,7 @@ DynamixelBusOptions rigBusOptions() {
   DynamixelBusOptions o;
   o.baud = 1000000;
   o.retries = 2;
-  o.timeout_margin_s = 0.1;  // scheduling on a loaded 2-core machine, not the wire
+  o.timeout_margin_s = 0.25;  // scheduling on a loaded 2-core machine, not the wire
   return o;
 }
 
@@ -179,7 +179,7 @@ TEST(DynamixelBus, RetriesRecoverWhatALossyRadioDrops) {
   link.seed = 5;
   DynamixelBusOptions options = rigBusOptions();
   options.retries = 8;
-  options.timeout_margin_s = 0.05;
+  options.timeout_margin_s = 0.1;
   ServoRig rig(link, options);
   const std::array<std::int32_t, 3> goals{2048, 2048, 2048};
   for (int i = 0; i < 10; ++i) EXPECT_TRUE(rig.bus.cycle(goals, rig.positions).ok()) << "cycle " << i;

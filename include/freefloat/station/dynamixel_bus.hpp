@@ -108,7 +108,8 @@ class DynamixelBus {
  public:
   /// Opens `path`; `ids` are the servos cycle() addresses, in order. Throws SerialError or
   /// std::invalid_argument (an id past 252, a repeated id).
-  DynamixelBus(const std::string& path, std::vector<std::uint8_t> ids, DynamixelBusOptions options = {});
+  DynamixelBus(const std::string& path, std::vector<std::uint8_t> ids,
+               const DynamixelBusOptions& options = {});
 
   /// One control cycle: sync write of `goals` (ticks, one per id) to Goal Position, then sync
   /// read of Present Position into `positions`.

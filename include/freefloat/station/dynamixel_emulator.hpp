@@ -47,7 +47,7 @@ struct DynamixelEmulatorCounters {
 class DynamixelEmulator {
  public:
   /// Opens the pty (raw) and starts the bus thread. Throws std::runtime_error.
-  explicit DynamixelEmulator(std::vector<EmulatedServo> servos, RadioLink link = {});
+  explicit DynamixelEmulator(const std::vector<EmulatedServo>& servos, const RadioLink& link = {});
   ~DynamixelEmulator();
   DynamixelEmulator(const DynamixelEmulator&) = delete;
   DynamixelEmulator& operator=(const DynamixelEmulator&) = delete;

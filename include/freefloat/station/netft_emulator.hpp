@@ -47,7 +47,7 @@ class NetFtEmulator {
  public:
   /// Binds the socket and starts the thread; streaming waits for a start request. Throws
   /// NetFtError.
-  explicit NetFtEmulator(WrenchSource source, NetFtEmulatorOptions options = {});
+  explicit NetFtEmulator(WrenchSource source, const NetFtEmulatorOptions& options = {});
   /// Stops and joins the thread.
   ~NetFtEmulator();
   NetFtEmulator(const NetFtEmulator&) = delete;
