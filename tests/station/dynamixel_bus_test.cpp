@@ -141,6 +141,27 @@ TEST(DynamixelBus, AHardwareErrorIsReportedWithItsIdUntilARebootClearsIt) {
   EXPECT_TRUE(rig.emulator.torqueEnabled(2));
 }
 
+TEST(DynamixelBus, AStatusErrorIsReportedWithItsNumberAndId) {
+  ServoRig rig;
+  EXPECT_FALSE(rig.bus.read(3, 250, 10).has_value());  // past the end of the control table
+  EXPECT_EQ(statusError(rig.bus.health(3).error), StatusError::kDataRange);
+  EXPECT_FALSE(rig.bus.health(3).hardware_alert);
+  EXPECT_EQ(rig.bus.health(3).status_errors, 1u);
+  EXPECT_EQ(rig.bus.health(1).status_errors, 0u);
+  EXPECT_EQ(rig.bus.counters().status_errors, 1u);
+  EXPECT_EQ(rig.bus.counters().retries, 0u);  // an answer, if a refusal: nothing to retry
+}
+
+TEST(DynamixelBus, EachReplyWaitsItsServosReturnDelayTime) {
+  ServoRig rig;
+  const auto delay = rig.bus.read(1, kReturnDelayTimeAddress, 1);
+  ASSERT_TRUE(delay.has_value());
+  EXPECT_EQ((*delay)[0], 250);  // 500 us, the MX-28's default
+  const auto start = std::chrono::steady_clock::now();
+  ASSERT_TRUE(rig.bus.readPresentPositions(rig.positions).ok());
+  EXPECT_GE(elapsedSince(start), 3 * 500e-6);  // three replies, one after another
+}
+
 TEST(DynamixelBus, GarbageBeforeAReplyIsSkippedAndCounted) {
   ServoRig rig;
   rig.emulator.garbageBeforeNextReply(13);
