@@ -7,7 +7,8 @@ freefloat_parallel_test(station_tests
   dynamixel_protocol_test.cpp
   dynamixel_bus_test.cpp)
 target_link_libraries(station_tests PRIVATE freefloat_station)
-# Its own executable: it replaces the global operator new to count allocations.
-freefloat_parallel_test(station_no_allocation_tests
+# Its own executable: it replaces the global operator new to count allocations. Not labelled
+# `parallel`: ThreadSanitizer's runtime replaces operator new itself, so it cannot link there.
+freefloat_test(station_no_allocation_tests
   no_allocation_test.cpp)
 target_link_libraries(station_no_allocation_tests PRIVATE freefloat_station)
