@@ -131,6 +131,9 @@ void NetFtDriver::send(RdtCommand command, std::uint32_t sample_count) {
 }
 
 void NetFtDriver::start(std::uint32_t sample_count) {
+  // Records of an earlier stream still queued would otherwise be taken for this one's.
+  while (::recv(fd_, buffer_.data(), buffer_.size(), MSG_DONTWAIT | MSG_TRUNC) >= 0 || errno == EINTR) {
+  }
   send(options_.stream, sample_count);
   have_sequence_ = false;
 }
@@ -147,11 +150,15 @@ void NetFtDriver::accept(const RdtRecord& record) {
       ++counters_.duplicates;
       return;
     }
-    if (step < 0) {
+    if (record.rdt_sequence == 1) {
+      // A new request restarted the stream (ours, after stale records, or another client's).
+      ++counters_.restarts;
+    } else if (step < 0) {
       ++counters_.reordered;
       return;
+    } else {
+      counters_.gaps += static_cast<std::uint64_t>(step - 1);
     }
-    counters_.gaps += static_cast<std::uint64_t>(step - 1);
   }
   have_sequence_ = true;
   last_sequence_ = record.rdt_sequence;

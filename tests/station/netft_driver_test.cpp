@@ -228,6 +228,20 @@ TEST(NetFtDriver, BiasTaresTheBoxToItsPresentLoad) {
   EXPECT_EQ(rig.emulator.counters().biases, 1u);
 }
 
+TEST(NetFtDriver, ARestartWithoutAStopIsANewStreamNotAReorder) {
+  NetFtRig rig(rampWrench);
+  rig.driver.start();
+  ASSERT_TRUE(rig.pollUntil([&](const NetFtPoll&) { return rig.driver.counters().records >= 50; }));
+  // Old-stream records may still be in flight: they are newer than the last accepted, and
+  // the new stream's record 1 then restarts the check instead of being dropped as late.
+  rig.driver.start();
+  rig.streamThenStop(rig.emulator.counters().records + 50);
+  EXPECT_EQ(rig.driver.counters().reordered, 0u);
+  EXPECT_EQ(rig.driver.counters().gaps, 0u);
+  EXPECT_LE(rig.driver.counters().restarts, 1u);
+  EXPECT_EQ(rig.emulator.counters().requests, 3u);  // start, start, stop
+}
+
 TEST(NetFtDriver, StopEndsTheStreamAndACountedRequestEndsByItself) {
   NetFtRig rig(rampWrench);
   rig.driver.start();

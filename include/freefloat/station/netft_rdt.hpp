@@ -114,6 +114,9 @@ struct NetFtCounters {
   std::uint64_t duplicates = 0;     // sequence equal to the last accepted: dropped
   std::uint64_t malformed = 0;      // datagrams whose length is not a whole number of records
   std::uint64_t status_faults = 0;  // accepted records with a non-zero status word
+  /// Records numbered 1 after others: the box began a new stream (a start request, perhaps
+  /// another client's: the box streams to the last requester). Accepted, not a reorder.
+  std::uint64_t restarts = 0;
 };
 
 /// The Net F/T's RDT stream over a non-blocking UDP socket connected to the box, so only its
@@ -127,8 +130,8 @@ class NetFtDriver {
   NetFtDriver(const NetFtDriver&) = delete;
   NetFtDriver& operator=(const NetFtDriver&) = delete;
 
-  /// Requests the stream (options.stream; sample_count 0 = until stop). A new request
-  /// restarts rdt_sequence at 1, so the sequence check starts over.
+  /// Requests the stream (options.stream; sample_count 0 = until stop). Drops what is queued
+  /// first; the box restarts rdt_sequence at 1, so the sequence check starts over.
   void start(std::uint32_t sample_count = 0);
   void stop();
   /// The box's software bias: it tares to its present load.
