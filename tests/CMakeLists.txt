@@ -58,7 +58,8 @@ freefloat_test(apps_tests
 # The campaigns' physics, from their command line: minutes under ASan, where apps_tests runs
 # the same commands shorter.
 freefloat_long_test(apps_long_tests
-  apps/campaign_long_test.cpp)
+  apps/campaign_long_test.cpp
+  apps/montecarlo_long_test.cpp)
 foreach(_cli apps_tests apps_long_tests)
   target_link_libraries(${_cli} PRIVATE GTest::gmock nlohmann_json::nlohmann_json)
   target_compile_definitions(${_cli} PRIVATE FREEFLOAT_BINARY="$<TARGET_FILE:freefloat>"
