@@ -1,5 +1,5 @@
 // Protocol 2.0 byte for byte: the CRC table and check value, protocol2.md's worked examples
-// (their CRCs as hardware.md §3.2 lists them), hardware.md §3.5's ready-made packets,
+// (their CRCs as the e-Manual lists them), the MX-28(2.0) control table's ready-made packets,
 // stuffing, and the stream parser's resynchronisation.
 #include <gtest/gtest.h>
 
@@ -32,7 +32,7 @@ TEST(DynamixelCrc, TableAndCheckValueAreCrc16Buypass) {
             0xFEE8);
 }
 
-// protocol2.md's six worked examples, with the CRCs hardware.md checked against them.
+// protocol2.md's six worked examples, with the CRCs the e-Manual prints for them.
 const Bytes kPingId1{0xFF, 0xFF, 0xFD, 0x00, 0x01, 0x03, 0x00, 0x01, 0x19, 0x4E};
 const Bytes kReadPresentPosition{0xFF, 0xFF, 0xFD, 0x00, 0x01, 0x07, 0x00,
                                  0x02, 0x84, 0x00, 0x04, 0x00, 0x1D, 0x15};

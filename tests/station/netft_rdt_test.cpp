@@ -1,4 +1,4 @@
-// The RDT request and record on the wire, byte for byte against hardware.md §2's canonical
+// The RDT request and record on the wire, byte for byte against the RDT interface's canonical
 // packets and example record.
 #include <gtest/gtest.h>
 
@@ -23,7 +23,7 @@ TEST(NetFtRdt, RequestsAreTheCanonicalPackets) {
 }
 
 TEST(NetFtRdt, SampleCountIsAll32BitsBigEndian) {
-  // Not the low 16 bits twice (the netft_utils bug hardware.md warns about).
+  // Not the low 16 bits twice (a bug a public driver had).
   EXPECT_EQ(encodeRdtRequest({RdtCommand::kStartRealtime, 0x01020304}),
             (RdtBytes{0x12, 0x34, 0x00, 0x02, 0x01, 0x02, 0x03, 0x04}));
   const auto back = decodeRdtRequest(encodeRdtRequest({RdtCommand::kStartBuffered, 0xDEADBEEF}));
@@ -39,7 +39,7 @@ TEST(NetFtRdt, RequestsWithABadHeaderOrLengthAreRefused) {
   EXPECT_FALSE(decodeRdtRequest(short_request).has_value());
 }
 
-// hardware.md §2.2: rdt=1, ft=1000, status=0, Fx=+1.5 N, Tz=-0.02 N m at 1e6 counts per unit.
+// An RDT record: rdt=1, ft=1000, status=0, Fx=+1.5 N, Tz=-0.02 N m at 1e6 counts per unit.
 constexpr std::array<std::uint8_t, kRdtRecordSize> kExampleRecord{
     0x00, 0x00, 0x00, 0x01, 0x00, 0x00, 0x03, 0xE8, 0x00, 0x00, 0x00, 0x00,
     0x00, 0x16, 0xE3, 0x60, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,

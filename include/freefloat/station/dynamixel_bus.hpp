@@ -16,7 +16,7 @@
 
 namespace freefloat::dynamixel {
 
-/// MX-28 (Protocol 2.0 firmware) control table addresses used here (hardware.md §3.5).
+/// MX-28 (Protocol 2.0 firmware) control table addresses used here (the e-Manual's MX-28(2.0) page).
 inline constexpr std::uint16_t kModelNumberAddress = 0;
 inline constexpr std::uint16_t kReturnDelayTimeAddress = 9;  // 2 µs per unit, default 250
 inline constexpr std::uint16_t kTorqueEnableAddress = 64;

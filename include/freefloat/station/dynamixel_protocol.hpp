@@ -1,5 +1,5 @@
 #pragma once
-// ROBOTIS Dynamixel Protocol 2.0 (hardware.md §3): packets FF FF FD 00 | ID | LEN | INST |
+// ROBOTIS Dynamixel Protocol 2.0 (the ROBOTIS e-Manual, protocol2): packets FF FF FD 00 | ID | LEN | INST |
 // PARAM | CRC, byte stuffing, CRC-16 (polynomial 0x8005), the instructions the station uses,
 // the status packet's error byte, and a parser for a byte stream that arrives in pieces.
 #include <array>

@@ -1,7 +1,7 @@
 #pragma once
 // ATI Net F/T raw data transfer (RDT) over UDP: the 8-byte request, the 36-byte record
-// (big-endian, hardware.md §2) and NetFtDriver, which a control tick polls for every record
-// that arrived since the last tick.
+// (big-endian, ATI's RDT interface of the Net F/T and Axia manuals) and NetFtDriver, which a control tick
+// polls for every record that arrived since the last tick.
 #include <array>
 #include <chrono>
 #include <cstddef>
@@ -23,7 +23,7 @@ inline constexpr std::size_t kRdtRecordSize = 36;
 /// The box's internal F/T sample rate: ft_sequence counts at it, whatever the RDT rate.
 inline constexpr double kNetFtInternalRateHz = 7000.0;
 
-/// RDT request commands (hardware.md §2.1).
+/// RDT request commands.
 enum class RdtCommand : std::uint16_t {
   kStop = 0x0000,
   kStartRealtime = 0x0002,  // one record per datagram; Net F/T and Axia both accept it
