@@ -1,10 +1,10 @@
 #include "freefloat/experiment/monte_carlo.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <stdexcept>
 
+#include "freefloat/io/number_text.hpp"
 #include "parallel_sets.hpp"
 
 namespace freefloat {
@@ -14,15 +14,6 @@ namespace {
 // The streams a run draws from, apart from the variables' (named by their keys).
 constexpr std::uint64_t kSetStream = 0x5e7;
 constexpr std::uint64_t kSensorStream = 0x5e45;
-
-// The shortest text that reads back as the same double: a run's campaign gets the drawn value
-// exactly, and runs.csv can be read back to the bit.
-std::string exactText(double x) {
-  std::array<char, 32> buffer{};
-  const auto [end, error] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), x);
-  if (error != std::errc()) throw std::runtime_error("cannot format a drawn value");
-  return {buffer.data(), end};
-}
 
 ConfigNode& keyNode(ConfigNode& root, const DrawnKey& k) {
   ConfigNode* node = &root;
@@ -66,7 +57,7 @@ ConfigNode runCampaignRoot(const MonteCarlo& mc, const MonteCarloDraw& draw) {
   ConfigNode root = mc.campaign_root;
   std::size_t i = 0;
   for (const MonteCarloVariable& v : mc.variables)
-    for (const DrawnKey& k : v.keys) keyNode(root, k).scalar = exactText(draw.values.at(i++));
+    for (const DrawnKey& k : v.keys) keyNode(root, k).scalar = shortestText(draw.values.at(i++));
   return root;
 }
 

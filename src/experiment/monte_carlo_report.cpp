@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "figure_script.hpp"
+#include "freefloat/io/number_text.hpp"
 #include "text_file.hpp"
 
 namespace freefloat {
@@ -48,12 +49,7 @@ namespace {
 constexpr const char* kPartFile = "part.json";
 
 // Exact text, as the run's campaign got it: reads back to the same double.
-std::string exact(double x) {
-  std::array<char, 32> buffer{};
-  const auto [end, error] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), x + 0.0);
-  if (error != std::errc()) throw std::runtime_error("cannot format a number");
-  return {buffer.data(), end};
-}
+std::string exact(double x) { return shortestText(x); }
 
 std::string scientific2(double x) {
   std::ostringstream out;
