@@ -229,7 +229,11 @@ int monteCarloCommand(ArgumentCursor& cursor) {
                  .throttle = o.throttle,
                  .cpus_per_task = o.cpus_per_task,
                  .partition = o.partition,
-                 .time = o.time};
+                 .time = o.time,
+                 .merge_options = !o.report.figures                       ? " --no-figures"
+                                  : o.report.format == FigureFormat::Pdf  ? " --figures pdf"
+                                  : o.report.format == FigureFormat::Both ? " --figures both"
+                                                                          : ""};
     const std::string command = writeSlurmJob(job);
     std::cout << "Slurm job for " << mc.runs << " runs in " << job.shards << " shards ("
               << slurmArrays(job.shards, job.array_max).size() << " job arrays of at most " << job.array_max

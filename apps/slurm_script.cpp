@@ -73,7 +73,7 @@ std::string writeSlurmJob(const SlurmJob& job) {
                   "set -euo pipefail\n"
                   "exec " +
                   shellQuoted(job.freefloat.string()) + " campaign merge " +
-                  shellQuoted((job.dir / "shards").string()) + "/* --out " +
+                  shellQuoted((job.dir / "shards").string()) + "/*" + job.merge_options + " --out " +
                   shellQuoted((job.dir / "report").string()) + "\n");
   std::string submit = head(job, "freefloat-mc-submit", "submit-%j.out", "00:05:00", 1) +
                        "# Submits the shards' job arrays and the merge that waits for them: run as\n"

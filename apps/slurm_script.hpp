@@ -19,6 +19,7 @@ struct SlurmJob {
   int throttle = 0;  ///< %K on each array; 0: none
   int cpus_per_task = 1;
   std::string partition, time = "01:00:00";
+  std::string merge_options;  ///< the merge's report options (" --no-figures", " --figures pdf")
 };
 
 /// Task ranges of the arrays: {first shard, count}, each count <= array_max, covering 1..shards.

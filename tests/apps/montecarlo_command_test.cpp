@@ -191,7 +191,7 @@ TEST(MonteCarloCommand, SlurmJobSplitsItsArrays) {
   const fs::path file = writeMonteCarlo(dir);
   const CommandResult r = runFreefloat("campaign montecarlo " + file.string() +
                                        " --set overrides.duration=0.2 --slurm --shards 5 --array-max 2 "
-                                       "--throttle 1 --partition debug --time 00:10:00 --out " +
+                                       "--throttle 1 --partition debug --time 00:10:00 --no-figures --out " +
                                        (dir / "job").string());
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_THAT(r.out, HasSubstr("5 shards (3 job arrays of at most 2 tasks)"));
@@ -206,6 +206,8 @@ TEST(MonteCarloCommand, SlurmJobSplitsItsArrays) {
   EXPECT_THAT(shard, HasSubstr("#SBATCH --partition=debug"));
   EXPECT_THAT(shard, HasSubstr("#SBATCH --time=00:10:00"));
   EXPECT_THAT(shard, HasSubstr("--set 'overrides.duration=0.2' --shard \"$shard/5\""));
+  // The merge draws what the command line asked for (no gnuplot on the nodes: --no-figures).
+  EXPECT_THAT(text(dir / "job" / "slurm" / "merge.sbatch"), HasSubstr("/* --no-figures --out "));
   fs::remove_all(dir);
 }
 
