@@ -1,6 +1,7 @@
 #include "arguments.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 #include "freefloat/io/config_tree.hpp"
@@ -62,6 +63,28 @@ double parseNumber(const std::string& option, const std::string& text) {
   double x = 0.0;
   if (!toFinite(text, x)) throw UsageError(option + ": '" + text + "' is not a finite number");
   return x;
+}
+
+int parseWholeNumber(const std::string& option, const std::string& text, int lo, int hi) {
+  const double x = parseNumber(option, text);
+  if (!(x >= lo && x <= hi && x == std::floor(x)))
+    throw UsageError(option + ": expected a whole number from " + std::to_string(lo) + " to " +
+                     std::to_string(hi) + ", got '" + text + "'");
+  return static_cast<int>(x);
+}
+
+std::vector<int> parseNumberList(const std::string& option, const std::string& noun,
+                                 const std::string& text) {
+  std::vector<int> out;
+  for (const double x : parseList(option, text)) {
+    if (x < 1 || x != std::floor(x) || x > 1e7)
+      throw UsageError(option + ": expected " + noun + " numbers >= 1, got " + text);
+    const int k = static_cast<int>(x);
+    if (std::find(out.begin(), out.end(), k) != out.end())
+      throw UsageError(option + ": " + noun + " " + std::to_string(k) + " is named twice in " + text);
+    out.push_back(k);
+  }
+  return out;
 }
 
 }  // namespace freefloat::apps

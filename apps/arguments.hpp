@@ -62,4 +62,10 @@ std::vector<double> parseList(const std::string& option, const std::string& text
 /// One finite number; names `option` in the error.
 double parseNumber(const std::string& option, const std::string& text);
 
+/// A whole number in [lo, hi] (checked before the cast: --jobs 2e50 is an error, not UB).
+int parseWholeNumber(const std::string& option, const std::string& text, int lo, int hi);
+
+/// "a,b,c" → whole numbers >= 1, each named once (set numbers, run numbers: `noun`).
+std::vector<int> parseNumberList(const std::string& option, const std::string& noun, const std::string& text);
+
 }  // namespace freefloat::apps

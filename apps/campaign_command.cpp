@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -121,22 +120,6 @@ Options:
   -h, --help             Show this help
 )";
 
-// More threads than any machine a campaign runs on has cores: a typo, not a request.
-constexpr int kMaxJobs = 4096;
-
-std::vector<int> parseSetList(const std::string& text) {
-  std::vector<int> out;
-  for (const double x : parseList("--only", text)) {
-    if (x < 1 || x != std::floor(x) || x > 1e6)
-      throw UsageError("--only: expected set numbers >= 1, got " + text);
-    const int k = static_cast<int>(x);
-    if (std::find(out.begin(), out.end(), k) != out.end())
-      throw UsageError("--only: set " + std::to_string(k) + " is named twice in " + text);
-    out.push_back(k);
-  }
-  return out;
-}
-
 }  // namespace
 
 CampaignOptions parseCampaignArguments(ArgumentCursor& cursor, const std::string& campaign) {
@@ -160,25 +143,13 @@ CampaignOptions parseCampaignArguments(ArgumentCursor& cursor, const std::string
     else if (planar && n == "--sets")
       o.overrides.push_back("sets=" + std::filesystem::absolute(cursor.value()).string());
     else if (planar && n == "--only")
-      o.only = parseSetList(cursor.value());
-    else if (n == "--jobs") {
-      // A thread count: whole, and in int's range before the cast (--jobs 2e50 was UB).
-      const std::string text = cursor.value();
-      const double jobs = parseNumber("--jobs", text);
-      if (!(jobs >= 1.0 && jobs <= kMaxJobs && jobs == std::floor(jobs)))
-        throw UsageError("--jobs: expected a whole number from 1 to " + std::to_string(kMaxJobs) + ", got '" +
-                         text + "'");
-      o.jobs = static_cast<int>(jobs);
-    } else if (n == "--out")
+      o.only = parseNumberList("--only", "set", cursor.value());
+    else if (n == "--jobs")
+      o.jobs = parseWholeNumber("--jobs", cursor.value(), 1, kMaxJobs);
+    else if (n == "--out")
       o.out = cursor.value();
-    else if (n == "--no-figures")
-      o.report.figures = false;
-    else if (n == "--figures")
-      try {
-        o.report.format = parseFigureFormat(cursor.value());
-      } catch (const std::invalid_argument& e) {
-        throw UsageError(std::string("--figures: ") + e.what());
-      }
+    else if (parseReportOption(cursor, o.report))
+      continue;
     else if (n == "--quiet")
       o.quiet = true;
     else
@@ -188,13 +159,26 @@ CampaignOptions parseCampaignArguments(ArgumentCursor& cursor, const std::string
   return o;
 }
 
-namespace {
+bool parseReportOption(ArgumentCursor& cursor, ReportOptions& report) {
+  if (cursor.name() == "--no-figures") {
+    report.figures = false;
+    return true;
+  }
+  if (cursor.name() != "--figures") return false;
+  try {
+    report.format = parseFigureFormat(cursor.value());
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--figures: ") + e.what());
+  }
+  return true;
+}
 
-// After the campaign file is read, so that a bad file is reported first.
 void requireGnuplot(const ReportOptions& report) {
   if (report.figures && !programAvailable(report.gnuplot))
     throw std::runtime_error("gnuplot not found (scripts/setup.sh installs it); or use --no-figures");
 }
+
+namespace {
 
 int labCommand(ArgumentCursor& cursor) {
   const CampaignOptions o = parseCampaignArguments(cursor, "planar-lab");

@@ -36,6 +36,15 @@ struct ScenarioOptions {
 };
 ScenarioOptions parseScenarioArguments(std::span<const std::string> args, ScenarioCommand command);
 
+// More threads than any machine a campaign runs on has cores: a typo, not a request.
+inline constexpr int kMaxJobs = 4096;
+
+/// `--figures FORMAT` or `--no-figures` at the cursor into `report`; false for any other option.
+bool parseReportOption(ArgumentCursor& cursor, ReportOptions& report);
+/// Throws if the report is to draw figures and gnuplot does not run. Called after the files are
+/// read, so that a bad file is reported first.
+void requireGnuplot(const ReportOptions& report);
+
 // What every campaign's command line says. The file option (--campaign, or --lab for
 // planar-lab) defaults to the shipped experiments/ file; planar also takes --sets and --only.
 struct CampaignOptions {

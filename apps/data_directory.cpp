@@ -60,6 +60,13 @@ bool isSourceTree(const fs::path& dir) {
 
 }  // namespace
 
+fs::path executablePath() {
+  std::error_code error;
+  fs::path exe = fs::read_symlink("/proc/self/exe", error);
+  if (error) throw std::runtime_error("/proc/self/exe: " + error.message());
+  return exe;
+}
+
 fs::path dataDirectory() {
   if (const char* env = std::getenv("FREEFLOAT_DATA_DIR"); env != nullptr && *env != '\0') {
     fs::path dir = fs::absolute(env);
@@ -69,12 +76,13 @@ fs::path dataDirectory() {
                                "and experiments/ (PREFIX/share/freefloat, or the source tree)");
     return dir;
   }
-  std::error_code error;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", error);
-  if (error)
-    throw std::runtime_error(
-        "cannot find the shipped models/, scenarios/ and experiments/: /proc/self/exe: " + error.message() +
-        "; set FREEFLOAT_DATA_DIR to the folder that holds them");
+  fs::path exe;
+  try {
+    exe = executablePath();
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string("cannot find the shipped models/, scenarios/ and experiments/: ") +
+                             e.what() + "; set FREEFLOAT_DATA_DIR to the folder that holds them");
+  }
   const fs::path bin = exe.parent_path();
   fs::path installed = (bin / FREEFLOAT_DATA_FROM_BINDIR).lexically_normal();
   if (isDirectory(installed)) return installed;

@@ -13,4 +13,8 @@ namespace freefloat::apps {
 /// Throws std::runtime_error naming what it looked for when none of these is found.
 std::filesystem::path dataDirectory();
 
+/// This program's own file (/proc/self/exe): where the data is found from, and what a Slurm
+/// job the program writes runs. Throws std::runtime_error naming /proc/self/exe if unreadable.
+std::filesystem::path executablePath();
+
 }  // namespace freefloat::apps

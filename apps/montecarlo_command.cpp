@@ -1,10 +1,8 @@
 // `freefloat campaign montecarlo` and `freefloat campaign merge` (docs/montecarlo.md,
 // docs/cluster.md): a Monte Carlo campaign whole, in parts (--run, --shard), as Slurm job
 // arrays (--slurm), and the parts joined.
-#include <unistd.h>
-
+#include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -72,28 +70,6 @@ Options:
   -h, --help             Show this help
 )";
 
-int wholeNumber(const std::string& option, const std::string& text, int lo, int hi) {
-  const double x = parseNumber(option, text);
-  if (!(x >= lo && x <= hi && x == std::floor(x)))
-    throw UsageError(option + ": expected a whole number from " + std::to_string(lo) + " to " +
-                     std::to_string(hi) + ", got '" + text + "'");
-  return static_cast<int>(x);
-}
-
-bool reportOption(ArgumentCursor& cursor, ReportOptions& report) {
-  if (cursor.name() == "--no-figures") {
-    report.figures = false;
-    return true;
-  }
-  if (cursor.name() != "--figures") return false;
-  try {
-    report.format = parseFigureFormat(cursor.value());
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--figures: ") + e.what());
-  }
-  return true;
-}
-
 void printRun(const MonteCarlo& mc, const MonteCarloRun& r) {
   std::cout << "run " << r.draw.run << " (set " << r.draw.set << "):" << std::defaultfloat
             << std::setprecision(6);
@@ -108,14 +84,6 @@ void printRun(const MonteCarlo& mc, const MonteCarloRun& r) {
     std::cout << std::defaultfloat << "\n";
   }
   if (r.limits > 0) std::cout << "  WARNING: " << r.limits << " limit crossings\n";
-}
-
-std::filesystem::path selfPath() {
-  std::error_code error;
-  std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
-  if (error)
-    throw std::runtime_error("--slurm: cannot find this binary (/proc/self/exe): " + error.message());
-  return exe;
 }
 
 }  // namespace
@@ -135,39 +103,33 @@ MonteCarloOptions parseMonteCarloArguments(ArgumentCursor& cursor) {
     } else if (n == "--set") {
       o.overrides.push_back(overrideValue(cursor));
     } else if (n == "--run") {
-      for (const double x : parseList("--run", cursor.value())) {
-        if (!(x >= 1 && x <= 1e7 && x == std::floor(x))) throw UsageError("--run: expected run numbers >= 1");
-        const int k = static_cast<int>(x);
-        if (std::find(o.runs.begin(), o.runs.end(), k) != o.runs.end())
-          throw UsageError("--run: run " + std::to_string(k) + " is named twice");
-        o.runs.push_back(k);
-      }
+      o.runs = parseNumberList("--run", "run", cursor.value());
     } else if (n == "--shard") {
       const std::string text = cursor.value();
       const auto slash = text.find('/');
       if (slash == std::string::npos) throw UsageError("--shard: expected I/N, got '" + text + "'");
-      o.shards = wholeNumber("--shard", text.substr(slash + 1), 1, 10000000);
-      o.shard = wholeNumber("--shard", text.substr(0, slash), 1, o.shards);
+      o.shards = parseWholeNumber("--shard", text.substr(slash + 1), 1, 10000000);
+      o.shard = parseWholeNumber("--shard", text.substr(0, slash), 1, o.shards);
     } else if (n == "--jobs") {
-      o.jobs = wholeNumber("--jobs", cursor.value(), 1, 4096);
+      o.jobs = parseWholeNumber("--jobs", cursor.value(), 1, kMaxJobs);
     } else if (n == "--out") {
       o.out = cursor.value();
-    } else if (reportOption(cursor, o.report)) {
+    } else if (parseReportOption(cursor, o.report)) {
     } else if (n == "--quiet") {
       o.quiet = true;
     } else if (n == "--slurm") {
       o.slurm = true;
     } else if (n == "--shards") {
-      o.slurm_shards = wholeNumber("--shards", cursor.value(), 1, 10000000);
+      o.slurm_shards = parseWholeNumber("--shards", cursor.value(), 1, 10000000);
       slurm_option = true;
     } else if (n == "--array-max") {
-      o.array_max = wholeNumber("--array-max", cursor.value(), 1, 10000000);
+      o.array_max = parseWholeNumber("--array-max", cursor.value(), 1, 10000000);
       slurm_option = true;
     } else if (n == "--throttle") {
-      o.throttle = wholeNumber("--throttle", cursor.value(), 1, 10000000);
+      o.throttle = parseWholeNumber("--throttle", cursor.value(), 1, 10000000);
       slurm_option = true;
     } else if (n == "--cpus-per-task") {
-      o.cpus_per_task = wholeNumber("--cpus-per-task", cursor.value(), 1, 4096);
+      o.cpus_per_task = parseWholeNumber("--cpus-per-task", cursor.value(), 1, kMaxJobs);
       slurm_option = true;
     } else if (n == "--partition") {
       o.partition = cursor.value();
@@ -205,7 +167,7 @@ MergeOptions parseMergeArguments(ArgumentCursor& cursor) {
       o.parts.push_back(n);
     else if (n == "--out")
       o.out = cursor.value();
-    else if (!reportOption(cursor, o.report))
+    else if (!parseReportOption(cursor, o.report))
       throw UsageError("unknown option '" + n + "' (see freefloat campaign merge --help)");
   }
   if (o.parts.empty()) throw UsageError("merge: name the parts' directories (see --help)");
@@ -220,7 +182,7 @@ int monteCarloCommand(ArgumentCursor& cursor) {
   }
   const MonteCarlo mc = loadMonteCarlo(o.file, o.overrides);
   if (o.slurm) {
-    SlurmJob job{.freefloat = selfPath(),
+    SlurmJob job{.freefloat = executablePath(),
                  .file = std::filesystem::absolute(o.file),
                  .overrides = o.overrides,
                  .dir = std::filesystem::absolute(o.out),
@@ -242,8 +204,7 @@ int monteCarloCommand(ArgumentCursor& cursor) {
     return static_cast<int>(kOk);
   }
   const bool part = !o.runs.empty() || o.shards > 0;
-  if (!part && o.report.figures && !programAvailable(o.report.gnuplot))
-    throw std::runtime_error("gnuplot not found (scripts/setup.sh installs it); or use --no-figures");
+  if (!part) requireGnuplot(o.report);
   std::vector<int> runs = o.shards > 0 ? shardRuns(mc.runs, o.shard, o.shards) : o.runs;
   for (int k : runs)
     if (k > mc.runs)
@@ -283,8 +244,7 @@ int mergeCommand(ArgumentCursor& cursor) {
     std::cout << kMergeHelp;
     return static_cast<int>(kOk);
   }
-  if (o.report.figures && !programAvailable(o.report.gnuplot))
-    throw std::runtime_error("gnuplot not found (scripts/setup.sh installs it); or use --no-figures");
+  requireGnuplot(o.report);
   std::vector<std::filesystem::path> parts(o.parts.begin(), o.parts.end());
   const int runs = mergeMonteCarloParts(parts, o.out, o.report);
   std::cout << "merged " << parts.size() << " parts (" << runs << " runs) into " << o.out << "/\n";
