@@ -44,18 +44,11 @@ ValueStats valueStats(std::vector<double> x) {
   return s;
 }
 
+using experiment_detail::scientific;
+
 namespace {
 
 constexpr const char* kPartFile = "part.json";
-
-// Exact text, as the run's campaign got it: reads back to the same double.
-std::string exact(double x) { return shortestText(x); }
-
-std::string scientific2(double x) {
-  std::ostringstream out;
-  out << std::scientific << std::setprecision(2) << x + 0.0;
-  return out.str();
-}
 
 std::string fixed(double x, int digits) {
   std::ostringstream out;
@@ -81,9 +74,9 @@ void writeRuns(const MonteCarlo& mc, std::span<const MonteCarloRun> runs, const 
   f << header(mc) << "\n";
   for (const MonteCarloRun& r : runs) {
     f << r.draw.run << "," << r.draw.set << "," << std::to_string(r.draw.sensor_seed);
-    for (double v : r.draw.values) f << "," << exact(v);
+    for (double v : r.draw.values) f << "," << shortestText(v);
     for (const EmulationResult& e : r.results)
-      for (const std::optional<double>& v : e.values) f << "," << (v ? exact(*v) : std::string());
+      for (const std::optional<double>& v : e.values) f << "," << (v ? shortestText(*v) : std::string());
     f << "," << r.limits << "\n";
   }
   f.close();
@@ -148,7 +141,8 @@ void writeStatistics(const MonteCarlo& mc, std::span<const MonteCarloRun> runs, 
       stats[e][q] = valueStats(series(runs, e, q));
       const ValueStats& s = stats[e][q];
       csv << mc.emulations[e] << "," << mc.value_keys[q] << "," << mc.value_units[q] << "," << s.n;
-      for (double x : {s.mean, s.std, s.ci95, s.min, s.p05, s.p50, s.p95, s.max}) csv << "," << exact(x);
+      for (double x : {s.mean, s.std, s.ci95, s.min, s.p05, s.p50, s.p95, s.max})
+        csv << "," << shortestText(x);
       csv << "\n";
       m[mc.value_keys[q]] = statsJson(s);
     }
@@ -210,8 +204,8 @@ void writeStatistics(const MonteCarlo& mc, std::span<const MonteCarloRun> runs, 
       const ValueStats& s = stats[e][q];
       if (s.n == 0) continue;
       md << "| " << mc.emulations[e] << " | " << mc.value_keys[q] << " [" << mc.value_units[q] << "] | "
-         << scientific2(s.mean) << " ± " << scientific2(s.ci95) << " | " << scientific2(s.p50) << " | "
-         << scientific2(s.p95) << " |\n";
+         << scientific(s.mean, 2) << " ± " << scientific(s.ci95, 2) << " | " << scientific(s.p50, 2) << " | "
+         << scientific(s.p95, 2) << " |\n";
     }
   if (mc.emulations.size() > 1) {
     md << "\nAgainst " << baseline
@@ -260,8 +254,8 @@ void writeFigures(const MonteCarlo& mc, std::span<const MonteCarloRun> runs, con
     }
   cdf << "\n";
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    cdf << exact((static_cast<double>(i) + 1.0) / n);
-    for (const std::vector<double>& s : sorted) cdf << "," << exact(s[i]);
+    cdf << shortestText((static_cast<double>(i) + 1.0) / n);
+    for (const std::vector<double>& s : sorted) cdf << "," << shortestText(s[i]);
     cdf << "\n";
   }
   cdf.close();
@@ -304,12 +298,12 @@ void writeFigures(const MonteCarlo& mc, std::span<const MonteCarloRun> runs, con
       const auto first = static_cast<int>(std::floor(lo / kDecadesPerBin)),
                  last = static_cast<int>(std::floor(hi / kDecadesPerBin));
       for (int b = first; b <= last; ++b) {
-        h << exact((b + 0.5) * kDecadesPerBin);
+        h << shortestText((b + 0.5) * kDecadesPerBin);
         for (std::size_t e = 0; e < ne; ++e) {
           int count = 0;
           for (double v : sorted[e * mc.errors + q])
             if (v > 0.0 && static_cast<int>(std::floor(std::log10(v) / kDecadesPerBin)) == b) ++count;
-          h << "," << exact(count / n);
+          h << "," << shortestText(count / n);
         }
         h << "\n";
       }

@@ -26,6 +26,8 @@ namespace freefloat {
 const std::array<double, 6> kThesisHilMtMean{1.68e-2, 1.10e-2, 9.16e-3, 4.92e-3, 6.60e-2, 1.05e+0};
 const std::array<double, 6> kThesisFfMean{7.97e-4, 2.44e-3, 2.28e-3, 4.53e-4, 2.43e-3, 2.40e-3};
 
+using experiment_detail::scientific;
+
 namespace {
 
 // A set by its own number: a campaign run with --only keeps the numbers of the sets file.
@@ -90,12 +92,6 @@ std::array<QualityStats, 7> qualityStats(const CampaignOutcome& o, std::size_t s
   return s;
 }
 
-std::string sci(double x) {
-  std::ostringstream out;
-  out << std::scientific << std::setprecision(2) << x + 0.0;  // + 0.0: no "-0"
-  return out.str();
-}
-
 std::string num(double x) {
   std::ostringstream out;
   out << std::setprecision(9) << x + 0.0;
@@ -134,7 +130,7 @@ void writeTables(const PlanarCampaign& c, const CampaignOutcome& o, const fs::pa
     for (std::size_t i = 0; i < o.sets.size(); ++i) {
       md << "| " << c.sets[i].number << " | " << c.sets[i].name << " |";
       for (std::size_t s : {a, b})
-        for (double v : values(o.sets[i].metrics[s])) md << " " << sci(v) << " |";
+        for (double v : values(o.sets[i].metrics[s])) md << " " << scientific(v, 2) << " |";
       md << "\n";
     }
     md.close();
@@ -205,14 +201,14 @@ void writeSummary(const PlanarCampaign& c, const CampaignOutcome& o, const fs::p
   for (std::size_t k = 0; k < s.size(); ++k) {
     for (const auto& [label, v] : {std::pair{"average", s[k].mean}, std::pair{"std", s[k].stddev}}) {
       md << "| " << runKey(kCompared[k]) << ", " << label << " |";
-      for (double x : v) md << " " << sci(x) << " |";
+      for (double x : v) md << " " << scientific(x, 2) << " |";
       md << "\n";
     }
   }
   md << "| thesis HIL-ASR-MT, average |";
-  for (double x : kThesisHilMtMean) md << " " << sci(x) << " |";
+  for (double x : kThesisHilMtMean) md << " " << scientific(x, 2) << " |";
   md << "\n| thesis FF-ASR, average |";
-  for (double x : kThesisFfMean) md << " " << sci(x) << " |";
+  for (double x : kThesisFfMean) md << " " << scientific(x, 2) << " |";
   md << "\n\nReduction of the average against HIL-ASR-MT (%; negative: larger).\n\n| |";
   for (const char* t : kMetricTitles) md << " " << t << " |";
   md << "\n|---|---|---|---|---|---|---|\n";
@@ -245,7 +241,8 @@ void writeSummary(const PlanarCampaign& c, const CampaignOutcome& o, const fs::p
   for (std::size_t k = 0; k < s.size(); ++k) {
     md << "| " << runKey(kCompared[k]) << " |";
     for (const QualityStats& q : qualityStats(o, k))
-      md << " " << (q.sets > 0 ? sci(q.mean) + " (" + std::to_string(q.sets) + ")" : std::string("–"))
+      md << " "
+         << (q.sets > 0 ? scientific(q.mean, 2) + " (" + std::to_string(q.sets) + ")" : std::string("–"))
          << " |";
     md << "\n";
   }

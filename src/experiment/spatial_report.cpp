@@ -13,6 +13,8 @@
 
 namespace freefloat {
 
+using experiment_detail::scientific;
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -22,12 +24,6 @@ using experiment_detail::TextFile;
 constexpr std::array<SpatialRun, 2> kEmulations{SpatialRun::FfTj, SpatialRun::FfOs};
 constexpr std::array<const char*, 5> kTitles{"position (m)", "Euler angles (rad)", "joint angles (rad)",
                                              "linear momentum (kg m/s)", "angular momentum (kg m²/s)"};
-
-std::string scientific3(double x) {
-  std::ostringstream out;
-  out << std::scientific << std::setprecision(3) << x + 0.0;  // + 0.0: no "-0"
-  return out.str();
-}
 
 const SpatialSetOutcome& figureSet(const SpatialCampaign& c, const SpatialOutcome& o) {
   return o.sets[static_cast<std::size_t>(c.figure_set - 1)];
@@ -40,10 +36,10 @@ void writeSets(const SpatialCampaign& c, const SpatialOutcome& o, const fs::path
   for (std::size_t s = 0; s < o.sets.size(); ++s)
     for (std::size_t r = 0; r < kEmulations.size(); ++r) {
       f << c.sets[s].number << "," << c.sets[s].name << "," << runKey(kEmulations[r]);
-      for (double v : values(o.sets[s].metrics[r])) f << "," << scientific3(v);
-      f << "," << scientific3(o.sets[s].peak_speed_ratio[r]) << ","
-        << scientific3(o.sets[s].peak_torque_ratio[r]) << "," << scientific3(o.sets[s].peak_position_ratio[r])
-        << "\n";
+      for (double v : values(o.sets[s].metrics[r])) f << "," << scientific(v, 3);
+      f << "," << scientific(o.sets[s].peak_speed_ratio[r], 3) << ","
+        << scientific(o.sets[s].peak_torque_ratio[r], 3) << ","
+        << scientific(o.sets[s].peak_position_ratio[r], 3) << "\n";
     }
   f.close();
 }
@@ -57,9 +53,10 @@ void writeSummary(const SpatialCampaign& c, const SpatialOutcome& o, const fs::p
      << "| metric | FREE's own motion | thesis FF | FF-TJ | FF-OS |\n|---|---|---|---|---|\n";
   for (std::size_t k = 0; k < kSpatialMetricKeys.size(); ++k) {
     md << "| " << kSpatialMetricKeys[k] << " " << kTitles[k] << " | "
-       << scientific3(values(fig.free_motion)[k]) << " | " << (k < 3 ? scientific3(kThesisSpatial[k]) : "–");
+       << scientific(values(fig.free_motion)[k], 3) << " | "
+       << (k < 3 ? scientific(kThesisSpatial[k], 3) : "–");
     for (std::size_t r = 0; r < kEmulations.size(); ++r)
-      md << " | " << scientific3(values(fig.metrics[r])[k]);
+      md << " | " << scientific(values(fig.metrics[r])[k], 3);
     md << " |\n";
   }
   const std::array<std::pair<const char*, std::array<double, 2> SpatialSetOutcome::*>, 3> peaks{
@@ -67,8 +64,8 @@ void writeSummary(const SpatialCampaign& c, const SpatialOutcome& o, const fs::p
        {"torque", &SpatialSetOutcome::peak_torque_ratio},
        {"position", &SpatialSetOutcome::peak_position_ratio}}};
   for (const auto& [name, peak] : peaks)
-    md << "| peak RP " << name << " / limit | – | – | " << scientific3((fig.*peak)[0]) << " | "
-       << scientific3((fig.*peak)[1]) << " |\n";
+    md << "| peak RP " << name << " / limit | – | – | " << scientific((fig.*peak)[0], 3) << " | "
+       << scientific((fig.*peak)[1], 3) << " |\n";
   // A platform at a limit no longer does what the law asks: say so, for every set. Its speed
   // and torque (the first two peaks) here; its position is an end stop, a limit event with its
   // time (below).
@@ -78,7 +75,7 @@ void writeSummary(const SpatialCampaign& c, const SpatialOutcome& o, const fs::p
         if ((o.sets[s].*peak)[r] >= 1.0)
           md << "\nWARNING: set " << c.sets[s].number << " (" << c.sets[s].name << "), "
              << runKey(kEmulations[r]) << ": the platform reached its " << name << " limit ("
-             << scientific3((o.sets[s].*peak)[r]) << " of it); the emulation is not valid there.\n";
+             << scientific((o.sets[s].*peak)[r], 3) << " of it); the emulation is not valid there.\n";
   std::vector<experiment_detail::SetWarnings> warnings;
   warnings.reserve(o.sets.size());
   for (std::size_t s = 0; s < o.sets.size(); ++s)
@@ -92,7 +89,7 @@ void writeSummary(const SpatialCampaign& c, const SpatialOutcome& o, const fs::p
         double mean = 0.0;
         for (const SpatialSetOutcome& s : o.sets)
           mean += values(s.metrics[r])[k] / static_cast<double>(o.sets.size());
-        md << " | " << scientific3(mean);
+        md << " | " << scientific(mean, 3);
       }
       md << " |\n";
     }

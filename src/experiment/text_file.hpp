@@ -10,6 +10,8 @@
 #include <cstddef>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -21,6 +23,14 @@ std::string unitColumns(const std::array<const char*, N>& keys, const std::array
   std::string out;
   for (std::size_t k = 0; k < N; ++k) out += std::string(",") + keys[k] + "[" + units[k] + "]";
   return out;
+}
+
+/// x in scientific notation with `digits` after the point, as the reports' tables print it
+/// (+ 0.0: no "-0").
+inline std::string scientific(double x, int digits) {
+  std::ostringstream out;
+  out << std::scientific << std::setprecision(digits) << x + 0.0;
+  return out.str();
 }
 
 class TextFile {
