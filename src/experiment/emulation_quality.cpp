@@ -31,11 +31,6 @@ MatrixX rate(const MatrixX& m, const std::vector<double>& t) {
   return d;
 }
 
-std::optional<double> ratio(double error, double excursion) {
-  if (!(excursion > kMinExcursion)) return std::nullopt;
-  return error / excursion;
-}
-
 }  // namespace
 
 EmulationQuality emulationQuality(const SrTrajectory& run, const SrTrajectory& reference,
@@ -44,9 +39,9 @@ EmulationQuality emulationQuality(const SrTrajectory& run, const SrTrajectory& r
   const PlanarMetrics m = compare(run, reference);  // throws on an empty trajectory
   const Eigen::Index n = std::min(run.pose.rows(), reference.pose.rows());
   const Eigen::ArrayXd pose = meanSquareExcursion(reference.pose, n);
-  q.dr_frac = ratio(m.dr, std::sqrt(pose[0] + pose[1]));  // RMS |r_AT(t) − r_AT(0)|
-  q.dpsi_frac = ratio(m.dpsi, std::sqrt(pose[2]));
-  q.dtheta_frac = ratio(m.dtheta, std::sqrt(meanSquareExcursion(reference.joints, n).sum()));
+  q.dr_frac = excursionFraction(m.dr, std::sqrt(pose[0] + pose[1]));  // RMS |r_AT(t) − r_AT(0)|
+  q.dpsi_frac = excursionFraction(m.dpsi, std::sqrt(pose[2]));
+  q.dtheta_frac = excursionFraction(m.dtheta, std::sqrt(meanSquareExcursion(reference.joints, n).sum()));
 
   const Eigen::Index rows = run.wrench.rows();
   if (rows < 2 || static_cast<std::size_t>(rows) > run.t.size()) return q;  // a free run: no interface

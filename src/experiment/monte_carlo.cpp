@@ -76,12 +76,6 @@ const ExcitationSet& findSet(const std::vector<ExcitationSet>& sets, int number)
   return *it;
 }
 
-// An error over the reference's own motion in the same norm; none where it does not move.
-std::optional<double> fraction(double error, double motion) {
-  if (!(motion > kMinExcursion)) return std::nullopt;
-  return error / motion;
-}
-
 void runPlanarEmulations(const MonteCarlo& mc, MonteCarloRun& out) {
   const PlanarCampaign c = planarCampaign(mc, out.draw);
   const ExcitationSet& set = findSet(c.sets, out.draw.set);
@@ -112,8 +106,9 @@ void runSpatialEmulations(const MonteCarlo& mc, MonteCarloRun& out) {
     const SpatialMetrics m = compare(t, free);
     EmulationResult r;
     for (double x : values(m)) r.values.emplace_back(x);
-    r.values.insert(r.values.end(), {fraction(m.pos_rms, own.pos_rms), fraction(m.euler_rms, own.euler_rms),
-                                     fraction(m.joint_rms, own.joint_rms)});
+    r.values.insert(r.values.end(),
+                    {excursionFraction(m.pos_rms, own.pos_rms), excursionFraction(m.euler_rms, own.euler_rms),
+                     excursionFraction(m.joint_rms, own.joint_rms)});
     out.results.push_back(std::move(r));
     out.limits += static_cast<int>(t.limit_events.size());
   }

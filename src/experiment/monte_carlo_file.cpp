@@ -91,6 +91,18 @@ Distribution readDistribution(const ConfigReader& v) {
   return d;
 }
 
+// What each emulation reports: the campaign's errors, then the fractions of the reference's
+// own motion (dimensionless).
+template <std::size_t N>
+void setValues(MonteCarlo& mc, const std::array<const char*, N>& errors,
+               const std::array<const char*, N>& units, std::initializer_list<const char*> fractions) {
+  mc.value_keys.assign(errors.begin(), errors.end());
+  mc.value_units.assign(units.begin(), units.end());
+  mc.errors = N;
+  mc.value_keys.insert(mc.value_keys.end(), fractions.begin(), fractions.end());
+  mc.value_units.resize(mc.value_keys.size(), "1");
+}
+
 std::uint64_t textHash(const std::filesystem::path& file, std::uint64_t h) {
   std::ifstream in(file, std::ios::binary);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -116,39 +128,30 @@ MonteCarlo loadMonteCarlo(const std::filesystem::path& file, std::span<const std
   // The campaign's kind, from its file: the spatial one is the one with the FF-TJ law.
   const bool spatial = ConfigReader(mc.campaign_root, "").has("ff_tj");
   mc.kind = spatial ? MonteCarloKind::Spatial : MonteCarloKind::Planar;
-  const std::vector<ExcitationSet>* sets = nullptr;
+  // Interpreted once here, so that a bad campaign is reported before anything runs; the runs
+  // interpret their own copies.
+  std::vector<ExcitationSet> sets;
   if (spatial) {
-    mc.spatial = interpretSpatialCampaign(mc.campaign_root, mc.campaign_file);
-    mc.duration = mc.spatial.duration;
-    sets = &mc.spatial.sets;
+    SpatialCampaign nominal = interpretSpatialCampaign(mc.campaign_root, mc.campaign_file);
+    mc.duration = nominal.duration;
+    sets = std::move(nominal.sets);
     mc.reference = runKey(SpatialRun::Free);
-    for (std::size_t q = 0; q < kSpatialMetricKeys.size(); ++q) {
-      mc.value_keys.emplace_back(kSpatialMetricKeys[q]);
-      mc.value_units.emplace_back(kSpatialMetricUnits[q]);
-    }
-    mc.errors = mc.value_keys.size();
-    mc.value_keys.insert(mc.value_keys.end(), {"pos_frac", "euler_frac", "joint_frac"});
+    setValues(mc, kSpatialMetricKeys, kSpatialMetricUnits, {"pos_frac", "euler_frac", "joint_frac"});
   } else {
-    mc.planar = interpretPlanarCampaign(mc.campaign_root, mc.campaign_file);
-    mc.duration = mc.planar.duration;
-    sets = &mc.planar.sets;
+    PlanarCampaign nominal = interpretPlanarCampaign(mc.campaign_root, mc.campaign_file);
+    mc.duration = nominal.duration;
+    sets = std::move(nominal.sets);
     mc.reference = runKey(PlanarRun::AT);
-    for (std::size_t q = 0; q < kMetricKeys.size(); ++q) {
-      mc.value_keys.emplace_back(kMetricKeys[q]);
-      mc.value_units.emplace_back(kMetricUnits[q]);
-    }
-    mc.errors = mc.value_keys.size();
-    mc.value_keys.insert(mc.value_keys.end(), {"dr_frac", "dpsi_frac", "dtheta_frac"});
+    setValues(mc, kMetricKeys, kMetricUnits, {"dr_frac", "dpsi_frac", "dtheta_frac"});
   }
-  mc.value_units.resize(mc.value_keys.size(), "1");
   mc.runs = static_cast<int>(r.at("runs").number(1, 1e7, "runs"));
   if (r.at("runs").number() != mc.runs) throw r.at("runs").error("is not a whole number", "a count >= 1");
   if (auto s = r.optional("seed")) mc.seed = experiment_detail::wholeNumber(*s);
 
-  const int nsets = static_cast<int>(sets->size());
+  const int nsets = static_cast<int>(sets.size());
   if (auto s = r.optional("sets")) {
     if (s->node().isScalar() && s->string() == "all") {
-      for (const ExcitationSet& set : *sets) mc.sets.push_back(set.number);
+      for (const ExcitationSet& set : sets) mc.sets.push_back(set.number);
     } else {
       for (const ConfigReader& item : s->items()) {
         const double n = item.number(1, nsets, "set number");

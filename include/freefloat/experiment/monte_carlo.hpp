@@ -51,9 +51,7 @@ struct MonteCarlo {
   /// The campaign file as the runs start from it: read, with the Monte Carlo file's `overrides`
   /// merged over it. Each run sets its drawn keys in a copy.
   ConfigNode campaign_root;
-  PlanarCampaign planar;    ///< that file interpreted (kind Planar): sets, plants, checks
-  SpatialCampaign spatial;  ///< the same (kind Spatial)
-  double duration = 0.0;    ///< s per simulation
+  double duration = 0.0;  ///< s per simulation
   int runs = 0;
   std::uint64_t seed = 1;
   std::vector<int> sets;  ///< set numbers a run's set is drawn from (one: that set)

@@ -120,6 +120,12 @@ inline constexpr std::array<const char*, 7> kQualityUnits{"1", "1", "1", "J", "J
 /// Below these a reference's excursion (m, rad) or its linear momentum's rate (N, RMS) is
 /// integration noise: the fraction, or the added mass, is not defined.
 inline constexpr double kMinExcursion = 1e-9;
+/// error / excursion, an error as a fraction of the reference's own motion in the same norm;
+/// none where the reference does not move (excursion below kMinExcursion).
+inline std::optional<double> excursionFraction(double error, double excursion) {
+  if (!(excursion > kMinExcursion)) return std::nullopt;
+  return error / excursion;
+}
 inline constexpr double kMinExternalForce = 1e-6;
 /// `identify_added_mass`: whether the SR's own forces act in `run` (FF; in HIL the platform
 /// supplies the reference's thrusts, and the fit would return −m).
