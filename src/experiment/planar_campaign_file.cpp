@@ -97,10 +97,7 @@ PlanarCampaign interpretPlanarCampaign(const ConfigNode& root, const std::filesy
   }
   // The force-torque sensor as the testbed runs' controllers read it: perfect unless set.
   if (auto s = r.optional("sensor")) {
-    ConfigNode channels = s->node();
-    std::erase_if(channels.entries, [](const ConfigEntry& e) { return e.key == "seed"; });
-    readChannelImperfections(ConfigReader(channels, s->path()), c.sensor.channels, c.sensor.misalignment_rpy,
-                             "N, N m");
+    readChannelImperfections(*s, c.sensor.channels, c.sensor.misalignment_rpy, "N, N m", {"seed"});
     if (auto seed = s->optional("seed")) c.sensor_seed = wholeNumber(*seed);
   }
   c.duration = r.at("duration").positive("s");

@@ -1,7 +1,9 @@
 #include "freefloat/io/instruments_reader.hpp"
 
 #include <cmath>
+#include <span>
 #include <string>
+#include <vector>
 
 namespace freefloat {
 
@@ -28,8 +30,11 @@ Vector6 any6(const ConfigReader& r) {
 }  // namespace
 
 void readChannelImperfections(const ConfigReader& r, ChannelImperfections& c, Vector3& misalignment,
-                              const char* unit) {
-  r.expectKeys({"noise", "bias", "drift", "saturation", "resolution", "latency", "misalignment"});
+                              const char* unit, std::initializer_list<const char*> also) {
+  std::vector<const char*> keys{"noise",      "bias",    "drift",       "saturation",
+                                "resolution", "latency", "misalignment"};
+  keys.insert(keys.end(), also.begin(), also.end());
+  r.expectKeys(std::span<const char* const>(keys));
   if (auto x = r.optional("noise")) c.noise_sigma = nonNegative6(*x, unit);
   if (auto x = r.optional("bias")) c.bias = any6(*x);
   if (auto x = r.optional("drift")) c.drift_rate = any6(*x);
