@@ -57,6 +57,16 @@ void endPacket(std::vector<std::uint8_t>& out) {
   putLittleEndian16(out, crc16(out));
 }
 
+// A sync instruction's packet up to its per-id part: broadcast, INST, address and length.
+void beginSync(Instruction instruction, std::uint16_t address, std::uint16_t length, int& matched,
+               std::vector<std::uint8_t>& out) {
+  beginPacket(kBroadcastId, out);
+  for (const std::uint8_t b : {static_cast<std::uint8_t>(instruction), static_cast<std::uint8_t>(address),
+                               static_cast<std::uint8_t>(address >> 8), static_cast<std::uint8_t>(length),
+                               static_cast<std::uint8_t>(length >> 8)})
+    stuffByte(matched, b, out);
+}
+
 }  // namespace
 
 const std::array<std::uint16_t, 256>& crcTable() { return kCrcTable; }
@@ -142,12 +152,8 @@ void buildReboot(std::uint8_t id, std::vector<std::uint8_t>& out) {
 
 void buildSyncRead(std::uint16_t address, std::uint16_t length, std::span<const std::uint8_t> ids,
                    std::vector<std::uint8_t>& out) {
-  beginPacket(kBroadcastId, out);
   int matched = 0;
-  for (const std::uint8_t b : {static_cast<std::uint8_t>(Instruction::kSyncRead),
-                               static_cast<std::uint8_t>(address), static_cast<std::uint8_t>(address >> 8),
-                               static_cast<std::uint8_t>(length), static_cast<std::uint8_t>(length >> 8)})
-    stuffByte(matched, b, out);
+  beginSync(Instruction::kSyncRead, address, length, matched, out);
   for (const std::uint8_t id : ids) stuffByte(matched, id, out);
   endPacket(out);
 }
@@ -157,12 +163,8 @@ void buildSyncWrite(std::uint16_t address, std::uint16_t length, std::span<const
   if (data.size() != ids.size() * length)
     throw std::invalid_argument("buildSyncWrite: " + std::to_string(data.size()) + " data bytes for " +
                                 std::to_string(ids.size()) + " ids of " + std::to_string(length) + " bytes");
-  beginPacket(kBroadcastId, out);
   int matched = 0;
-  for (const std::uint8_t b : {static_cast<std::uint8_t>(Instruction::kSyncWrite),
-                               static_cast<std::uint8_t>(address), static_cast<std::uint8_t>(address >> 8),
-                               static_cast<std::uint8_t>(length), static_cast<std::uint8_t>(length >> 8)})
-    stuffByte(matched, b, out);
+  beginSync(Instruction::kSyncWrite, address, length, matched, out);
   for (std::size_t k = 0; k < ids.size(); ++k) {
     stuffByte(matched, ids[k], out);
     for (std::size_t j = 0; j < length; ++j) stuffByte(matched, data[k * length + j], out);
