@@ -20,6 +20,7 @@ using test::campaign;
 using test::CommandResult;
 using test::expectCampaignFiles;
 using test::expectSummaryMatchesSets;
+using test::fileText;
 using test::runFreefloat;
 using test::summary;
 using ::testing::HasSubstr;
@@ -41,13 +42,6 @@ TEST(CampaignCommand, ReducedCampaignWritesEveryFile) {
   EXPECT_EQ(summary(a)["sets"], 3);
   expectSummaryMatchesSets(a);
   fs::remove_all(a);
-}
-
-std::string fileText(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 // FF2-ASR, the campaign's best, is drawn where the controllers are compared: its columns in

@@ -18,6 +18,29 @@
 
 namespace freefloat::test {
 
+/// A file's whole text, its lines, and a CSV line's cells (an empty last cell kept).
+inline std::string fileText(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+inline std::vector<std::string> fileLines(const std::filesystem::path& path) {
+  std::vector<std::string> out;
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+inline std::vector<std::string> csvCells(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream s(line);
+  for (std::string cell; std::getline(s, cell, ',');) out.push_back(cell);
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
 inline std::string campaign() {
   return std::string(FREEFLOAT_SOURCE_DIR) + "/experiments/planar_campaign.yaml";
 }

@@ -19,24 +19,13 @@ namespace freefloat {
 namespace {
 
 using test::CommandResult;
+using test::csvCells;
+using test::fileLines;
+using test::fileText;
 using test::runFreefloat;
 using ::testing::HasSubstr;
 
 namespace fs = std::filesystem;
-
-std::string text(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::vector<std::string> lines(const fs::path& path) {
-  std::vector<std::string> out;
-  std::ifstream in(path);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
-  return out;
-}
 
 // A small campaign over the shipped planar one: short runs, two sets, draws of every kind.
 fs::path writeMonteCarlo(const fs::path& dir, const std::string& extra = "") {
@@ -67,7 +56,7 @@ TEST(MonteCarloCommand, RunAloneAndMergedShardsMatchTheWholeCampaign) {
                    (dir / "whole").string());
   ASSERT_EQ(whole.status, 0) << whole.out;
   EXPECT_THAT(whole.out, HasSubstr("Against HIL-ASR-MT2"));
-  const std::vector<std::string> rows = lines(dir / "whole" / "runs.csv");
+  const std::vector<std::string> rows = fileLines(dir / "whole" / "runs.csv");
   ASSERT_EQ(rows.size(), 6U);  // header and 5 runs
   for (const char* f :
        {"statistics.csv", "summary.md", "summary.json", "figures/cdf.csv", "figures/hist_dr.csv",
@@ -78,7 +67,7 @@ TEST(MonteCarloCommand, RunAloneAndMergedShardsMatchTheWholeCampaign) {
                                            " --run 4 --quiet --out " + (dir / "run4").string());
   ASSERT_EQ(alone.status, 0) << alone.out;
   EXPECT_THAT(alone.out, HasSubstr("run 4 (set "));
-  const std::vector<std::string> row = lines(dir / "run4" / "runs.csv");
+  const std::vector<std::string> row = fileLines(dir / "run4" / "runs.csv");
   ASSERT_EQ(row.size(), 2U);
   EXPECT_EQ(row[1], rows[4]);
 
@@ -111,7 +100,7 @@ TEST(MonteCarloCommand, RunAloneAndMergedShardsMatchTheWholeCampaign) {
   for (const auto& entry : fs::recursive_directory_iterator(dir / "whole")) {
     if (!entry.is_regular_file()) continue;
     const fs::path relative = fs::relative(entry.path(), dir / "whole");
-    EXPECT_EQ(text(dir / "merged" / relative), text(entry.path())) << relative;
+    EXPECT_EQ(fileText(dir / "merged" / relative), fileText(entry.path())) << relative;
   }
 
   // A part of another campaign (another seed) is refused.
@@ -125,13 +114,6 @@ TEST(MonteCarloCommand, RunAloneAndMergedShardsMatchTheWholeCampaign) {
   EXPECT_EQ(mixed.status, 1);
   EXPECT_THAT(mixed.out, HasSubstr("is a part of another campaign"));
   fs::remove_all(dir);
-}
-
-std::vector<std::string> cells(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream s(line);
-  for (std::string cell; std::getline(s, cell, ',');) out.push_back(cell);
-  return out;
 }
 
 // With nothing drawn, a Monte Carlo run is the campaign's own run of that set: the metrics of
@@ -161,11 +143,12 @@ TEST(MonteCarloCommand, UndrawnRunsAreTheCampaignsRuns) {
         runFreefloat("campaign " + c.campaign + only + " --set duration=" + c.duration +
                      " --no-figures --quiet --out " + (dir / c.campaign).string());
     ASSERT_EQ(campaign.status, 0) << campaign.out;
-    const std::vector<std::string> mc_header = cells(lines(dir / (c.campaign + "-mc") / "runs.csv")[0]);
-    const std::vector<std::string> mc_row = cells(lines(dir / (c.campaign + "-mc") / "runs.csv")[1]);
+    const std::vector<std::string> mc_header =
+        csvCells(fileLines(dir / (c.campaign + "-mc") / "runs.csv")[0]);
+    const std::vector<std::string> mc_row = csvCells(fileLines(dir / (c.campaign + "-mc") / "runs.csv")[1]);
     int compared = 0;
-    for (const std::string& line : lines(dir / c.campaign / "sets.csv")) {
-      const std::vector<std::string> row = cells(line);
+    for (const std::string& line : fileLines(dir / c.campaign / "sets.csv")) {
+      const std::vector<std::string> row = csvCells(line);
       if (row[0] != c.set) continue;
       const std::string& run = row[c.campaign == "planar" ? 3 : 2];
       const auto at = std::find_if(mc_header.begin(), mc_header.end(),
@@ -197,17 +180,17 @@ TEST(MonteCarloCommand, SlurmJobSplitsItsArrays) {
   EXPECT_THAT(r.out, HasSubstr("5 shards (3 job arrays of at most 2 tasks)"));
   EXPECT_THAT(r.out, HasSubstr("sbatch '" + (dir / "job" / "slurm" / "submit.sh").string() + "'"));
   EXPECT_FALSE(fs::exists(dir / "job" / "runs.csv"));
-  const std::string submit = text(dir / "job" / "slurm" / "submit.sh");
+  const std::string submit = fileText(dir / "job" / "slurm" / "submit.sh");
   EXPECT_THAT(submit, HasSubstr("--array=0-1%1 --export=ALL,SHARD_OFFSET=0 shard.sbatch"));
   EXPECT_THAT(submit, HasSubstr("--array=0-1%1 --export=ALL,SHARD_OFFSET=2 shard.sbatch"));
   EXPECT_THAT(submit, HasSubstr("--array=0-0%1 --export=ALL,SHARD_OFFSET=4 shard.sbatch"));
   EXPECT_THAT(submit, HasSubstr("--dependency=afterok:"));
-  const std::string shard = text(dir / "job" / "slurm" / "shard.sbatch");
+  const std::string shard = fileText(dir / "job" / "slurm" / "shard.sbatch");
   EXPECT_THAT(shard, HasSubstr("#SBATCH --partition=debug"));
   EXPECT_THAT(shard, HasSubstr("#SBATCH --time=00:10:00"));
   EXPECT_THAT(shard, HasSubstr("--set 'overrides.duration=0.2' --shard \"$shard/5\""));
   // The merge draws what the command line asked for (no gnuplot on the nodes: --no-figures).
-  EXPECT_THAT(text(dir / "job" / "slurm" / "merge.sbatch"), HasSubstr("/* --no-figures --out "));
+  EXPECT_THAT(fileText(dir / "job" / "slurm" / "merge.sbatch"), HasSubstr("/* --no-figures --out "));
   fs::remove_all(dir);
 }
 
@@ -230,7 +213,7 @@ TEST(MonteCarloCommand, ShippedFilesRun) {
   ASSERT_EQ(s.status, 0) << s.out;
   EXPECT_THAT(s.out, HasSubstr("motion (FREE)"));
   EXPECT_THAT(s.out, HasSubstr("| FF-OS | pos_rms | "));
-  EXPECT_THAT(lines(out / "runs.csv")[0], HasSubstr(",FF-TJ.pos_rms[m],"));
+  EXPECT_THAT(fileLines(out / "runs.csv")[0], HasSubstr(",FF-TJ.pos_rms[m],"));
   fs::remove_all(out);
 }
 

@@ -10,19 +10,14 @@
 #include <string>
 #include <vector>
 
+#include "campaign_files.hpp"
 #include "command_runner.hpp"
 
 namespace freefloat {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::vector<std::string> csvCells(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream s(line);
-  for (std::string cell; std::getline(s, cell, ',');) out.push_back(cell);
-  return out;
-}
+using test::csvCells;
 
 TEST(MonteCarloPhysics, RunOneIsTheDocumentedRunOne) {
   // The row "| run 1 (set S) | v | v | ... |" of docs/montecarlo.md: each emulation's dr and
