@@ -10,7 +10,8 @@ add_library(freefloat_control
   space_robot_gravity.cpp
   joint_gravity_compensation.cpp
   spatial_force_feedback.cpp
-  controller_spec.cpp)
+  controller_spec.cpp
+  controller_set.cpp)
 target_include_directories(freefloat_control PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(freefloat_control PUBLIC freefloat_plant PRIVATE freefloat_warnings)
 add_library(freefloat::control ALIAS freefloat_control)

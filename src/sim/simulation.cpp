@@ -128,6 +128,9 @@ Simulation::Simulation(PlantDescription plant, RunSpec spec,
   total_ = tree_.add("/energy/total", "J");
   limits_.emplace(plant_, spec_);
   commanded_ = VectorX::Zero(plant_.nu());
+  std::vector<std::string> input_names;
+  for (const InputSpec& in : spec_.inputs) input_names.push_back(in.name);
+  controllers_ = ControllerSet(std::move(input_names));
 }
 
 ControlContext controlContext(const RunSpec& spec, const InstrumentsDescription* instruments) {
@@ -150,21 +153,11 @@ ControlContext Simulation::controlContext() const {
 void Simulation::addController(std::unique_ptr<Controller> controller) {
   if (!instruments_)
     throw std::invalid_argument("run: a controller needs instruments to read (the scenario's `instruments`)");
-  for (int out : controller->outputs()) {
-    if (out < 0 || out >= plant_.nu())
-      throw std::invalid_argument("run: a controller output is not an input");
-    if (!controller->additive())
-      for (const auto& other : controllers_)
-        if (!other->additive())
-          for (int taken : other->outputs())
-            if (taken == out)
-              throw std::invalid_argument("run: two controllers command input " + spec_.inputs[out].name);
-  }
   const PropertyBlock block{tree_.size(), static_cast<int>(controller->signals().size())};
-  for (const ControllerSignal& s : controller->signals()) tree_.add("/controller/" + s.name, s.unit);
+  const std::vector<ControllerSignal> signals = controller->signals();
+  controllers_.add(std::move(controller));  // checks the outputs before the tree grows
+  for (const ControllerSignal& s : signals) tree_.add("/controller/" + s.name, s.unit);
   controller_blocks_.push_back(block);
-  command_.resize(std::max(command_.size(), controller->outputs().size()));
-  controllers_.push_back(std::move(controller));
 }
 
 void Simulation::openLog(const std::string& file, double period, const std::vector<std::string>& signals) {
@@ -231,8 +224,8 @@ void Simulation::publishInputs() {
   tree_.set(u_block_, u_);
   plant_.driveForces(v_, tau_);  // the drives' currents at this state and input
   for (int k = 0; k < plant_.ndrives(); ++k) tree_.set(current_block_[k], plant_.driveOutputs()[k].current);
-  for (std::size_t c = 0; c < controllers_.size(); ++c)
-    tree_.set(controller_blocks_[c], controllers_[c]->signalValues());
+  for (int c = 0; c < controllers_.size(); ++c)
+    tree_.set(controller_blocks_[c], controllers_[c].signalValues());
 }
 
 void Simulation::addHook(std::unique_ptr<RunHook> hook) { hooks_.push_back(std::move(hook)); }
@@ -264,33 +257,32 @@ void guardedCall(double t, F&& f) {
 
 }  // namespace
 
-void Simulation::controlTick(double t) {
-  const std::span<double> inputs(u_.data(), static_cast<std::size_t>(u_.size()));
-  for (std::size_t k = 0; k < spec_.inputs.size(); ++k) inputs[k] = spec_.inputs[k].excitation.at(t);
+void Simulation::start() {
+  for (const auto& hook : hooks_) guardedCall(0.0, [&] { hook->start(tree_); });
+}
+
+const Measurement& Simulation::sense(double t) {
+  const std::span<double> in = inputs();
+  for (std::size_t k = 0; k < spec_.inputs.size(); ++k) in[k] = spec_.inputs[k].excitation.at(t);
   try {
     measure(t);
-    publishState(t);
-    for (const auto& hook : hooks_) guardedCall(t, [&] { hook->beforeControl(t, tree_, inputs); });
-    // The controllers read the sample and command their inputs; the loop saturates.
-    for (const bool additive : {false, true})
-      for (const auto& c : controllers_) {
-        if (c->additive() != additive) continue;
-        const std::span<const int> out = c->outputs();
-        const std::span<double> command(command_.data(), out.size());
-        guardedCall(t, [&] { c->update(measurement_, command); });
-        for (std::size_t k = 0; k < out.size(); ++k)
-          inputs[out[k]] = additive ? inputs[out[k]] + command[k] : command[k];
-      }
-    commanded_ = u_;
-    for (std::size_t k = 0; k < spec_.inputs.size(); ++k)
-      inputs[k] = std::clamp(inputs[k], spec_.inputs[k].min, spec_.inputs[k].max);
-    plant_.setInput(u_);
-    publishInputs();
-    for (const auto& hook : hooks_) guardedCall(t, [&] { hook->afterTick(t, tree_); });
   } catch (const InstrumentRangeError& e) {  // finite, but past what an instrument can read
     throw SimulationError(
         "at t = " + std::to_string(t) + " s: /q/" + e.joint() + " ran away (" + e.what() + ")", t);
   }
+  publishState(t);
+  for (const auto& hook : hooks_) guardedCall(t, [&] { hook->beforeControl(t, tree_, in); });
+  return measurement_;
+}
+
+int Simulation::actuate(double t) {
+  const std::span<double> in = inputs();
+  commanded_ = u_;
+  for (std::size_t k = 0; k < spec_.inputs.size(); ++k)
+    in[k] = std::clamp(in[k], spec_.inputs[k].min, spec_.inputs[k].max);
+  plant_.setInput(u_);
+  publishInputs();
+  for (const auto& hook : hooks_) guardedCall(t, [&] { hook->afterTick(t, tree_); });
   for (int k = 0; k < tree_.size(); ++k)
     if (!std::isfinite(tree_.value({k})))
       throw SimulationError("at t = " + std::to_string(t) + " s: " + tree_.path({k}) + " is not finite", t);
@@ -298,22 +290,39 @@ void Simulation::controlTick(double t) {
     throw SimulationError("at t = " + std::to_string(t) + " s: /energy/total = " +
                               std::to_string(tree_.value(total_)) + " J is past simulation.max_energy",
                           t);
+  return limits_->check(t, q_, v_, commanded_);
+}
+
+void Simulation::advance(double t) {
+  try {
+    integrator_->advance(plant_, t, t + spec_.simulation.control_period, q_, v_);
+  } catch (const IntegrationError& e) {
+    throw SimulationError("at t = " + std::to_string(e.time()) + " s: " + coordinateSignal(e.coordinate()) +
+                              " is not finite (" + e.what() + ")",
+                          e.time());
+  }
+}
+
+void Simulation::finish(const std::string& reason) {
+  for (const auto& hook : hooks_) guardedCall(tree_.value(time_), [&] { hook->stop(reason); });
 }
 
 RunSummary Simulation::run(const std::function<void(double)>& progress) {
   const double h = spec_.simulation.control_period;
   const long ticks = std::lround(spec_.simulation.duration / h);
-  const auto start = std::chrono::steady_clock::now();
+  const auto start_time = std::chrono::steady_clock::now();
   RunSummary summary;
   double t = 0.0;
   long n = 0;
   bool stopping = false;  // the hooks' stop() is under way
   try {
-    for (const auto& hook : hooks_) guardedCall(t, [&] { hook->start(tree_); });
+    start();
     for (;; ++n) {
       t = static_cast<double>(n) * h;  // counted, not summed
-      controlTick(t);
-      const int crossed = limits_->check(t, q_, v_, commanded_);
+      sense(t);
+      // The controllers read the sample and command their inputs; actuate() saturates.
+      guardedCall(t, [&] { controllers_.update(measurement_, inputs()); });
+      const int crossed = actuate(t);
       const bool stop_here = crossed > 0 && spec_.simulation.on_limit == SimulationSpec::OnLimit::Stop;
       // The tick that crossed is logged even between log times: the log ends where the error says.
       if (log_ && !log_->sample(t) && stop_here) log_->log(t);
@@ -323,18 +332,11 @@ RunSummary Simulation::run(const std::function<void(double)>& progress) {
       for (const auto& hook : hooks_)
         if (!summary.stop_reason) summary.stop_reason = hook->stopRequested();
       if (n == ticks || summary.stop_reason) break;
-      try {
-        integrator_->advance(plant_, t, t + h, q_, v_);
-      } catch (const IntegrationError& e) {
-        throw SimulationError("at t = " + std::to_string(e.time()) + " s: " +
-                                  coordinateSignal(e.coordinate()) + " is not finite (" + e.what() + ")",
-                              e.time());
-      }
+      advance(t);
     }
     // A hook's last word is part of the run: an error in it leaves the log partial.
-    const std::string reason = summary.stop_reason ? *summary.stop_reason : "completed";
     stopping = true;
-    for (const auto& hook : hooks_) guardedCall(t, [&] { hook->stop(reason); });
+    finish(summary.stop_reason ? *summary.stop_reason : "completed");
   } catch (const std::exception& e) {
     if (!stopping) stopHooks(e.what());
     throw;
@@ -345,7 +347,7 @@ RunSummary Simulation::run(const std::function<void(double)>& progress) {
   }
   summary.simulated = t;
   summary.ticks = n;
-  summary.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  summary.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
   summary.integrator = integrator_->stats();
   summary.limit_events = limits_->events();
   return summary;

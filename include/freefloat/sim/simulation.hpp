@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "freefloat/control/controller.hpp"
+#include "freefloat/control/controller_set.hpp"
 #include "freefloat/plant/instruments.hpp"
 #include "freefloat/plant/plant.hpp"
 #include "freefloat/sim/csv_logger.hpp"
@@ -102,6 +103,33 @@ class Simulation {
   /// A hook's stop request ends the run after the tick it was made in, complete.
   RunSummary run(const std::function<void(double)>& progress = {});
 
+  // The run stepped from outside, a tick at a time, instead of by run(): the control station's
+  // sim backend, whose own loop keeps the time and ticks its controllers. start() once; then at
+  // each t = n·period: sense(t), the caller's commands into inputs(), actuate(t), and advance(t)
+  // to the next tick; finish(reason) at the end. run() is made of the same calls, so a station
+  // run matches `freefloat run` bit for bit. Nothing is logged: the caller logs.
+
+  /// The hooks' start().
+  void start();
+  /// Samples the instruments at t under the input held since the last tick and publishes the
+  /// state; inputs() then hold the excitation's values of t, after the hooks' beforeControl.
+  /// Throws SimulationError for an instrument past its range.
+  const Measurement& sense(double t);
+  /// This tick's inputs, u order, before saturation: what actuate() holds.
+  [[nodiscard]] std::span<double> inputs() { return {u_.data(), static_cast<std::size_t>(u_.size())}; }
+  /// The measurement of the last sense().
+  [[nodiscard]] const Measurement& measurement() const { return measurement_; }
+  /// Saturates and holds inputs(), publishes them, calls the hooks' afterTick and checks the
+  /// run: SimulationError for a signal that is not finite or energy past max_energy. Returns
+  /// how many limits were crossed at this tick (limitEvents() ends with them).
+  int actuate(double t);
+  /// Integrates from t to t + period under the held input; SimulationError if it diverges.
+  void advance(double t);
+  /// The hooks' stop(reason): "completed", or why the run ended.
+  void finish(const std::string& reason);
+  [[nodiscard]] const std::vector<LimitEvent>& limitEvents() const { return limits_->events(); }
+  [[nodiscard]] IntegratorStats integratorStats() const { return integrator_->stats(); }
+
   /// The current state (after run(): the final one).
   [[nodiscard]] const VectorX& q() const { return q_; }
   [[nodiscard]] const VectorX& v() const { return v_; }
@@ -110,9 +138,6 @@ class Simulation {
   PropertyBlock addBlock(const std::string& prefix, const std::vector<std::string>& names,
                          const std::vector<std::string>& units);
   void measure(double t);
-  // One control tick at t: excitation, instruments, hooks, controllers, saturation, publishing,
-  // and the divergence checks (SimulationError).
-  void controlTick(double t);
   void publishState(double t);
   void publishInputs();
   // Every hook's stop(reason); what they throw is not the run's outcome.
@@ -125,10 +150,9 @@ class Simulation {
   PropertyTree tree_;
   std::optional<CsvLogger> log_;
   std::optional<Instruments> instruments_;
-  std::vector<std::unique_ptr<Controller>> controllers_;
+  ControllerSet controllers_;
   std::vector<PropertyBlock> controller_blocks_;
   std::vector<std::unique_ptr<RunHook>> hooks_;
-  std::vector<double> command_;
   std::optional<LimitMonitor> limits_;
   VectorX commanded_;  // the inputs before their saturation, this tick
   Wrench6 truth_ = Wrench6::Zero();
