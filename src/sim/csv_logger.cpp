@@ -16,7 +16,9 @@ namespace {
 
 std::string errnoText(int error) { return std::generic_category().message(error); }
 
-std::vector<Property> selectColumns(const PropertyTree& tree, std::span<const std::string_view> patterns) {
+}  // namespace
+
+std::vector<Property> csvColumns(const PropertyTree& tree, std::span<const std::string_view> patterns) {
   if (patterns.empty()) throw LogError("CSV log: no patterns, so nothing to log");
   std::vector<Property> columns;
   std::vector<bool> taken(tree.size(), false);
@@ -38,7 +40,28 @@ std::vector<Property> selectColumns(const PropertyTree& tree, std::span<const st
   return columns;
 }
 
-}  // namespace
+char* formatCsvRow(char* out, char* end, double t, std::span<const double> values) {
+  const auto put = [&](double x, char separator) {
+    out = std::to_chars(out, end, x + 0.0).ptr;  // shortest text that strtod reads back to x; −0 as 0
+    *out++ = separator;
+  };
+  put(t, values.empty() ? '\n' : ',');
+  for (std::size_t k = 0; k < values.size(); ++k) put(values[k], k + 1 == values.size() ? '\n' : ',');
+  return out;
+}
+
+int writeFully(int fd, const char* data, std::size_t size, std::size_t& written) {
+  written = 0;
+  while (written < size) {
+    const ssize_t n = ::write(fd, data + written, size - written);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return errno;
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  return 0;
+}
 
 std::string csvHeader(const PropertyTree& tree, std::span<const Property> columns) {
   std::string header = "time[s]";
@@ -68,6 +91,9 @@ std::string logFileProblem(const std::filesystem::path& file) {
   std::error_code ec;
   if (file.empty()) return "an empty file name";
   if (fs::is_directory(file, ec)) return "'" + file.string() + "' is a directory";
+  // A device or a pipe (/dev/null, /dev/full) is written in place: nothing is made in its folder.
+  if (fs::exists(file, ec) && !fs::is_regular_file(file, ec))
+    return ::access(file.c_str(), W_OK) == 0 ? "" : "'" + file.string() + "' is not writable";
   const fs::path folder = file.has_parent_path() ? file.parent_path() : fs::path(".");
   if (!fs::exists(folder, ec)) return "its folder '" + folder.string() + "' does not exist";
   if (!fs::is_directory(folder, ec)) return "'" + folder.string() + "' is not a folder";
@@ -88,13 +114,12 @@ CsvLogger::CsvLogger(const PropertyTree& tree, std::filesystem::path file, Patte
   if (options_.flush_rows < 1)
     throw LogError("CSV log " + file_.string() + ": flush_rows " + std::to_string(options_.flush_rows) +
                    "; expected at least 1");
-  columns_ = selectColumns(tree, patterns.list);
+  columns_ = csvColumns(tree, patterns.list);
+  values_.resize(columns_.size());
   header_ = csvHeader(tree, columns_);
   writing_ = file_;
   if (options_.partial_until_close) writing_ += ".partial";
-  // One row is at most every number at its longest plus a separator or the newline each.
-  const std::size_t row_max = (columns_.size() + 1) * (kMaxNumberChars + 1);
-  buffer_.resize(row_max * static_cast<std::size_t>(options_.flush_rows));
+  buffer_.resize(csvRowMaxChars(columns_.size()) * static_cast<std::size_t>(options_.flush_rows));
   fd_ = ::open(writing_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0)
     throw LogError("CSV log: cannot open " + writing_.string() + " for writing: " + errnoText(errno));
@@ -113,6 +138,7 @@ CsvLogger::CsvLogger(CsvLogger&& other) noexcept
       writing_(std::move(other.writing_)),
       options_(other.options_),
       columns_(std::move(other.columns_)),
+      values_(std::move(other.values_)),
       header_(std::move(other.header_)),
       buffer_(std::move(other.buffer_)),
       used_(other.used_),
@@ -132,15 +158,9 @@ CsvLogger::~CsvLogger() {
 }
 
 void CsvLogger::writeAll(const char* data, std::size_t size) {
-  while (size > 0) {
-    const ssize_t n = ::write(fd_, data, size);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      throw LogError("CSV log: cannot write " + writing_.string() + ": " + errnoText(errno));
-    }
-    data += n;
-    size -= static_cast<std::size_t>(n);
-  }
+  std::size_t written = 0;
+  if (const int error = writeFully(fd_, data, size, written); error != 0)
+    throw LogError("CSV log: cannot write " + writing_.string() + ": " + errnoText(error));
 }
 
 void CsvLogger::writeBuffer() {
@@ -153,15 +173,8 @@ void CsvLogger::writeBuffer() {
 
 void CsvLogger::log(double t) {
   if (fd_ < 0) throw LogError("CSV log " + file_.string() + ": log() after close()");
-  char* out = buffer_.data() + used_;
-  char* const end = buffer_.data() + buffer_.size();
-  const auto put = [&](double x, char separator) {
-    out = std::to_chars(out, end, x + 0.0).ptr;  // shortest text that strtod reads back to x; −0 as 0
-    *out++ = separator;
-  };
-  put(t, columns_.empty() ? '\n' : ',');
-  for (std::size_t k = 0; k < columns_.size(); ++k)
-    put(tree_->value(columns_[k]), k + 1 == columns_.size() ? '\n' : ',');
+  for (std::size_t k = 0; k < columns_.size(); ++k) values_[k] = tree_->value(columns_[k]);
+  char* const out = formatCsvRow(buffer_.data() + used_, buffer_.data() + buffer_.size(), t, values_);
   used_ = static_cast<std::size_t>(out - buffer_.data());
   ++rows_;
   if (++buffered_rows_ >= options_.flush_rows) writeBuffer();

@@ -17,28 +17,15 @@
 #include <string>
 #include <vector>
 
+#include "log_files.hpp"
+
 namespace freefloat {
 namespace {
 
+using test::logErrorOf;
+using test::readLines;
+using test::scratchFile;
 using ::testing::HasSubstr;
-
-/// A fresh path in the test's temporary directory, named after the running test.
-std::filesystem::path scratchFile(const std::string& suffix = "") {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::filesystem::path p =
-      std::filesystem::path(::testing::TempDir()) /
-      (std::string("freefloat_sim_") + info->test_suite_name() + "_" + info->name() + suffix + ".csv");
-  std::filesystem::remove(p);
-  std::filesystem::remove(p.string() + ".partial");
-  return p;
-}
-
-std::vector<std::string> readLines(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
 
 std::vector<std::string> fields(const std::string& line) {
   std::vector<std::string> out;
@@ -61,16 +48,6 @@ std::vector<std::vector<double>> readRows(const std::filesystem::path& file) {
     rows.push_back(row);
   }
   return rows;
-}
-
-template <class F>
-std::string logErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const LogError& e) {
-    return e.what();
-  }
-  return "";
 }
 
 struct Testbed {

@@ -1,6 +1,7 @@
 #pragma once
 // The CSV logger: properties chosen by globs, one row per log time, each row handed to the OS
 // as it is written, so a run that throws or crashes keeps every row logged before it.
+#include <cstddef>
 #include <filesystem>
 #include <span>
 #include <stdexcept>
@@ -20,8 +21,9 @@ class LogError : public std::runtime_error {
 };
 
 /// Why `file` could not be written as a log, or "" if it can: a directory, a folder that does
-/// not exist or is not writable, a file that is read-only. Checked before a run, so that a
-/// bad log path fails in seconds, not at the end of the simulation.
+/// not exist or is not writable, a file that is read-only (a device such as /dev/null needs
+/// no writable folder). Checked before a run, so that a bad log path fails in seconds, not at
+/// the end of the simulation.
 std::string logFileProblem(const std::filesystem::path& file);
 
 struct CsvLoggerOptions {
@@ -90,6 +92,7 @@ class CsvLogger {
   std::filesystem::path file_, writing_;
   CsvLoggerOptions options_;
   std::vector<Property> columns_;
+  std::vector<double> values_;  // the columns' values of the row being written
   std::string header_;
   std::vector<char> buffer_;  // flush_rows rows of the longest possible length: never grows
   std::size_t used_ = 0;
@@ -103,5 +106,27 @@ class CsvLogger {
 /// empty); a space inside a unit is written '.', the product of UCUM, because PlotJuggler
 /// guesses the delimiter by counting spaces against commas.
 [[nodiscard]] std::string csvHeader(const PropertyTree& tree, std::span<const Property> columns);
+
+/// A log's columns: the properties matching `patterns`, in pattern order, then registration
+/// order, each once; /time is left out (the first column is the time already). Throws
+/// LogError for no patterns or a pattern that matches nothing (naming the tree's groups),
+/// PropertyError for a malformed pattern.
+[[nodiscard]] std::vector<Property> csvColumns(const PropertyTree& tree,
+                                               std::span<const std::string_view> patterns);
+
+/// The longest row formatCsvRow writes for `columns` values besides the time: every number at
+/// its longest plus a separator or the newline each.
+[[nodiscard]] constexpr std::size_t csvRowMaxChars(std::size_t columns) {
+  return (columns + 1) * (CsvLogger::kMaxNumberChars + 1);
+}
+
+/// Writes the row `t,v1,v2,...\n` at `out` and returns its end; each number is std::to_chars's
+/// shortest text that strtod reads back exactly, -0 written as 0. [out, end) must hold
+/// csvRowMaxChars(values.size()) chars. No allocation: both CSV writers format through it.
+char* formatCsvRow(char* out, char* end, double t, std::span<const double> values);
+
+/// Writes all `size` bytes to `fd`, again after EINTR or a short write. Returns 0, or the
+/// errno of the write that failed; `written` says how many bytes went out either way.
+int writeFully(int fd, const char* data, std::size_t size, std::size_t& written);
 
 }  // namespace freefloat
