@@ -1,11 +1,15 @@
-# Layer station: the control station's device drivers and their emulators (docs/station.md).
+# Layer station: the control station's device drivers, their emulators and the lossless record
+# log (docs/station.md).
 add_library(freefloat_station
   netft_rdt.cpp
   netft_emulator.cpp
   dynamixel_protocol.cpp
   dynamixel_bus.cpp
-  dynamixel_emulator.cpp)
+  dynamixel_emulator.cpp
+  record_log.cpp)
 target_include_directories(freefloat_station PUBLIC ${PROJECT_SOURCE_DIR}/include)
-# libutil: openpty for the Dynamixel bus emulator (in glibc's libc since 2.34; the name still links).
-target_link_libraries(freefloat_station PUBLIC freefloat_control PRIVATE util freefloat_warnings)
+# freefloat_sim: the property tree and the CSV row format of the record log (sim is above
+# station in docs/architecture.md). libutil: openpty for the Dynamixel bus emulator (in glibc's
+# libc since 2.34; the name still links).
+target_link_libraries(freefloat_station PUBLIC freefloat_control freefloat_sim PRIVATE util freefloat_warnings)
 add_library(freefloat::station ALIAS freefloat_station)

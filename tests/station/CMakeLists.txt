@@ -1,11 +1,13 @@
 # Tests of layer station, named station.* (ctest -R station). The drivers run against their
-# emulators' threads, so the executable is labelled `parallel` (ThreadSanitizer in CI).
+# emulators' threads and the record log has a writer thread, so the executable is labelled
+# `parallel` (ThreadSanitizer in CI).
 set(FREEFLOAT_TEST_PREFIX "station.")
 freefloat_parallel_test(station_tests
   netft_rdt_test.cpp
   netft_driver_test.cpp
   dynamixel_protocol_test.cpp
-  dynamixel_bus_test.cpp)
+  dynamixel_bus_test.cpp
+  record_log_test.cpp)
 target_link_libraries(station_tests PRIVATE freefloat_station)
 # Its own executable: it replaces the global operator new to count allocations. Not labelled
 # `parallel`: ThreadSanitizer's runtime replaces operator new itself, so it cannot link there.

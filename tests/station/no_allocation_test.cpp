@@ -1,16 +1,22 @@
-// A control tick can poll the Net F/T without allocating: once the driver exists, poll()
-// drains, checks and averages records with no call to operator new. This executable replaces
+// A control tick can poll the Net F/T and log its record without allocating: once the driver
+// exists, poll() drains, checks and averages records with no call to operator new, and once the
+// record log exists, push() copies a record into its ring with none. This executable replaces
 // the global allocator to count calls; the counter is global, so the emulator's thread (which
-// makes no allocation while it streams records) is counted too.
+// makes no allocation while it streams records) and the log's writer (which formats into a
+// buffer of its own) are counted too.
 #include <gtest/gtest.h>
 
 #include "allocation_counter.hpp"
 
 #include <chrono>
+#include <filesystem>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "freefloat/station/netft_emulator.hpp"
 #include "freefloat/station/netft_rdt.hpp"
+#include "freefloat/station/record_log.hpp"
 
 namespace freefloat {
 namespace {
@@ -37,6 +43,27 @@ TEST(StationNoAllocation, NetFtPollDrainsAndAveragesWithoutOperatorNew) {
   EXPECT_EQ(test::allocationCount() - before, 0);
   EXPECT_GT(samples, 0);
   EXPECT_TRUE(std::isfinite(sink));
+}
+
+TEST(StationNoAllocation, RecordLogPushAndItsWriterWithoutOperatorNew) {
+  PropertyTree tree;
+  const PropertyBlock q = tree.addVector("/q", {"x", "y", "psi"}, "m");
+  const std::vector<std::string> patterns{"/q/*"};
+  const std::filesystem::path file =
+      std::filesystem::path(::testing::TempDir()) / "freefloat_station_no_alloc.csv";
+  RecordLog log(tree, file, patterns, {.capacity = 1024, .flush_every = 16});
+
+  bool accepted = true;
+  const long before = test::allocationCount();
+  for (int tick = 0; tick < 500; ++tick) {
+    tree.set(q[0], tick * 0.5);
+    accepted = log.push(tick * 1e-3) && accepted;
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  while (log.written() < 500 && !log.failed()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  EXPECT_EQ(test::allocationCount() - before, 0);
+  EXPECT_TRUE(accepted);
+  EXPECT_EQ(log.close(true).written, 500u);
 }
 
 }  // namespace
