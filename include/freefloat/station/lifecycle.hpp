@@ -1,0 +1,34 @@
+#pragma once
+// The station's lifecycle: configured → armed → running, safe-stopped on any fault, finalized
+// at the end. Every change is an explicit transition of this table; one that the table does
+// not have is refused, and the console says why.
+#include <optional>
+
+namespace freefloat::station {
+
+enum class StationState {
+  kConfigured,   ///< devices open, read and logged; nothing commanded, watchdogs off
+  kArmed,        ///< watchdogs and limits on; actuators held safe (drives zero, brakes on)
+  kRunning,      ///< the controllers command the actuators
+  kSafeStopped,  ///< after a fault: actuators safe until the operator resets
+  kFinalized,    ///< the loop has ended; devices stopped
+};
+
+enum class Transition {
+  kArm,       ///< configured → armed
+  kDisarm,    ///< armed → configured
+  kStart,     ///< armed → running (the controllers are reset first)
+  kStop,      ///< running → armed
+  kFault,     ///< armed or running → safe-stopped (the operator's e-stop is one)
+  kReset,     ///< safe-stopped → armed: the only way back, and only by the operator
+  kFinalize,  ///< configured, armed or safe-stopped → finalized (running must stop first)
+};
+
+/// The state `transition` leads to from `state`, or none when the table does not allow it.
+[[nodiscard]] std::optional<StationState> next(StationState state, Transition transition);
+
+/// snake_case names, as the log, summary and console write them.
+[[nodiscard]] const char* toString(StationState state);
+[[nodiscard]] const char* toString(Transition transition);
+
+}  // namespace freefloat::station

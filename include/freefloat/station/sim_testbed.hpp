@@ -1,0 +1,49 @@
+#pragma once
+// The `sim` backend: a scenario's plant and instruments (a Simulation without controllers: the
+// station ticks them) behind the station's device interfaces, stepped once per station tick.
+// It is `freefloat run`'s own loop, driven from outside, so a station run with every device on
+// it matches `freefloat run` of the same scenario bit for bit.
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "freefloat/sim/simulation.hpp"
+#include "freefloat/station/devices.hpp"
+
+namespace freefloat::station {
+
+class SimTestbed {
+ public:
+  /// `sim` must have instruments (what the devices read).
+  explicit SimTestbed(std::unique_ptr<Simulation> sim);
+
+  [[nodiscard]] Simulation& simulation() { return *sim_; }
+
+  /// Devices over the simulated instruments and inputs; each throws std::invalid_argument
+  /// naming a joint or input the scenario does not have. The testbed outlives them.
+  std::unique_ptr<ForceTorqueSensor> sensor(std::string name);
+  std::unique_ptr<JointEncoders> encoders(std::string name, std::vector<std::string> joints);
+  std::unique_ptr<Actuator> drives(std::string name, std::vector<std::string> inputs);
+  std::unique_ptr<Actuator> thrusters(std::string name, std::vector<std::string> inputs);
+
+  // The station's tick: begin(t) before the devices are read, end(t) after they are written,
+  // advance(t) after the tick is logged.
+  void begin(double t);
+  /// Holds what the actuators wrote (Simulation::actuate); the number of plant limits crossed.
+  int end(double t);
+  void advance(double t);
+
+  /// The sensor's true wrench at the last begin() (ATI order, frame e), from any thread: the
+  /// Net F/T emulator reads it in hardware-in-the-loop runs.
+  [[nodiscard]] Vector6 trueWrench() const;
+
+ private:
+  std::unique_ptr<Simulation> sim_;
+  mutable std::mutex wrench_mutex_;
+  Vector6 true_wrench_ = Vector6::Zero();
+  Property wrench_[6];
+  bool has_sensor_ = false;
+};
+
+}  // namespace freefloat::station

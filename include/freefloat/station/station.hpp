@@ -1,0 +1,172 @@
+#pragma once
+// The station runtime: a fixed-rate loop on its own thread that reads every device, ticks the
+// controllers (the same Controller objects as in simulation), checks the watchdogs and soft
+// limits, and writes the actuators; any fault safe-stops it in the same tick. Each tick's
+// record goes to the lossless log. The operator (console, signals, a test) posts commands;
+// the loop applies them at the start of its next tick.
+#include <atomic>
+#include <limits>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "freefloat/control/controller_set.hpp"
+#include "freefloat/sim/property_tree.hpp"
+#include "freefloat/station/devices.hpp"
+#include "freefloat/station/lifecycle.hpp"
+#include "freefloat/station/loop_timing.hpp"
+#include "freefloat/station/record_log.hpp"
+#include "freefloat/station/safety.hpp"
+#include "freefloat/station/sim_testbed.hpp"
+
+namespace freefloat::station {
+
+struct StationLogSpec {
+  std::string file;                  ///< empty: no log
+  std::vector<std::string> signals;  ///< property globs; empty: all
+  std::size_t capacity = 1 << 16;    ///< records the ring holds (65 s at 1 kHz)
+};
+
+/// Everything a station is made of: what station_file.hpp reads from STATION.yaml, or a test
+/// builds. The station takes ownership.
+struct StationSetup {
+  std::string name;
+  /// The control period, the inputs (u order, their saturation) and the encoders (the
+  /// Measurement's order) the controllers are built against.
+  ControlContext context;
+  std::vector<std::unique_ptr<Controller>> controllers;
+  std::unique_ptr<ForceTorqueSensor> sensor;  ///< none: the wrench reads 0
+  std::vector<std::unique_ptr<JointEncoders>> encoders;
+  std::vector<std::unique_ptr<Actuator>> actuators;  ///< every input on exactly one
+  /// The sim backend, when some device is on it: stepped once per tick.
+  std::unique_ptr<SimTestbed> sim;
+  std::map<std::string, WatchdogConfig> watchdogs;  ///< by device name
+  SoftLimits limits;
+  double duration = std::numeric_limits<double>::infinity();  ///< s, then the station finalizes
+  bool paced = true;     ///< real time; false: as fast as it goes (tests, replays)
+  bool realtime = true;  ///< ask SCHED_FIFO and mlockall
+  int priority = 80;
+  bool autostart = false;  ///< arm and start at tick 0 (unattended runs)
+  StationLogSpec log;
+};
+
+/// What the operator can ask. The loop applies each at its next tick, through lifecycle.hpp's
+/// table; one the table refuses is reported (lastRefusal()), not applied.
+enum class OperatorCommand { kArm, kDisarm, kStart, kStop, kEStop, kReset, kFinalize, kTare };
+
+[[nodiscard]] const char* toString(OperatorCommand command);
+
+/// A device's health as the console shows it.
+struct DeviceStatus {
+  std::string name;
+  DeviceHealth health;
+};
+
+/// A copy of the station's state for another thread (the console), taken every few ticks.
+struct StationStatus {
+  StationState state = StationState::kConfigured;
+  long tick = 0;
+  double t = 0.0;
+  std::optional<Fault> fault;       ///< the one that safe-stopped it (until reset)
+  std::vector<DeviceStatus> devices;
+  std::vector<double> values;       ///< the property tree's values (properties().path(k))
+  LatenessStats lateness;
+  std::uint64_t logged = 0, log_lost = 0;  ///< records written / dropped or unwritten
+  std::string refusal;              ///< the last command the lifecycle refused, and why
+};
+
+struct StationSummary {
+  long ticks = 0;
+  double t = 0.0;  ///< s, the last tick's time
+  StationState state = StationState::kFinalized;
+  std::vector<Fault> faults;  ///< every fault, in order (a reset allows another)
+  LatenessStats lateness;
+  RealtimeSetup realtime;
+  RecordLogStatus log;
+  std::vector<LimitEvent> plant_limits;  ///< the simulated plant's own (sim backend)
+  std::optional<std::string> error;      ///< the simulated plant diverged: the run ended there
+};
+
+class Station {
+ public:
+  /// Throws std::invalid_argument for an input no actuator commands (or two do), an encoder no
+  /// device reads, a watchdog or limit naming nothing; LogError for a log that cannot start.
+  explicit Station(StationSetup setup);
+  ~Station();
+  Station(const Station&) = delete;
+  Station& operator=(const Station&) = delete;
+
+  /// The tree of every signal: the simulated plant's when there is one, else the station's own
+  /// (/time, /ft/measured, /encoder, /u); /controller and /station in both (docs/station.md).
+  [[nodiscard]] const PropertyTree& properties() const { return *tree_; }
+
+  /// From any thread; applied at the start of the next tick.
+  void post(OperatorCommand command);
+
+  /// Runs the loop on its own thread until finalized (the duration, a kFinalize, or the
+  /// simulated plant diverging), then stops the devices and closes the log.
+  StationSummary run();
+  /// The same on the calling thread, unpaced, for at most `ticks` ticks: tests step it.
+  void step(long ticks);
+  /// Ends a stepped run as run() ends.
+  StationSummary finish();
+
+  /// Thread-safe snapshot (updated every few ticks and at every state change).
+  [[nodiscard]] StationStatus status() const;
+  [[nodiscard]] StationState state() const { return state_.load(); }
+  [[nodiscard]] long ticks() const { return tick_; }
+
+ private:
+  void tick();
+  void applyCommands();
+  void transition(Transition t, std::optional<Fault> fault = {});
+  void safeStop();
+  void publish();
+  void snapshot();
+  [[nodiscard]] std::optional<Fault> checkDevices(long n, double t);
+  StationSummary summarize();
+
+  StationSetup setup_;
+  ControllerSet controllers_;
+  std::unique_ptr<PropertyTree> own_tree_;  // hardware-only stations
+  PropertyTree* tree_ = nullptr;
+  std::optional<RecordLog> log_;
+  LoopClock clock_;
+  RealtimeSetup realtime_;
+  std::atomic<StationState> state_{StationState::kConfigured};
+  long tick_ = 0;
+  double t_ = 0.0;
+  bool started_ = false;
+  std::optional<std::string> error_;
+  std::vector<Fault> faults_;
+  std::optional<Fault> active_fault_;
+  std::string refusal_;
+
+  // Operator commands: the loop only try_locks, so a console holding the lock delays a command
+  // by a tick but never stalls the loop.
+  mutable std::mutex command_mutex_;
+  std::vector<OperatorCommand> pending_;
+  std::vector<OperatorCommand> taken_;
+
+  mutable std::mutex status_mutex_;
+  StationStatus status_;
+
+  // Per tick, preallocated: the measurement, commands, each device's channel indices.
+  Measurement measurement_;
+  std::vector<double> u_, commanded_, scratch_;
+  std::vector<std::vector<int>> encoder_index_, actuator_index_;
+  std::vector<Watchdog> sensor_watchdog_, encoder_watchdogs_;
+  std::optional<LimitGuard> limits_;
+
+  // Published signals.
+  Property state_p_, tick_p_, fault_p_, lateness_p_, time_p_;
+  PropertyBlock u_block_, measured_block_, encoder_block_;
+  std::vector<PropertyBlock> controller_blocks_;
+  std::vector<PropertyBlock> health_blocks_;  // per device: age, errors, status
+};
+
+}  // namespace freefloat::station

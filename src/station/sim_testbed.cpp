@@ -1,0 +1,122 @@
+#include "freefloat/station/sim_testbed.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace freefloat::station {
+
+namespace {
+
+int indexIn(const std::vector<std::string>& names, const std::string& name, const char* what) {
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end()) {
+    std::string list;
+    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+    throw std::invalid_argument(std::string("sim backend: the scenario has no ") + what + " '" + name +
+                                "' (it has: " + (list.empty() ? "none" : list) + ")");
+  }
+  return static_cast<int>(it - names.begin());
+}
+
+// The simulated instruments' reading, as the sensor reports it: always fresh, one per tick.
+class SimSensor final : public ForceTorqueSensor {
+ public:
+  SimSensor(std::string name, const Simulation& sim) : ForceTorqueSensor(std::move(name)), sim_(sim) {}
+  void read(Vector6& wrench) override {
+    wrench = sim_.measurement().wrench;
+    ++health_.sequence;
+  }
+
+ private:
+  const Simulation& sim_;
+};
+
+class SimEncoders final : public JointEncoders {
+ public:
+  SimEncoders(std::string name, std::vector<std::string> joints, const Simulation& sim,
+              const std::vector<std::string>& encoders)
+      : JointEncoders(std::move(name), std::move(joints)), sim_(sim) {
+    for (const std::string& j : this->joints()) index_.push_back(indexIn(encoders, j, "encoder on joint"));
+  }
+  void read(std::span<double> positions) override {
+    for (std::size_t k = 0; k < index_.size(); ++k) positions[k] = sim_.measurement().joint_positions[index_[k]];
+    ++health_.sequence;
+  }
+
+ private:
+  const Simulation& sim_;
+  std::vector<int> index_;
+};
+
+// Drives and thrusters alike: the plant's inputs; safe is 0 V (the simulated drive has no
+// brake: its back-EMF damps it) or every thruster off.
+template <class Kind>
+class SimInputs final : public Kind {
+ public:
+  SimInputs(std::string name, std::vector<std::string> inputs, Simulation& sim)
+      : Kind(std::move(name), std::move(inputs)), sim_(sim) {
+    const std::vector<std::string> all = sim.controlContext().inputs;
+    for (const std::string& in : this->inputs()) index_.push_back(indexIn(all, in, "input"));
+  }
+  void uncommanded(std::span<double> commands) override {
+    for (std::size_t k = 0; k < index_.size(); ++k) commands[k] = sim_.inputs()[index_[k]];
+  }
+  void write(std::span<const double> commands) override {
+    for (std::size_t k = 0; k < index_.size(); ++k) sim_.inputs()[index_[k]] = commands[k];
+  }
+  void safeStop() override {
+    for (int i : index_) sim_.inputs()[i] = 0.0;
+  }
+
+ private:
+  Simulation& sim_;
+  std::vector<int> index_;
+};
+
+}  // namespace
+
+SimTestbed::SimTestbed(std::unique_ptr<Simulation> sim) : sim_(std::move(sim)) {
+  if (sim_->controlContext().encoders.empty() && !sim_->plant().hasSensor())
+    throw std::invalid_argument("sim backend: the scenario has no instruments to read (its `instruments`)");
+  has_sensor_ = sim_->plant().hasSensor();
+  if (has_sensor_) {
+    const char* axes[] = {"fx", "fy", "fz", "tx", "ty", "tz"};
+    for (int k = 0; k < 6; ++k) wrench_[k] = sim_->properties().resolve(std::string("/ft/wrench/") + axes[k]);
+  }
+}
+
+std::unique_ptr<ForceTorqueSensor> SimTestbed::sensor(std::string name) {
+  if (!has_sensor_) throw std::invalid_argument("sim backend: the scenario's plant has no force-torque sensor");
+  return std::make_unique<SimSensor>(std::move(name), *sim_);
+}
+
+std::unique_ptr<JointEncoders> SimTestbed::encoders(std::string name, std::vector<std::string> joints) {
+  return std::make_unique<SimEncoders>(std::move(name), std::move(joints), *sim_, sim_->controlContext().encoders);
+}
+
+std::unique_ptr<Actuator> SimTestbed::drives(std::string name, std::vector<std::string> inputs) {
+  return std::make_unique<SimInputs<Drives>>(std::move(name), std::move(inputs), *sim_);
+}
+
+std::unique_ptr<Actuator> SimTestbed::thrusters(std::string name, std::vector<std::string> inputs) {
+  return std::make_unique<SimInputs<Thrusters>>(std::move(name), std::move(inputs), *sim_);
+}
+
+void SimTestbed::begin(double t) {
+  sim_->sense(t);
+  if (has_sensor_) {
+    const std::lock_guard lock(wrench_mutex_);
+    for (int k = 0; k < 6; ++k) true_wrench_[k] = sim_->properties().value(wrench_[k]);
+  }
+}
+
+int SimTestbed::end(double t) { return sim_->actuate(t); }
+
+void SimTestbed::advance(double t) { sim_->advance(t); }
+
+Vector6 SimTestbed::trueWrench() const {
+  const std::lock_guard lock(wrench_mutex_);
+  return true_wrench_;
+}
+
+}  // namespace freefloat::station
