@@ -13,5 +13,6 @@ int runScenarioCommand(std::span<const std::string> args);
 int validateCommand(std::span<const std::string> args);
 int exportUrdfCommand(std::span<const std::string> args);
 int campaignCommand(std::span<const std::string> args);
+int stationCommand(std::span<const std::string> args);
 
 }  // namespace freefloat::apps

@@ -26,6 +26,8 @@ Commands:
   campaign spatial        The spatial testbed: the free SR against FF-TJ and FF-OS (Fig. 4.11)
   campaign montecarlo     N planar emulations under drawn model and lab errors: statistics,
                           CDFs; --run K, --shard I/N, --slurm (job arrays); campaign merge
+  station STATION.yaml    The control station: devices on the simulated plant or hardware, a
+                          real-time loop, watchdogs, limits, safe stop, lossless log
 
 Options:
   -h, --help        Show this help; `freefloat COMMAND --help` shows a command's
@@ -52,7 +54,8 @@ int main(int argc, char** argv) {
   if (args[0] == "validate") return freefloat::apps::validateCommand(rest);
   if (args[0] == "export-urdf") return freefloat::apps::exportUrdfCommand(rest);
   if (args[0] == "campaign") return freefloat::apps::campaignCommand(rest);
+  if (args[0] == "station") return freefloat::apps::stationCommand(rest);
   std::cerr << "freefloat: unknown command '" << args[0]
-            << "'; expected one of: run, validate, export-urdf, eval, campaign (see freefloat --help)\n";
+            << "'; expected one of: run, validate, export-urdf, eval, campaign, station (see freefloat --help)\n";
   return freefloat::apps::kUsage;
 }

@@ -41,7 +41,7 @@ target_link_libraries(freefloat_io PUBLIC freefloat_multibody
                                    PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 freefloat_warnings)
 add_library(freefloat::io ALIAS freefloat_io)
 
-# Layers actuation, sensing, plant, integrate, control, sim, script, station (docs/architecture.md), each with its own list.
+# Layers actuation, sensing, plant, integrate, control, sim, script (docs/architecture.md), each with its own list.
 add_subdirectory(actuation)
 add_subdirectory(sensing)
 add_subdirectory(plant)
@@ -49,7 +49,6 @@ add_subdirectory(integrate)
 add_subdirectory(control)
 add_subdirectory(sim)
 add_subdirectory(script)
-add_subdirectory(station)
 
 # Layer io, scenario files (YAML, yaml-cpp): they assemble plants, so they come after them.
 add_library(freefloat_scenario
@@ -66,4 +65,6 @@ target_link_libraries(freefloat_scenario PUBLIC freefloat_io freefloat_sim freef
                                          PRIVATE yaml-cpp ${LUA_LIBRARIES} freefloat_warnings)
 target_include_directories(freefloat_scenario SYSTEM PRIVATE ${LUA_INCLUDE_DIR})
 add_library(freefloat::scenario ALIAS freefloat_scenario)
+# Layer station: above the scenario files (STATION.yaml names one).
+add_subdirectory(station)
 add_subdirectory(experiment)

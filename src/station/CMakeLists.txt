@@ -6,10 +6,17 @@ add_library(freefloat_station
   dynamixel_protocol.cpp
   dynamixel_bus.cpp
   dynamixel_emulator.cpp
-  record_log.cpp)
+  record_log.cpp
+  lifecycle.cpp
+  loop_timing.cpp
+  safety.cpp
+  sim_testbed.cpp
+  station.cpp
+  netft_sensor.cpp
+  station_file.cpp)
 target_include_directories(freefloat_station PUBLIC ${PROJECT_SOURCE_DIR}/include)
-# freefloat_sim: the property tree and the CSV row format of the record log (sim is above
-# station in docs/architecture.md). libutil: openpty for the Dynamixel bus emulator (in glibc's
+# freefloat_scenario: STATION.yaml and the scenario it names (its controllers, and the plant of
+# the sim backend), with sim and control below it (docs/architecture.md). libutil: openpty for the Dynamixel bus emulator (in glibc's
 # libc since 2.34; the name still links).
-target_link_libraries(freefloat_station PUBLIC freefloat_control freefloat_sim PRIVATE util freefloat_warnings)
+target_link_libraries(freefloat_station PUBLIC freefloat_scenario PRIVATE util freefloat_warnings)
 add_library(freefloat::station ALIAS freefloat_station)

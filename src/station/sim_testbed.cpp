@@ -107,6 +107,7 @@ void SimTestbed::begin(double t) {
   if (has_sensor_) {
     const std::lock_guard lock(wrench_mutex_);
     for (int k = 0; k < 6; ++k) true_wrench_[k] = sim_->properties().value(wrench_[k]);
+    measured_wrench_ = sim_->measurement().wrench;
   }
 }
 
@@ -117,6 +118,11 @@ void SimTestbed::advance(double t) { sim_->advance(t); }
 Vector6 SimTestbed::trueWrench() const {
   const std::lock_guard lock(wrench_mutex_);
   return true_wrench_;
+}
+
+Vector6 SimTestbed::measuredWrench() const {
+  const std::lock_guard lock(wrench_mutex_);
+  return measured_wrench_;
 }
 
 }  // namespace freefloat::station

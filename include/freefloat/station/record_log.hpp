@@ -61,6 +61,8 @@ class RecordLog {
   /// The writer could not write (a full disk, an I/O error): from then on every record is
   /// counted unwritten. Cheap enough to read every tick, to raise a logger fault.
   [[nodiscard]] bool failed() const { return failed_.load(std::memory_order_acquire); }
+  /// The writer's first error; valid once failed() is true (it is set before the flag).
+  [[nodiscard]] const std::string& error() const { return error_; }
   // Counters, readable from any thread while the log runs.
   [[nodiscard]] std::uint64_t pushed() const { return pushed_.load(std::memory_order_relaxed); }
   [[nodiscard]] std::uint64_t written() const { return written_.load(std::memory_order_relaxed); }

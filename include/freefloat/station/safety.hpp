@@ -78,7 +78,7 @@ class Watchdog {
 
 /// A soft limit on one signal: [min, max].
 struct SoftLimit {
-  std::string signal;  ///< encoder joint, input name, or "force" / "torque" (the wrench's norms)
+  std::string signal;  ///< encoder joint or input name
   double min = -std::numeric_limits<double>::infinity();
   double max = std::numeric_limits<double>::infinity();
 };
@@ -87,8 +87,9 @@ struct SoftLimits {
   std::vector<SoftLimit> positions;  ///< per encoder joint (rad or m)
   std::vector<SoftLimit> speeds;     ///< per encoder joint, |rate| ≤ max (rad/s or m/s), by difference
   std::vector<SoftLimit> efforts;    ///< per input, the controllers' command before saturation
-  double force = std::numeric_limits<double>::infinity();   ///< N, |[Fx Fy Fz]| of the reading
-  double torque = std::numeric_limits<double>::infinity();  ///< N m, |[Tx Ty Tz]|
+  /// |reading| per channel of the interface wrench, ATI order [Fx Fy Fz Tx Ty Tz] (N, N m);
+  /// empty: not checked. Fz carries the SR's weight on a planar testbed.
+  std::vector<double> wrench;
 };
 
 /// The soft limits bound to a loop's encoders and inputs (names resolved once).
@@ -110,7 +111,9 @@ class LimitGuard {
     std::string name;
   };
   std::vector<Bound> positions_, speeds_, efforts_;
-  double force_, torque_, period_;
+  std::vector<double> wrench_;
+  double period_;
+  std::vector<std::string> channel_names_{"fx", "fy", "fz", "tx", "ty", "tz"};
   std::vector<double> previous_;
   bool have_previous_ = false;
 };

@@ -37,11 +37,14 @@ class SimTestbed {
   /// The sensor's true wrench at the last begin() (ATI order, frame e), from any thread: the
   /// Net F/T emulator reads it in hardware-in-the-loop runs.
   [[nodiscard]] Vector6 trueWrench() const;
+  /// What the simulated instruments read at the last begin(), from any thread: what an
+  /// emulated Net F/T box streams.
+  [[nodiscard]] Vector6 measuredWrench() const;
 
  private:
   std::unique_ptr<Simulation> sim_;
   mutable std::mutex wrench_mutex_;
-  Vector6 true_wrench_ = Vector6::Zero();
+  Vector6 true_wrench_ = Vector6::Zero(), measured_wrench_ = Vector6::Zero();
   Property wrench_[6];
   bool has_sensor_ = false;
 };

@@ -107,8 +107,12 @@ class Station {
   /// From any thread; applied at the start of the next tick.
   void post(OperatorCommand command);
 
-  /// Runs the loop on its own thread until finalized (the duration, a kFinalize, or the
-  /// simulated plant diverging), then stops the devices and closes the log.
+  /// Starts the loop on its own thread (paced, SCHED_FIFO where permitted); it runs until
+  /// finalized: the duration, a kFinalize, or the simulated plant diverging.
+  void launch();
+  /// Waits for the loop to finalize, then stops the devices and closes the log.
+  StationSummary join();
+  /// launch() and join().
   StationSummary run();
   /// The same on the calling thread, unpaced, for at most `ticks` ticks: tests step it.
   void step(long ticks);
@@ -122,7 +126,9 @@ class Station {
 
  private:
   void tick();
+  void begin();
   void applyCommands();
+  void apply(OperatorCommand command);
   void transition(Transition t, std::optional<Fault> fault = {});
   void safeStop();
   void publish();
@@ -141,7 +147,9 @@ class Station {
   long tick_ = 0;
   double t_ = 0.0;
   bool started_ = false;
+  long end_tick_ = -1;  // the duration's last tick (-1: none)
   std::optional<std::string> error_;
+  std::thread thread_;
   std::vector<Fault> faults_;
   std::optional<Fault> active_fault_;
   std::string refusal_;
@@ -159,11 +167,13 @@ class Station {
   Measurement measurement_;
   std::vector<double> u_, commanded_, scratch_;
   std::vector<std::vector<int>> encoder_index_, actuator_index_;
-  std::vector<Watchdog> sensor_watchdog_, encoder_watchdogs_;
+  std::vector<Device*> devices_;  // sensor, encoders, actuators: the health panel's order
+  std::vector<std::optional<Watchdog>> watchdogs_;  // one per device
+  bool fault_changed_ = true;
   std::optional<LimitGuard> limits_;
 
   // Published signals.
-  Property state_p_, tick_p_, fault_p_, lateness_p_, time_p_;
+  Property state_p_, tick_p_, fault_p_, lateness_p_, time_p_, sim_limits_p_;
   PropertyBlock u_block_, measured_block_, encoder_block_;
   std::vector<PropertyBlock> controller_blocks_;
   std::vector<PropertyBlock> health_blocks_;  // per device: age, errors, status

@@ -1,0 +1,243 @@
+// STATION.yaml (docs/station.md): a scenario, devices on backends, watchdogs, limits, timing, log.
+#include "freefloat/station/station_file.hpp"
+
+#include <algorithm>
+
+#include "freefloat/io/config_reader.hpp"
+#include "freefloat/io/scenario.hpp"
+#include "freefloat/io/scenario_simulation.hpp"
+#include "freefloat/sim/csv_logger.hpp"
+#include "freefloat/station/netft_sensor.hpp"
+
+namespace freefloat::station {
+
+namespace {
+
+// One device as the file writes it; its channels are resolved once every device is read.
+struct DeviceEntry {
+  ConfigReader r;
+  std::string name, kind, backend;
+  std::vector<std::string> channels;  // joints or inputs; empty: the ones no other device takes
+  bool explicit_channels = false;
+};
+
+std::vector<std::string> readNameList(const ConfigReader& r) {
+  std::vector<std::string> names;
+  for (const ConfigReader& item : r.items()) names.push_back(item.string());
+  return names;
+}
+
+// The channels a device of `kind` may serve: the encoders' joints, or the inputs of its kind.
+std::vector<std::string> channelsOfKind(const std::string& kind, const ControlContext& c) {
+  if (kind == "encoders") return c.encoders;
+  std::vector<std::string> out;
+  for (const std::string& in : c.inputs)
+    if ((kind == "drives") == (in.rfind("V:", 0) == 0)) out.push_back(in);
+  return out;
+}
+
+WatchdogConfig readWatchdog(const ConfigReader& r) {
+  r.expectKeys({"timeout", "stale_ticks", "error_budget", "error_window", "range"});
+  WatchdogConfig w;
+  if (auto x = r.optional("timeout")) w.timeout = x->positive("s");
+  if (auto x = r.optional("stale_ticks")) w.stale_ticks = static_cast<int>(x->number(1, 1e6, "ticks"));
+  if (auto x = r.optional("error_budget")) w.error_budget = static_cast<std::uint64_t>(x->number(0, 1e12, "errors"));
+  if (auto x = r.optional("error_window")) w.error_window = x->positive("s");
+  if (auto x = r.optional("range")) {
+    w.range = x->numbers();
+    for (double v : w.range)
+      if (!(v > 0)) throw x->error("a range of " + std::to_string(v), "positive magnitudes, one per channel");
+  }
+  return w;
+}
+
+std::vector<SoftLimit> readBounds(const ConfigReader& r, bool symmetric) {
+  std::vector<SoftLimit> out;
+  for (const std::string& key : r.keys()) {
+    const ConfigReader b = r.at(key);
+    if (symmetric) {
+      out.push_back({.signal = key, .min = 0.0, .max = b.positive("(units of the signal)/s")});
+      continue;
+    }
+    const std::vector<double> v = b.numbers(2);
+    if (!(v[0] < v[1])) throw b.error("[" + std::to_string(v[0]) + ", " + std::to_string(v[1]) + "]", "[min, max] with min < max");
+    out.push_back({.signal = key, .min = v[0], .max = v[1]});
+  }
+  return out;
+}
+
+SoftLimits readLimits(const ConfigReader& r) {
+  r.expectKeys({"positions", "speeds", "efforts", "wrench"});
+  SoftLimits l;
+  if (auto x = r.optional("positions")) l.positions = readBounds(*x, false);
+  if (auto x = r.optional("speeds")) l.speeds = readBounds(*x, true);
+  if (auto x = r.optional("efforts")) l.efforts = readBounds(*x, false);
+  if (auto x = r.optional("wrench")) {
+    l.wrench = x->numbers(6);
+    for (double v : l.wrench)
+      if (!(v > 0)) throw x->error("a limit of " + std::to_string(v), "six positive magnitudes [Fx Fy Fz Tx Ty Tz], N and N m");
+  }
+  return l;
+}
+
+std::unique_ptr<ForceTorqueSensor> makeNetFt(const DeviceEntry& d, SimTestbed* sim) {
+  const ConfigReader& r = d.r;
+  NetFtDriverOptions o;
+  if (auto x = r.optional("address")) o.address = x->string();
+  if (auto x = r.optional("port")) o.port = static_cast<std::uint16_t>(x->number(1, 65535, ""));
+  if (auto x = r.optional("counts_per_force")) o.scale.counts_per_force = x->positive("counts/N");
+  if (auto x = r.optional("counts_per_torque")) o.scale.counts_per_torque = x->positive("counts/(N m)");
+  if (auto x = r.optional("stream"))
+    o.stream = x->choice({"realtime", "buffered"}) == "buffered" ? RdtCommand::kStartBuffered : RdtCommand::kStartRealtime;
+  const bool newest = r.has("value") && r.at("value").choice({"average", "newest"}) == "newest";
+  std::unique_ptr<NetFtEmulator> emulator;
+  if (auto e = r.optional("emulate")) {
+    // The box emulated on 127.0.0.1, streaming what the simulated sensor reads.
+    e->expectKeys({"rate", "records_per_datagram"});
+    if (sim == nullptr) throw e->error("an emulated box without a simulated plant", "a scenario run by the sim backend");
+    NetFtEmulatorOptions eo;
+    eo.scale = o.scale;
+    if (auto x = e->optional("rate")) eo.rate_hz = x->number(1, 7000, "Hz");
+    if (auto x = e->optional("records_per_datagram")) eo.records_per_datagram = static_cast<int>(x->number(1, 40, ""));
+    emulator = std::make_unique<NetFtEmulator>([sim](double) { return sim->measuredWrench(); }, eo);
+  }
+  return std::make_unique<NetFtSensor>(d.name, o, newest, std::move(emulator));
+}
+
+}  // namespace
+
+StationFile loadStation(const std::filesystem::path& path, std::span<const std::string> overrides) {
+  ConfigNode root = loadConfigFile(path);
+  std::vector<std::string> scenario_overrides;
+  for (const std::string& o : overrides) {
+    if (o.rfind("scenario.", 0) == 0 && o.find('=') != std::string::npos && o.find('=') > 9)
+      scenario_overrides.push_back(o.substr(9));
+    else
+      applyOverride(root, o);
+  }
+  const ConfigReader r(root, "");
+  r.expectKeys({"name", "scenario", "duration", "autostart", "paced", "realtime", "priority", "log", "devices",
+                "watchdogs", "limits"});
+  StationFile f;
+  f.file = path;
+  f.scenario = r.at("scenario").existingFilePath();
+  Scenario scenario = loadScenario(f.scenario, scenario_overrides);
+  StationSetup& s = f.setup;
+  s.name = r.has("name") ? r.at("name").string() : scenario.name;
+  s.context = controlContext(scenario.run, scenario.instruments ? &*scenario.instruments : nullptr);
+  s.duration = scenario.run.simulation.duration;
+  if (r.has("duration")) s.duration = r.at("duration").positive("s");
+  else if (root.find("duration") != nullptr)  // `duration: ~`: until the operator finalizes
+    s.duration = std::numeric_limits<double>::infinity();
+  if (auto x = r.optional("autostart")) s.autostart = x->choice({"true", "false"}) == "true";
+  if (auto x = r.optional("paced")) s.paced = x->choice({"true", "false"}) == "true";
+  if (auto x = r.optional("realtime")) s.realtime = x->choice({"true", "false"}) == "true";
+  if (auto x = r.optional("priority")) s.priority = static_cast<int>(x->number(1, 99, ""));
+  if (auto log = r.optional("log")) {
+    log->expectKeys({"file", "signals", "capacity"});
+    if (auto x = log->optional("file")) {
+      s.log.file = x->string();
+      if (const std::string problem = logFileProblem(s.log.file); !problem.empty())
+        throw x->error("cannot be written: " + problem, "a file in a writable folder");
+    }
+    if (auto x = log->optional("signals")) s.log.signals = readNameList(*x);
+    if (auto x = log->optional("capacity")) s.log.capacity = static_cast<std::size_t>(x->number(16, 1e8, "records"));
+  }
+
+  // The devices: every one the file lists, or all on the simulated plant when it lists none.
+  std::vector<DeviceEntry> devices;
+  if (auto list = r.optional("devices")) {
+    for (const std::string& name : list->keys()) {
+      const ConfigReader d = list->at(name);
+      try {
+        validatePropertyPath("/" + name);
+      } catch (const PropertyError&) {
+        throw d.error("a device named '" + name + "'", "a name of letters, digits and '_'");
+      }
+      DeviceEntry e{.r = d, .name = name};
+      e.kind = d.at("kind").choice({"force_torque", "encoders", "drives", "thrusters"});
+      e.backend = d.at("backend").choice({"sim", "netft"});
+      if (e.backend == "netft" && e.kind != "force_torque")
+        throw d.at("backend").error("netft for a device of kind " + e.kind, "sim (netft is a force-torque sensor)");
+      if (e.kind == "force_torque") {
+        if (e.backend == "sim") d.expectKeys({"kind", "backend"});
+        else
+          d.expectKeys({"kind", "backend", "address", "port", "counts_per_force", "counts_per_torque", "stream",
+                        "value", "emulate"});
+      } else {
+        const char* channels = e.kind == "encoders" ? "joints" : "inputs";
+        d.expectKeys({"kind", "backend", channels});
+        if (auto x = d.optional(channels)) {
+          e.channels = readNameList(*x);
+          e.explicit_channels = true;
+          const std::vector<std::string> allowed = channelsOfKind(e.kind, s.context);
+          for (const std::string& ch : e.channels)
+            if (std::find(allowed.begin(), allowed.end(), ch) == allowed.end())
+              throw x->error("'" + ch + "', which the scenario has not as " + std::string(channels) + " of " + e.kind,
+                             "one of its " + std::string(channels) + " of that kind");
+        }
+      }
+      devices.push_back(std::move(e));
+    }
+  } else {
+    const ConfigNode empty;
+    for (const char* kind : {"force_torque", "encoders", "drives", "thrusters"}) {
+      if (std::string(kind) == "force_torque" && scenario.plant.sensor_joints.empty()) continue;
+      if (std::string(kind) != "force_torque" && channelsOfKind(kind, s.context).empty()) continue;
+      devices.push_back({.r = ConfigReader(empty, "devices"), .name = kind == std::string("force_torque") ? "ft" : kind, .kind = kind, .backend = "sim"});
+    }
+  }
+  // A device without a channel list takes what no listed device of its kind took.
+  for (DeviceEntry& e : devices) {
+    if (e.kind == "force_torque" || e.explicit_channels) continue;
+    for (const std::string& ch : channelsOfKind(e.kind, s.context)) {
+      const bool taken = std::any_of(devices.begin(), devices.end(), [&](const DeviceEntry& o) {
+        return o.kind == e.kind && o.explicit_channels && std::find(o.channels.begin(), o.channels.end(), ch) != o.channels.end();
+      });
+      if (!taken) e.channels.push_back(ch);
+    }
+  }
+
+  const bool simulated = std::any_of(devices.begin(), devices.end(), [](const DeviceEntry& e) { return e.backend == "sim" || e.r.has("emulate"); });
+  std::vector<ControllerSpec> controllers = std::move(scenario.controllers);
+  if (simulated) {
+    scenario.controllers.clear();  // the station ticks them
+    s.sim = std::make_unique<SimTestbed>(makeSimulation(scenario));
+  }
+  for (const ControllerSpec& spec : controllers) s.controllers.push_back(makeController(spec, s.context));
+  for (const DeviceEntry& e : devices) {
+    try {
+      if (e.kind == "force_torque") {
+        if (s.sensor) throw e.r.error("a second force-torque sensor", "one per station");
+        s.sensor = e.backend == "sim" ? s.sim->sensor(e.name) : makeNetFt(e, s.sim.get());
+      } else if (e.kind == "encoders") {
+        s.encoders.push_back(s.sim->encoders(e.name, e.channels));
+      } else if (e.kind == "drives") {
+        s.actuators.push_back(s.sim->drives(e.name, e.channels));
+      } else {
+        s.actuators.push_back(s.sim->thrusters(e.name, e.channels));
+      }
+    } catch (const std::invalid_argument& error) {
+      throw e.r.error(error.what());
+    } catch (const NetFtError& error) {
+      throw e.r.error(error.what(), "a Net F/T box that answers");
+    }
+  }
+  if (auto w = r.optional("watchdogs"))
+    for (const std::string& name : w->keys()) {
+      if (std::none_of(devices.begin(), devices.end(), [&](const DeviceEntry& e) { return e.name == name; }))
+        throw w->at(name).error("a watchdog for '" + name + "', which is not a device of `devices`");
+      s.watchdogs[name] = readWatchdog(w->at(name));
+    }
+  if (auto l = r.optional("limits")) {
+    s.limits = readLimits(*l);
+    try {
+      const LimitGuard check(s.limits, s.context.encoders, s.context.inputs, s.context.period);
+    } catch (const std::invalid_argument& error) {
+      throw l->error(error.what(), "the scenario's encoder joints and inputs");
+    }
+  }
+  return f;
+}
+
+}  // namespace freefloat::station
