@@ -129,7 +129,7 @@ Station::Station(StationSetup setup)
   if (!setup_.log.file.empty()) {
     const std::vector<std::string> all{"/**"};
     log_.emplace(*tree_, setup_.log.file, setup_.log.signals.empty() ? all : setup_.log.signals,
-                 RecordLogOptions{.capacity = setup_.log.capacity});
+                 RecordLogOptions{.capacity = setup_.log.capacity, .partial_until_close = setup_.log.partial_until_close});
   }
 }
 

@@ -29,6 +29,9 @@ struct StationLogSpec {
   std::string file;                  ///< empty: no log
   std::vector<std::string> signals;  ///< property globs; empty: all
   std::size_t capacity = 1 << 16;    ///< records the ring holds (65 s at 1 kHz)
+  /// FILE.partial until a run that ends without a fault (false: FILE from the start, for a
+  /// device such as /dev/full).
+  bool partial_until_close = true;
 };
 
 /// Everything a station is made of: what station_file.hpp reads from STATION.yaml, or a test
