@@ -7,8 +7,15 @@ freefloat_parallel_test(station_tests
   netft_driver_test.cpp
   dynamixel_protocol_test.cpp
   dynamixel_bus_test.cpp
-  record_log_test.cpp)
-target_link_libraries(station_tests PRIVATE freefloat_station)
+  record_log_test.cpp
+  console_test.cpp
+  # Until the library has them: the lifecycle's names and a weak toString(FaultKind). A
+  # definition here keeps the library's copy of lifecycle.cpp out of the link, so either way
+  # links.
+  ${PROJECT_SOURCE_DIR}/src/station/lifecycle.cpp
+  station_names_fallback.cpp)
+# util: forkpty, for the console's pseudo-terminal test.
+target_link_libraries(station_tests PRIVATE freefloat_station util)
 # Its own executable: it replaces the global operator new to count allocations. Not labelled
 # `parallel`: ThreadSanitizer's runtime replaces operator new itself, so it cannot link there.
 freefloat_test(station_no_allocation_tests
