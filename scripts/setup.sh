@@ -16,6 +16,7 @@ packages=(
   libmujoco-dev            # the peer timed beside us in bench/
   gnuplot-nox              # the campaign's figures, from the data files it writes
   liblua5.4-dev            # Lua scripts and controllers in scenarios (src/script)
+  libncurses-dev           # the station's operator console (a terminal UI)
   pybind11-dev python3-dev python3-numpy   # the Python module (python/)
   python3-pytest python3-matplotlib        # its tests, and docs/python.md's plotting example
   clang-format cppcheck

@@ -453,6 +453,7 @@ class ConsolePty : public ::testing::Test {
         Console console(station, ConsoleOptions{.name = "testbed"});
         code = console.run();
       } catch (...) {
+        code = 4;  // the parent sees an exit status the console never returns
       }
       _exit(code);
     }
