@@ -108,7 +108,8 @@ nlohmann::json summaryJson(const station::StationSummary& s, const std::string& 
             {"p99", micro(s.lateness.p99)},
             {"max", micro(s.lateness.max)},
             {"overruns", s.lateness.overruns}}},
-          {"realtime", {{"fifo", s.realtime.fifo}, {"locked", s.realtime.locked}, {"warning", s.realtime.warning}}},
+          {"realtime",
+           {{"fifo", s.realtime.fifo}, {"locked", s.realtime.locked}, {"warning", s.realtime.warning}}},
           {"log",
            {{"file", s.log.file.string()},
             {"pushed", s.log.pushed},
@@ -125,12 +126,13 @@ void printSummary(const station::StationSummary& s, const std::string& name) {
     std::printf("  FAULT %s at tick %ld (t = %.3f s): %s\n", station::toString(f.kind), f.tick, f.t,
                 f.message.c_str());
   if (s.error) std::printf("  ERROR %s\n", s.error->c_str());
-  std::printf("  loop lateness p50 %.0f us, p99 %.0f us, max %.0f us, %ld overruns; %s%s\n", micro(s.lateness.p50),
-              micro(s.lateness.p99), micro(s.lateness.max), s.lateness.overruns,
+  std::printf("  loop lateness p50 %.0f us, p99 %.0f us, max %.0f us, %ld overruns; %s%s\n",
+              micro(s.lateness.p50), micro(s.lateness.p99), micro(s.lateness.max), s.lateness.overruns,
               s.realtime.fifo ? "SCHED_FIFO" : "normal priority", s.realtime.locked ? ", memory locked" : "");
   if (!s.log.file.empty())
     std::printf("  log %s: %llu records written, %llu dropped, %llu unwritten%s%s\n", s.log.file.c_str(),
-                static_cast<unsigned long long>(s.log.written), static_cast<unsigned long long>(s.log.dropped),
+                static_cast<unsigned long long>(s.log.written),
+                static_cast<unsigned long long>(s.log.dropped),
                 static_cast<unsigned long long>(s.log.unwritten), s.log.error.empty() ? "" : "; ",
                 s.log.error.c_str());
   for (const LimitEvent& e : s.plant_limits) std::printf("  WARNING %s\n", e.summary().c_str());
@@ -139,7 +141,8 @@ void printSummary(const station::StationSummary& s, const std::string& name) {
 }  // namespace
 
 int stationCommand(std::span<const std::string> args) {
-  if (std::any_of(args.begin(), args.end(), [](const std::string& a) { return a == "-h" || a == "--help"; })) {
+  if (std::any_of(args.begin(), args.end(),
+                  [](const std::string& a) { return a == "-h" || a == "--help"; })) {
     std::cout << kStationHelp;
     return kOk;
   }
@@ -164,7 +167,8 @@ int stationCommand(std::span<const std::string> args) {
     const station::StationSummary s = station.join();
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
-    if (!s.realtime.warning.empty()) std::cerr << "freefloat station: warning: " << s.realtime.warning << "\n";
+    if (!s.realtime.warning.empty())
+      std::cerr << "freefloat station: warning: " << s.realtime.warning << "\n";
     if (o.json)
       std::cout << summaryJson(s, name).dump(2) << "\n";
     else

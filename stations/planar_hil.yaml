@@ -4,6 +4,10 @@
 # records, counts, the drain-and-average of every tick. docs/station.md.
 include: planar_sim.yaml
 name: planar testbed, simulated, Net F/T over UDP
+# The box's transport is the network's here: the scenario's one tick of DAQ latency would come
+# on top of it (the station reads each tick the records of the tick before), and the force loop,
+# tuned for one tick, goes unstable with two.
+scenario_set: ["instruments.wrench.latency=0"]
 log:
   file: station_planar_hil.csv
 devices:

@@ -31,7 +31,9 @@ RealtimeSetup enterRealtime(int priority) {
 
 namespace {
 
-double seconds(const timespec& a) { return static_cast<double>(a.tv_sec) + 1e-9 * static_cast<double>(a.tv_nsec); }
+double seconds(const timespec& a) {
+  return static_cast<double>(a.tv_sec) + 1e-9 * static_cast<double>(a.tv_nsec);
+}
 
 timespec plus(const timespec& a, double s) {
   const auto ns = static_cast<std::int64_t>(std::llround(s * 1e9));

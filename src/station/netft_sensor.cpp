@@ -31,7 +31,10 @@ void NetFtSensor::read(Vector6& wrench) {
   const NetFtPoll& p = driver_->poll();
   const NetFtCounters& c = driver_->counters();
   wrench = newest_ ? p.newest : p.average;
-  health_.fresh = p.samples > 0;
+  // Fresh when the box delivered something, a repeat included: a box that repeats its last
+  // record is then stale (the sequence stands still), not silent.
+  health_.fresh = p.samples > 0 || c.duplicates > duplicates_;
+  duplicates_ = c.duplicates;
   health_.age = p.since_last;
   health_.sequence = p.rdt_sequence;
   health_.errors = c.gaps + c.reordered + c.malformed;

@@ -64,28 +64,31 @@ std::optional<Fault> Watchdog::check(const DeviceHealth& health, std::span<const
     return Fault{.kind = kind, .device = device_, .message = device_ + ": " + message, .tick = tick, .t = t};
   };
   for (std::size_t k = 0; k < values.size(); ++k) {
-    if (!std::isfinite(values[k])) return fault(FaultKind::kNotFinite, "channel " + std::to_string(k) + " reads " + number(values[k]));
+    if (!std::isfinite(values[k]))
+      return fault(FaultKind::kNotFinite, "channel " + std::to_string(k) + " reads " + number(values[k]));
     if (k < config_.range.size() && std::abs(values[k]) > config_.range[k])
       return fault(FaultKind::kOutOfRange, "channel " + std::to_string(k) + " reads " + number(values[k]) +
                                                ", past its range ±" + number(config_.range[k]));
   }
   if (health.status != 0)
-    return fault(FaultKind::kDeviceStatus, "reports status 0x" + [&] {
-      char hex[16];
-      std::snprintf(hex, sizeof hex, "%x", health.status);
-      return std::string(hex);
-    }());
+    return fault(
+        FaultKind::kDeviceStatus, "reports status 0x" + [&] {
+          char hex[16];
+          std::snprintf(hex, sizeof hex, "%x", health.status);
+          return std::string(hex);
+        }());
   if (health.age > config_.timeout)
     return fault(FaultKind::kSensorSilent, "no new data for " + number(health.age * 1e3) + " ms (timeout " +
                                                number(config_.timeout * 1e3) + " ms)");
-  // A stream that delivers records with the sequence it had: the device is alive, its data is not.
-  if (config_.stale_ticks > 0) {
+  // A stream that delivers records with the sequence it had: the device is alive, its data is
+  // not. A tick without delivery is the timeout's to judge, not counted here.
+  if (config_.stale_ticks > 0 && health.fresh) {
     repeated_ = have_sequence_ && health.sequence == last_sequence_ ? repeated_ + 1 : 0;
     have_sequence_ = true;
     last_sequence_ = health.sequence;
     if (repeated_ >= config_.stale_ticks)
-      return fault(FaultKind::kStaleSequence, "sequence " + std::to_string(health.sequence) + " repeated for " +
-                                                  std::to_string(repeated_) + " ticks");
+      return fault(FaultKind::kStaleSequence, "sequence " + std::to_string(health.sequence) +
+                                                  " repeated for " + std::to_string(repeated_) + " ticks");
   }
   // Errors within the window: the count now against the one a window ago (a ring of counts).
   const std::uint64_t before = filled_ ? errors_[next_] : (next_ == 0 ? health.errors : errors_[0]);
@@ -95,9 +98,9 @@ std::optional<Fault> Watchdog::check(const DeviceHealth& health, std::span<const
     filled_ = true;
   }
   if (health.errors - before > config_.error_budget)
-    return fault(FaultKind::kCommErrors, std::to_string(health.errors - before) + " communication errors within " +
-                                             number(config_.error_window) + " s (budget " +
-                                             std::to_string(config_.error_budget) + ")");
+    return fault(FaultKind::kCommErrors, std::to_string(health.errors - before) +
+                                             " communication errors within " + number(config_.error_window) +
+                                             " s (budget " + std::to_string(config_.error_budget) + ")");
   return std::nullopt;
 }
 
@@ -119,7 +122,8 @@ LimitGuard::LimitGuard(const SoftLimits& limits, const std::vector<std::string>&
   for (const SoftLimit& l : limits.speeds)
     speeds_.push_back({indexOf(encoders, l.signal, "encoder on joint"), l.min, l.max, l.signal});
   if (wrench_.size() > 6) throw std::invalid_argument("limits: a wrench limit of more than 6 channels");
-  for (const SoftLimit& l : limits.efforts) efforts_.push_back({indexOf(inputs, l.signal, "input"), l.min, l.max, l.signal});
+  for (const SoftLimit& l : limits.efforts)
+    efforts_.push_back({indexOf(inputs, l.signal, "input"), l.min, l.max, l.signal});
 }
 
 std::optional<Fault> LimitGuard::check(std::span<const double> positions, std::span<const double> commands,
@@ -130,8 +134,8 @@ std::optional<Fault> LimitGuard::check(std::span<const double> positions, std::s
     if (value >= min && value <= max) return std::nullopt;
     return Fault{.kind = FaultKind::kLimitCrossed,
                  .device = signal,
-                 .message = std::string(what) + " " + signal + " = " + number(value) + ", outside [" + number(min) +
-                            ", " + number(max) + "]",
+                 .message = std::string(what) + " " + signal + " = " + number(value) + ", outside [" +
+                            number(min) + ", " + number(max) + "]",
                  .tick = tick,
                  .t = t};
   };
@@ -148,7 +152,8 @@ std::optional<Fault> LimitGuard::check(std::span<const double> positions, std::s
   for (const Bound& b : efforts_)
     if ((f = crossed("effort", b.name, commands[b.index], b.min, b.max))) return f;
   for (std::size_t k = 0; k < wrench_.size(); ++k)
-    if ((f = crossed("interface wrench", channel_names_[k], wrench[static_cast<int>(k)], -wrench_[k], wrench_[k])))
+    if ((f = crossed("interface wrench", channel_names_[k], wrench[static_cast<int>(k)], -wrench_[k],
+                     wrench_[k])))
       return f;
   return std::nullopt;
 }

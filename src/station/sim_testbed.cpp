@@ -39,7 +39,8 @@ class SimEncoders final : public JointEncoders {
     for (const std::string& j : this->joints()) index_.push_back(indexIn(encoders, j, "encoder on joint"));
   }
   void read(std::span<double> positions) override {
-    for (std::size_t k = 0; k < index_.size(); ++k) positions[k] = sim_.measurement().joint_positions[index_[k]];
+    for (std::size_t k = 0; k < index_.size(); ++k)
+      positions[k] = sim_.measurement().joint_positions[index_[k]];
     ++health_.sequence;
   }
 
@@ -86,12 +87,14 @@ SimTestbed::SimTestbed(std::unique_ptr<Simulation> sim) : sim_(std::move(sim)) {
 }
 
 std::unique_ptr<ForceTorqueSensor> SimTestbed::sensor(std::string name) {
-  if (!has_sensor_) throw std::invalid_argument("sim backend: the scenario's plant has no force-torque sensor");
+  if (!has_sensor_)
+    throw std::invalid_argument("sim backend: the scenario's plant has no force-torque sensor");
   return std::make_unique<SimSensor>(std::move(name), *sim_);
 }
 
 std::unique_ptr<JointEncoders> SimTestbed::encoders(std::string name, std::vector<std::string> joints) {
-  return std::make_unique<SimEncoders>(std::move(name), std::move(joints), *sim_, sim_->controlContext().encoders);
+  return std::make_unique<SimEncoders>(std::move(name), std::move(joints), *sim_,
+                                       sim_->controlContext().encoders);
 }
 
 std::unique_ptr<Actuator> SimTestbed::drives(std::string name, std::vector<std::string> inputs) {

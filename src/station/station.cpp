@@ -52,7 +52,8 @@ Station::Station(StationSetup setup)
                                          {"N", "N", "N", "N m", "N m", "N m"});
     encoder_block_ = tree_->addVector("/encoder", c.encoders, "");
     std::vector<std::string> inputs;
-    for (const std::string& in : c.inputs) inputs.push_back(in.substr(0, 2) == "V:" ? "voltage/" + in.substr(2) : "thrust/" + in);
+    for (const std::string& in : c.inputs)
+      inputs.push_back(in.substr(0, 2) == "V:" ? "voltage/" + in.substr(2) : "thrust/" + in);
     u_block_ = tree_->addVector("/u", inputs, "");
   }
   for (auto& controller : setup_.controllers) {
@@ -71,20 +72,23 @@ Station::Station(StationSetup setup)
       const int k = c.encoder(joint);
       if (encoder_owner[k] >= 0)
         throw std::invalid_argument("station: two devices read the encoder of " + joint + " (" +
-                                    setup_.encoders[encoder_owner[k]]->name() + ", " + setup_.encoders[d]->name() + ")");
+                                    setup_.encoders[encoder_owner[k]]->name() + ", " +
+                                    setup_.encoders[d]->name() + ")");
       encoder_owner[k] = static_cast<int>(d);
       index.push_back(k);
     }
   }
   for (int k = 0; k < nenc; ++k)
-    if (encoder_owner[k] < 0) throw std::invalid_argument("station: no device reads the encoder of " + c.encoders[k]);
+    if (encoder_owner[k] < 0)
+      throw std::invalid_argument("station: no device reads the encoder of " + c.encoders[k]);
   for (std::size_t d = 0; d < setup_.actuators.size(); ++d) {
     std::vector<int>& index = actuator_index_.emplace_back();
     for (const std::string& in : setup_.actuators[d]->inputs()) {
       const int k = c.input(in);
       if (input_owner[k] >= 0)
         throw std::invalid_argument("station: two devices command input " + in + " (" +
-                                    setup_.actuators[input_owner[k]]->name() + ", " + setup_.actuators[d]->name() + ")");
+                                    setup_.actuators[input_owner[k]]->name() + ", " +
+                                    setup_.actuators[d]->name() + ")");
       input_owner[k] = static_cast<int>(d);
       index.push_back(k);
     }
@@ -102,12 +106,15 @@ Station::Station(StationSetup setup)
       w.emplace(d->name(), it->second, c.period);
       unused.erase(d->name());
     }
-    health_blocks_.push_back(tree_->addVector("/station/device/" + d->name(), {"age", "errors", "status"},
-                                              {"s", "", ""}));
+    health_blocks_.push_back(
+        tree_->addVector("/station/device/" + d->name(), {"age", "errors", "status"}, {"s", "", ""}));
   }
-  if (!unused.empty()) throw std::invalid_argument("station: a watchdog for '" + unused.begin()->first + "', which is no device");
+  if (!unused.empty())
+    throw std::invalid_argument("station: a watchdog for '" + unused.begin()->first +
+                                "', which is no device");
   limits_.emplace(setup_.limits, c.encoders, c.inputs, c.period);
-  state_p_ = tree_->add("/station/state", "", "0 configured, 1 armed, 2 running, 3 safe-stopped, 4 finalized");
+  state_p_ =
+      tree_->add("/station/state", "", "0 configured, 1 armed, 2 running, 3 safe-stopped, 4 finalized");
   tick_p_ = tree_->add("/station/tick", "", "the loop's tick count");
   fault_p_ = tree_->add("/station/fault", "", "0 none; else 1 + the FaultKind of the active fault");
   lateness_p_ = tree_->add("/station/lateness", "s", "how late this tick woke");
@@ -129,7 +136,8 @@ Station::Station(StationSetup setup)
   if (!setup_.log.file.empty()) {
     const std::vector<std::string> all{"/**"};
     log_.emplace(*tree_, setup_.log.file, setup_.log.signals.empty() ? all : setup_.log.signals,
-                 RecordLogOptions{.capacity = setup_.log.capacity, .partial_until_close = setup_.log.partial_until_close});
+                 RecordLogOptions{.capacity = setup_.log.capacity,
+                                  .partial_until_close = setup_.log.partial_until_close});
   }
 }
 
@@ -151,6 +159,7 @@ void Station::transition(Transition t, std::optional<Fault> fault) {
   const std::optional<StationState> to = next(from, t);
   if (!to) {
     refusal_ = std::string("cannot ") + toString(t) + " when " + toString(from);
+    text_changed_ = true;
     return;
   }
   if (t == Transition::kStart) {
@@ -167,7 +176,7 @@ void Station::transition(Transition t, std::optional<Fault> fault) {
     faults_.push_back(*fault);
     active_fault_ = std::move(fault);
   }
-  fault_changed_ = true;
+  text_changed_ = true;
   state_.store(*to);
 }
 
@@ -221,11 +230,12 @@ std::optional<Fault> Station::checkDevices(long n, double t) {
     if (!watchdogs_[d]) continue;
     for (int k : encoder_index_[e])
       if (!std::isfinite(measurement_.joint_positions[k]))
-        return Fault{.kind = FaultKind::kNotFinite,
-                     .device = setup_.encoders[e]->name(),
-                     .message = setup_.encoders[e]->name() + ": " + setup_.context.encoders[k] + " reads not a number",
-                     .tick = n,
-                     .t = t};
+        return Fault{
+            .kind = FaultKind::kNotFinite,
+            .device = setup_.encoders[e]->name(),
+            .message = setup_.encoders[e]->name() + ": " + setup_.context.encoders[k] + " reads not a number",
+            .tick = n,
+            .t = t};
   }
   return std::nullopt;
 }
@@ -254,7 +264,8 @@ void Station::tick() {
   for (std::size_t e = 0; e < setup_.encoders.size(); ++e) {
     const std::span<double> values(scratch_.data(), encoder_index_[e].size());
     setup_.encoders[e]->read(values);
-    for (std::size_t k = 0; k < values.size(); ++k) measurement_.joint_positions[encoder_index_[e][k]] = values[k];
+    for (std::size_t k = 0; k < values.size(); ++k)
+      measurement_.joint_positions[encoder_index_[e][k]] = values[k];
   }
   const StationState state = state_.load();
   const bool watching = state == StationState::kArmed || state == StationState::kRunning;
@@ -285,8 +296,9 @@ void Station::tick() {
     u_[k] = std::clamp(u_[k], c.input_min[k], c.input_max[k]);
   }
   if (!fault && watching)
-    fault = limits_->check({measurement_.joint_positions.data(), static_cast<std::size_t>(measurement_.joint_positions.size())},
-                           commanded_, measurement_.wrench, n, t);
+    fault = limits_->check(
+        {measurement_.joint_positions.data(), static_cast<std::size_t>(measurement_.joint_positions.size())},
+        commanded_, measurement_.wrench, n, t);
   if (!fault && watching && log_ && log_->failed())
     fault = Fault{.kind = FaultKind::kLoggerFailed,
                   .device = "log",
@@ -312,12 +324,14 @@ void Station::tick() {
     // commands of this tick are out; the safe stop is the next tick's.
     if (crossed > 0 && setup_.sim->simulation().spec().simulation.on_limit == SimulationSpec::OnLimit::Stop) {
       const LimitEvent& e = setup_.sim->simulation().limitEvents().back();
-      transition(Transition::kFault,
-                 Fault{.kind = FaultKind::kPlantError, .device = e.signal, .message = e.message(), .tick = n, .t = t});
+      transition(
+          Transition::kFault,
+          Fault{
+              .kind = FaultKind::kPlantError, .device = e.signal, .message = e.message(), .tick = n, .t = t});
     }
   }
   if (log_) log_->push(t);
-  if (n % kSnapshotTicks == 0 || state_.load() != before) snapshot();
+  if (n % kSnapshotTicks == 0 || state_.load() != before || text_changed_) snapshot();
   if (n == end_tick_) apply(OperatorCommand::kFinalize);
   if (setup_.sim && state_.load() != StationState::kFinalized) setup_.sim->advance(t);
   ++tick_;
@@ -336,7 +350,8 @@ void Station::publish() {
     tree.set(encoder_block_, measurement_.joint_positions);
     tree.set(u_block_, u_);
   }
-  for (int k = 0; k < controllers_.size(); ++k) tree.set(controller_blocks_[k], controllers_[k].signalValues());
+  for (int k = 0; k < controllers_.size(); ++k)
+    tree.set(controller_blocks_[k], controllers_[k].signalValues());
   for (std::size_t d = 0; d < devices_.size(); ++d) {
     const DeviceHealth& h = devices_[d]->health();
     tree.set(health_blocks_[d][0], h.age);
@@ -354,10 +369,10 @@ void Station::snapshot() {
   status_.state = state_.load();
   status_.tick = tick_;
   status_.t = t_;
-  if (fault_changed_) {  // a fault's text is copied once, not every snapshot
+  if (text_changed_) {  // texts are copied when they change, not every snapshot
     status_.fault = active_fault_;
     status_.refusal = refusal_;
-    fault_changed_ = false;
+    text_changed_ = false;
   }
   for (std::size_t d = 0; d < devices_.size(); ++d) status_.devices[d].health = devices_[d]->health();
   std::copy(tree_->values().begin(), tree_->values().end(), status_.values.begin());

@@ -41,7 +41,8 @@ WatchdogConfig readWatchdog(const ConfigReader& r) {
   WatchdogConfig w;
   if (auto x = r.optional("timeout")) w.timeout = x->positive("s");
   if (auto x = r.optional("stale_ticks")) w.stale_ticks = static_cast<int>(x->number(1, 1e6, "ticks"));
-  if (auto x = r.optional("error_budget")) w.error_budget = static_cast<std::uint64_t>(x->number(0, 1e12, "errors"));
+  if (auto x = r.optional("error_budget"))
+    w.error_budget = static_cast<std::uint64_t>(x->number(0, 1e12, "errors"));
   if (auto x = r.optional("error_window")) w.error_window = x->positive("s");
   if (auto x = r.optional("range")) {
     w.range = x->numbers();
@@ -60,7 +61,9 @@ std::vector<SoftLimit> readBounds(const ConfigReader& r, bool symmetric) {
       continue;
     }
     const std::vector<double> v = b.numbers(2);
-    if (!(v[0] < v[1])) throw b.error("[" + std::to_string(v[0]) + ", " + std::to_string(v[1]) + "]", "[min, max] with min < max");
+    if (!(v[0] < v[1]))
+      throw b.error("[" + std::to_string(v[0]) + ", " + std::to_string(v[1]) + "]",
+                    "[min, max] with min < max");
     out.push_back({.signal = key, .min = v[0], .max = v[1]});
   }
   return out;
@@ -75,7 +78,9 @@ SoftLimits readLimits(const ConfigReader& r) {
   if (auto x = r.optional("wrench")) {
     l.wrench = x->numbers(6);
     for (double v : l.wrench)
-      if (!(v > 0)) throw x->error("a limit of " + std::to_string(v), "six positive magnitudes [Fx Fy Fz Tx Ty Tz], N and N m");
+      if (!(v > 0))
+        throw x->error("a limit of " + std::to_string(v),
+                       "six positive magnitudes [Fx Fy Fz Tx Ty Tz], N and N m");
   }
   return l;
 }
@@ -88,17 +93,20 @@ std::unique_ptr<ForceTorqueSensor> makeNetFt(const DeviceEntry& d, SimTestbed* s
   if (auto x = r.optional("counts_per_force")) o.scale.counts_per_force = x->positive("counts/N");
   if (auto x = r.optional("counts_per_torque")) o.scale.counts_per_torque = x->positive("counts/(N m)");
   if (auto x = r.optional("stream"))
-    o.stream = x->choice({"realtime", "buffered"}) == "buffered" ? RdtCommand::kStartBuffered : RdtCommand::kStartRealtime;
+    o.stream = x->choice({"realtime", "buffered"}) == "buffered" ? RdtCommand::kStartBuffered
+                                                                 : RdtCommand::kStartRealtime;
   const bool newest = r.has("value") && r.at("value").choice({"average", "newest"}) == "newest";
   std::unique_ptr<NetFtEmulator> emulator;
   if (auto e = r.optional("emulate")) {
     // The box emulated on 127.0.0.1, streaming what the simulated sensor reads.
     e->expectKeys({"rate", "records_per_datagram"});
-    if (sim == nullptr) throw e->error("an emulated box without a simulated plant", "a scenario run by the sim backend");
+    if (sim == nullptr)
+      throw e->error("an emulated box without a simulated plant", "a scenario run by the sim backend");
     NetFtEmulatorOptions eo;
     eo.scale = o.scale;
     if (auto x = e->optional("rate")) eo.rate_hz = x->number(1, 7000, "Hz");
-    if (auto x = e->optional("records_per_datagram")) eo.records_per_datagram = static_cast<int>(x->number(1, 40, ""));
+    if (auto x = e->optional("records_per_datagram"))
+      eo.records_per_datagram = static_cast<int>(x->number(1, 40, ""));
     emulator = std::make_unique<NetFtEmulator>([sim](double) { return sim->measuredWrench(); }, eo);
   }
   return std::make_unique<NetFtSensor>(d.name, o, newest, std::move(emulator));
@@ -116,17 +124,30 @@ StationFile loadStation(const std::filesystem::path& path, std::span<const std::
       applyOverride(root, o);
   }
   const ConfigReader r(root, "");
-  r.expectKeys({"name", "scenario", "duration", "autostart", "paced", "realtime", "priority", "log", "devices",
-                "watchdogs", "limits"});
+  r.expectKeys({"name", "scenario", "scenario_set", "duration", "autostart", "paced", "realtime", "priority",
+                "log", "devices", "watchdogs", "limits"});
   StationFile f;
   f.file = path;
   f.scenario = r.at("scenario").existingFilePath();
+  // The file's own changes to the scenario first, the command line's over them.
+  if (auto x = r.optional("scenario_set")) {
+    std::vector<std::string> own = readNameList(*x);
+    for (const std::string& o : own) {
+      try {
+        checkOverrideSyntax(o);
+      } catch (const std::exception& e) {
+        throw x->error(e.what(), "KEY.PATH=VALUE");
+      }
+    }
+    scenario_overrides.insert(scenario_overrides.begin(), own.begin(), own.end());
+  }
   Scenario scenario = loadScenario(f.scenario, scenario_overrides);
   StationSetup& s = f.setup;
   s.name = r.has("name") ? r.at("name").string() : scenario.name;
   s.context = controlContext(scenario.run, scenario.instruments ? &*scenario.instruments : nullptr);
   s.duration = scenario.run.simulation.duration;
-  if (r.has("duration")) s.duration = r.at("duration").positive("s");
+  if (r.has("duration"))
+    s.duration = r.at("duration").positive("s");
   else if (root.find("duration") != nullptr)  // `duration: ~`: until the operator finalizes
     s.duration = std::numeric_limits<double>::infinity();
   if (auto x = r.optional("autostart")) s.autostart = x->choice({"true", "false"}) == "true";
@@ -141,7 +162,8 @@ StationFile loadStation(const std::filesystem::path& path, std::span<const std::
         throw x->error("cannot be written: " + problem, "a file in a writable folder");
     }
     if (auto x = log->optional("signals")) s.log.signals = readNameList(*x);
-    if (auto x = log->optional("capacity")) s.log.capacity = static_cast<std::size_t>(x->number(16, 1e8, "records"));
+    if (auto x = log->optional("capacity"))
+      s.log.capacity = static_cast<std::size_t>(x->number(16, 1e8, "records"));
   }
 
   // The devices: every one the file lists, or all on the simulated plant when it lists none.
@@ -158,12 +180,14 @@ StationFile loadStation(const std::filesystem::path& path, std::span<const std::
       e.kind = d.at("kind").choice({"force_torque", "encoders", "drives", "thrusters"});
       e.backend = d.at("backend").choice({"sim", "netft"});
       if (e.backend == "netft" && e.kind != "force_torque")
-        throw d.at("backend").error("netft for a device of kind " + e.kind, "sim (netft is a force-torque sensor)");
+        throw d.at("backend").error("netft for a device of kind " + e.kind,
+                                    "sim (netft is a force-torque sensor)");
       if (e.kind == "force_torque") {
-        if (e.backend == "sim") d.expectKeys({"kind", "backend"});
+        if (e.backend == "sim")
+          d.expectKeys({"kind", "backend"});
         else
-          d.expectKeys({"kind", "backend", "address", "port", "counts_per_force", "counts_per_torque", "stream",
-                        "value", "emulate"});
+          d.expectKeys({"kind", "backend", "address", "port", "counts_per_force", "counts_per_torque",
+                        "stream", "value", "emulate"});
       } else {
         const char* channels = e.kind == "encoders" ? "joints" : "inputs";
         d.expectKeys({"kind", "backend", channels});
@@ -173,8 +197,9 @@ StationFile loadStation(const std::filesystem::path& path, std::span<const std::
           const std::vector<std::string> allowed = channelsOfKind(e.kind, s.context);
           for (const std::string& ch : e.channels)
             if (std::find(allowed.begin(), allowed.end(), ch) == allowed.end())
-              throw x->error("'" + ch + "', which the scenario has not as " + std::string(channels) + " of " + e.kind,
-                             "one of its " + std::string(channels) + " of that kind");
+              throw x->error(
+                  "'" + ch + "', which the scenario has not as " + std::string(channels) + " of " + e.kind,
+                  "one of its " + std::string(channels) + " of that kind");
         }
       }
       devices.push_back(std::move(e));
@@ -184,7 +209,10 @@ StationFile loadStation(const std::filesystem::path& path, std::span<const std::
     for (const char* kind : {"force_torque", "encoders", "drives", "thrusters"}) {
       if (std::string(kind) == "force_torque" && scenario.plant.sensor_joints.empty()) continue;
       if (std::string(kind) != "force_torque" && channelsOfKind(kind, s.context).empty()) continue;
-      devices.push_back({.r = ConfigReader(empty, "devices"), .name = kind == std::string("force_torque") ? "ft" : kind, .kind = kind, .backend = "sim"});
+      devices.push_back({.r = ConfigReader(empty, "devices"),
+                         .name = kind == std::string("force_torque") ? "ft" : kind,
+                         .kind = kind,
+                         .backend = "sim"});
     }
   }
   // A device without a channel list takes what no listed device of its kind took.
@@ -192,13 +220,16 @@ StationFile loadStation(const std::filesystem::path& path, std::span<const std::
     if (e.kind == "force_torque" || e.explicit_channels) continue;
     for (const std::string& ch : channelsOfKind(e.kind, s.context)) {
       const bool taken = std::any_of(devices.begin(), devices.end(), [&](const DeviceEntry& o) {
-        return o.kind == e.kind && o.explicit_channels && std::find(o.channels.begin(), o.channels.end(), ch) != o.channels.end();
+        return o.kind == e.kind && o.explicit_channels &&
+               std::find(o.channels.begin(), o.channels.end(), ch) != o.channels.end();
       });
       if (!taken) e.channels.push_back(ch);
     }
   }
 
-  const bool simulated = std::any_of(devices.begin(), devices.end(), [](const DeviceEntry& e) { return e.backend == "sim" || e.r.has("emulate"); });
+  const bool simulated = std::any_of(devices.begin(), devices.end(), [](const DeviceEntry& e) {
+    return e.backend == "sim" || e.r.has("emulate");
+  });
   std::vector<ControllerSpec> controllers = std::move(scenario.controllers);
   if (simulated) {
     scenario.controllers.clear();  // the station ticks them

@@ -7,10 +7,19 @@ freefloat_parallel_test(station_tests
   netft_driver_test.cpp
   dynamixel_protocol_test.cpp
   dynamixel_bus_test.cpp
-  record_log_test.cpp)
-target_link_libraries(station_tests PRIVATE freefloat_station)
+  record_log_test.cpp
+  console_test.cpp
+  station_test.cpp
+  station_file_test.cpp)
+# util: forkpty, for the console's pseudo-terminal test.
+target_link_libraries(station_tests PRIVATE freefloat_station util)
 # Its own executable: it replaces the global operator new to count allocations. Not labelled
 # `parallel`: ThreadSanitizer's runtime replaces operator new itself, so it cannot link there.
 freefloat_test(station_no_allocation_tests
   no_allocation_test.cpp)
 target_link_libraries(station_no_allocation_tests PRIVATE freefloat_station)
+# Hardware in the loop without hardware, paced in real time: its own executable, outside the
+# ThreadSanitizer run (a plant slowed tenfold cannot keep a 1 kHz loop).
+freefloat_test(station_hil_tests
+  hil_test.cpp)
+target_link_libraries(station_hil_tests PRIVATE freefloat_station)

@@ -2,10 +2,10 @@
 // The fixed-rate loop's clock: absolute wake-ups on CLOCK_MONOTONIC (a late tick does not
 // shift the ones after it), the real-time setup (SCHED_FIFO, mlockall) where the system
 // permits it, and the lateness of every wake-up in a histogram (no allocation per tick).
+#include <time.h>
 #include <array>
 #include <cstdint>
 #include <string>
-#include <time.h>
 
 namespace freefloat::station {
 

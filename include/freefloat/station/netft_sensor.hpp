@@ -22,9 +22,9 @@ class NetFtSensor final : public ForceTorqueSensor {
   /// Requests the stream.
   void start() override;
   void stop() noexcept override;
-  /// health(): fresh when a record arrived, age since the last datagram, the newest record's
-  /// rdt_sequence, errors = gaps + reordered + malformed, status = the newest status word
-  /// (or 1 when some record of the tick had one and the newest has not).
+  /// health(): fresh when a record arrived (a duplicate too), age since the last datagram, the newest
+  /// record's rdt_sequence, errors = gaps + reordered + malformed, status = the newest status word (or 1 when
+  /// some record of the tick had one and the newest has not).
   void read(Vector6& wrench) override;
   /// The box's software bias.
   void tare() override { driver_->bias(); }
@@ -37,6 +37,7 @@ class NetFtSensor final : public ForceTorqueSensor {
   std::unique_ptr<NetFtEmulator> emulator_;  // before the driver: it must outlive it
   std::unique_ptr<NetFtDriver> driver_;
   bool newest_;
+  std::uint64_t duplicates_ = 0;  // the driver's count at the last read
 };
 
 }  // namespace freefloat::station

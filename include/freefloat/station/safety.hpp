@@ -16,17 +16,17 @@
 namespace freefloat::station {
 
 enum class FaultKind {
-  kSensorSilent,    ///< no new data for longer than the watchdog's timeout
-  kStaleSequence,   ///< data without a new sequence number for stale_ticks ticks
-  kNotFinite,       ///< a NaN or infinity read or commanded
-  kOutOfRange,      ///< a reading past the device's range
-  kCommErrors,      ///< communication errors (CRC, malformed, timeouts) over the budget
-  kDeviceStatus,    ///< a fault the device reports (status word, servo hardware error)
-  kLimitCrossed,    ///< a soft limit: position, speed, effort, interface wrench
-  kOperatorStop,    ///< the operator's stop (the console's e-stop, SIGINT, SIGTERM)
-  kLoggerFailed,    ///< the log writer could not write (a full disk)
-  kControllerError, ///< a controller threw
-  kPlantError,      ///< the simulated plant diverged or crossed a limit of its own (sim backend)
+  kSensorSilent,     ///< no new data for longer than the watchdog's timeout
+  kStaleSequence,    ///< data without a new sequence number for stale_ticks ticks
+  kNotFinite,        ///< a NaN or infinity read or commanded
+  kOutOfRange,       ///< a reading past the device's range
+  kCommErrors,       ///< communication errors (CRC, malformed, timeouts) over the budget
+  kDeviceStatus,     ///< a fault the device reports (status word, servo hardware error)
+  kLimitCrossed,     ///< a soft limit: position, speed, effort, interface wrench
+  kOperatorStop,     ///< the operator's stop (the console's e-stop, SIGINT, SIGTERM)
+  kLoggerFailed,     ///< the log writer could not write (a full disk)
+  kControllerError,  ///< a controller threw
+  kPlantError,       ///< the simulated plant diverged or crossed a limit of its own (sim backend)
 };
 
 /// snake_case, as the log and summary.json write it ("sensor_silent").
@@ -44,7 +44,8 @@ struct Fault {
 struct WatchdogConfig {
   /// s without new data before the device is silent; infinity: never.
   double timeout = std::numeric_limits<double>::infinity();
-  /// Ticks in a row whose data repeats the last sequence number; 0: not checked.
+  /// Ticks in a row that deliver data with the last sequence number again (ticks without
+  /// delivery are the timeout's); 0: not checked.
   int stale_ticks = 0;
   /// Communication errors allowed within `error_window` seconds (a CRC storm is more).
   std::uint64_t error_budget = std::numeric_limits<std::uint64_t>::max();
@@ -58,8 +59,8 @@ class Watchdog {
   Watchdog(std::string device, WatchdogConfig config, double period);
   /// Judges a device's health after its read at tick n; the first fault found, or none.
   /// `values`: what it read (checked finite and within range).
-  [[nodiscard]] std::optional<Fault> check(const DeviceHealth& health, std::span<const double> values, long tick,
-                                           double t);
+  [[nodiscard]] std::optional<Fault> check(const DeviceHealth& health, std::span<const double> values,
+                                           long tick, double t);
   /// Forgets the history (the operator's reset).
   void reset();
   [[nodiscard]] const std::string& device() const { return device_; }
@@ -100,8 +101,9 @@ class LimitGuard {
              const std::vector<std::string>& inputs, double period);
   /// The first limit crossed at tick n, or none. Speeds compare with the previous tick's
   /// positions (none at the first tick, or the first after reset()).
-  [[nodiscard]] std::optional<Fault> check(std::span<const double> positions, std::span<const double> commands,
-                                           const Vector6& wrench, long tick, double t);
+  [[nodiscard]] std::optional<Fault> check(std::span<const double> positions,
+                                           std::span<const double> commands, const Vector6& wrench, long tick,
+                                           double t);
   void reset() { have_previous_ = false; }
 
  private:

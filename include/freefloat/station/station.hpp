@@ -74,12 +74,12 @@ struct StationStatus {
   StationState state = StationState::kConfigured;
   long tick = 0;
   double t = 0.0;
-  std::optional<Fault> fault;       ///< the one that safe-stopped it (until reset)
+  std::optional<Fault> fault;  ///< the one that safe-stopped it (until reset)
   std::vector<DeviceStatus> devices;
-  std::vector<double> values;       ///< the property tree's values (properties().path(k))
+  std::vector<double> values;  ///< the property tree's values (properties().path(k))
   LatenessStats lateness;
   std::uint64_t logged = 0, log_lost = 0;  ///< records written / dropped or unwritten
-  std::string refusal;              ///< the last command the lifecycle refused, and why
+  std::string refusal;                     ///< the last command the lifecycle refused, and why
 };
 
 struct StationSummary {
@@ -170,9 +170,9 @@ class Station {
   Measurement measurement_;
   std::vector<double> u_, commanded_, scratch_;
   std::vector<std::vector<int>> encoder_index_, actuator_index_;
-  std::vector<Device*> devices_;  // sensor, encoders, actuators: the health panel's order
+  std::vector<Device*> devices_;                    // sensor, encoders, actuators: the health panel's order
   std::vector<std::optional<Watchdog>> watchdogs_;  // one per device
-  bool fault_changed_ = true;
+  bool text_changed_ = true;  // the active fault or the refusal changed since the last snapshot
   std::optional<LimitGuard> limits_;
 
   // Published signals.
