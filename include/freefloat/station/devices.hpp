@@ -77,6 +77,26 @@ class JointEncoders : public Device {
   std::vector<std::string> joints_;
 };
 
+/// Position-controlled servos with their own position loop inside (the SR's Dynamixels):
+/// goal positions in, present positions out, in the order of joints(). They are their joints'
+/// encoders; their goals come from the station (held, an operator's joint configuration, a
+/// motion sequence), not from the controllers.
+class PositionServos : public Device {
+ public:
+  PositionServos(std::string name, std::vector<std::string> joints)
+      : Device(std::move(name)), joints_(std::move(joints)) {}
+  [[nodiscard]] const std::vector<std::string>& joints() const { return joints_; }
+  /// Present positions, rad.
+  virtual void read(std::span<double> positions) = 0;
+  /// Goal positions, rad.
+  virtual void write(std::span<const double> goals) = 0;
+  /// The safe state: torque on, each servo holding where it is.
+  virtual void hold() = 0;
+
+ private:
+  std::vector<std::string> joints_;
+};
+
 /// What commands plant inputs (`V:<joint>`, `T<k>`), in the order of inputs().
 class Actuator : public Device {
  public:
