@@ -6,6 +6,7 @@
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <set>
 #include <string>
@@ -30,6 +31,12 @@ constexpr auto kConsoleCommands = std::to_array<ConsoleCommand>({
     {"estop", A::kPost, C::kEStop, " e", "", "e-stop: safe-stop now (an operator fault); reset to re-arm"},
     {"reset", A::kPost, C::kReset, "r", "", "reset: safe-stopped back to armed, the fault cleared"},
     {"tare", A::kPost, C::kTare, "t", "", "tare: re-zero the force-torque sensor at its present load"},
+    {"move", A::kPost, C::kMove, "", "AXIS X", "move AXIS X: a manual axis to X (m or rad), at its speed"},
+    {"jog", A::kPost, C::kJog, "", "AXIS DX", "jog AXIS DX: a manual axis by DX"},
+    {"home", A::kPost, C::kHome, "", "", "home: every manual axis to its home"},
+    {"speed", A::kPost, C::kSpeed, "", "AXIS V", "speed AXIS V: a manual axis's speed (m/s or rad/s)"},
+    {"joints", A::kPost, C::kServoJoints, "", "Q...", "joints Q...: the SR's servos to these angles (rad)"},
+    {"sequence", A::kPost, C::kServoSequence, "", "", "sequence: the SR's motion sequence (servo_motion)"},
     {"quit", A::kQuit, C::kFinalize, "q", "", "quit: stop if running, finalize, leave; twice: leave now"},
     {"finalize", A::kQuit, C::kFinalize, "", "", "finalize: the same as quit"},
     {"show", A::kShow, C::kFinalize, "", "GLOB...", "show GLOB...: the signals panel shows these properties"},
@@ -98,8 +105,21 @@ ParsedCommand parseCommandLine(std::string_view line) {
     return parsed;
   }
   parsed.arguments.assign(words.begin() + 1, words.end());
-  if (*parsed.command->arguments == '\0' && !parsed.arguments.empty()) {
+  const std::string_view form = parsed.command->arguments;
+  // Numbers as strtod reads them, whole words only.
+  const auto numeric = [](const std::string& w) {
+    char* end = nullptr;
+    const double x = std::strtod(w.c_str(), &end);
+    return end != w.c_str() && *end == '\0' && std::isfinite(x);
+  };
+  if (form.empty() && !parsed.arguments.empty()) {
     parsed.error = std::string(parsed.command->name) + " takes no arguments";
+  } else if (form == "Q...") {
+    if (parsed.arguments.empty() || !std::all_of(parsed.arguments.begin(), parsed.arguments.end(), numeric))
+      parsed.error = std::string(parsed.command->name) + " takes numbers: " + parsed.command->help;
+  } else if (form.starts_with("AXIS")) {
+    if (parsed.arguments.size() != 2 || !numeric(parsed.arguments[1]))
+      parsed.error = std::string(parsed.command->name) + " takes an axis and a number: " + parsed.command->help;
   } else if (parsed.command->action == A::kShow) {
     if (parsed.arguments.empty()) parsed.error = "show needs at least one glob (show /ft/**)";
     for (const std::string& glob : parsed.arguments) {
@@ -244,11 +264,20 @@ Console::Console(ConsoleTarget& target, ConsoleOptions options)
 
 void Console::perform(const ConsoleCommand& command, const std::vector<std::string>& arguments) {
   switch (command.action) {
-    case A::kPost:
+    case A::kPost: {
       seen_refusal_ = target_.status().refusal;  // a refusal after this one is this command's
-      target_.post(command.command);
+      OperatorRequest request{.command = command.command};
+      const bool axis = std::string_view(command.arguments).starts_with("AXIS");
+      for (std::size_t k = 0; k < arguments.size(); ++k) {
+        if (axis && k == 0)
+          request.axis = arguments[0];
+        else
+          request.values.push_back(std::strtod(arguments[k].c_str(), nullptr));
+      }
+      target_.post(std::move(request));
       message_ = std::string("posted ") + command.name;
       break;
+    }
     case A::kQuit:
       if (quitting_) {
         leave_now_ = true;
@@ -256,8 +285,8 @@ void Console::perform(const ConsoleCommand& command, const std::vector<std::stri
       }
       quitting_ = true;
       seen_refusal_ = target_.status().refusal;
-      if (target_.status().state == StationState::kRunning) target_.post(OperatorCommand::kStop);
-      target_.post(OperatorCommand::kFinalize);
+      if (target_.status().state == StationState::kRunning) target_.post({.command = OperatorCommand::kStop});
+      target_.post({.command = OperatorCommand::kFinalize});
       message_ = "finalizing (q again leaves now)";
       break;
     case A::kShow:

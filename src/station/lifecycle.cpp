@@ -16,16 +16,19 @@ std::optional<StationState> next(StationState state, Transition transition) {
       if (state == S::kArmed) return S::kRunning;
       break;
     case T::kStop:
-      if (state == S::kRunning) return S::kArmed;
+      if (state == S::kRunning || state == S::kManual) return S::kArmed;
+      break;
+    case T::kManual:
+      if (state == S::kArmed) return S::kManual;
       break;
     case T::kFault:
-      if (state == S::kArmed || state == S::kRunning) return S::kSafeStopped;
+      if (state == S::kArmed || state == S::kRunning || state == S::kManual) return S::kSafeStopped;
       break;
     case T::kReset:
       if (state == S::kSafeStopped) return S::kArmed;
       break;
     case T::kFinalize:
-      if (state != S::kRunning && state != S::kFinalized) return S::kFinalized;
+      if (state != S::kRunning && state != S::kManual && state != S::kFinalized) return S::kFinalized;
       break;
   }
   return std::nullopt;
@@ -39,6 +42,8 @@ const char* toString(StationState state) {
       return "armed";
     case StationState::kRunning:
       return "running";
+    case StationState::kManual:
+      return "manual";
     case StationState::kSafeStopped:
       return "safe_stopped";
     case StationState::kFinalized:
@@ -57,6 +62,8 @@ const char* toString(Transition transition) {
       return "start";
     case Transition::kStop:
       return "stop";
+    case Transition::kManual:
+      return "manual";
     case Transition::kFault:
       return "fault";
     case Transition::kReset:

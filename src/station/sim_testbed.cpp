@@ -74,6 +74,55 @@ class SimInputs final : public Kind {
   std::vector<int> index_;
 };
 
+// The servo's own position loop: a PD on the simulated encoder drives the joint's voltage
+// input, toward the goal, or toward where it was when it began to hold.
+class SimServos final : public PositionServos {
+ public:
+  SimServos(std::string name, std::vector<std::string> joints, Simulation& sim, double kp, double kd)
+      : PositionServos(std::move(name), std::move(joints)), sim_(sim), kp_(kp), kd_(kd) {
+    const ControlContext c = sim.controlContext();
+    for (const std::string& j : this->joints()) {
+      encoder_.push_back(indexIn(c.encoders, j, "encoder on joint"));
+      input_.push_back(indexIn(c.inputs, "V:" + j, "input"));
+    }
+    held_.assign(encoder_.size(), 0.0);
+    previous_.assign(encoder_.size(), 0.0);
+  }
+  void read(std::span<double> positions) override {
+    for (std::size_t k = 0; k < encoder_.size(); ++k) positions[k] = position(k);
+    ++health_.sequence;
+  }
+  void write(std::span<const double> goals) override {
+    holding_ = false;
+    drive(goals);
+  }
+  void hold() override {
+    if (!holding_)
+      for (std::size_t k = 0; k < encoder_.size(); ++k) held_[k] = position(k);
+    holding_ = true;
+    drive(held_);
+  }
+
+ private:
+  [[nodiscard]] double position(std::size_t k) const { return sim_.measurement().joint_positions[encoder_[k]]; }
+  void drive(std::span<const double> goals) {
+    const double h = sim_.spec().simulation.control_period;
+    for (std::size_t k = 0; k < encoder_.size(); ++k) {
+      const double q = position(k);
+      const double rate = started_ ? (q - previous_[k]) / h : 0.0;
+      previous_[k] = q;
+      sim_.inputs()[input_[k]] = kp_ * (goals[k] - q) - kd_ * rate;
+    }
+    started_ = true;
+  }
+
+  Simulation& sim_;
+  double kp_, kd_;
+  std::vector<int> encoder_, input_;
+  std::vector<double> held_, previous_;
+  bool holding_ = false, started_ = false;
+};
+
 }  // namespace
 
 SimTestbed::SimTestbed(std::unique_ptr<Simulation> sim) : sim_(std::move(sim)) {
@@ -103,6 +152,11 @@ std::unique_ptr<Actuator> SimTestbed::drives(std::string name, std::vector<std::
 
 std::unique_ptr<Actuator> SimTestbed::thrusters(std::string name, std::vector<std::string> inputs) {
   return std::make_unique<SimInputs<Thrusters>>(std::move(name), std::move(inputs), *sim_);
+}
+
+std::unique_ptr<PositionServos> SimTestbed::servos(std::string name, std::vector<std::string> joints, double kp,
+                                                  double kd) {
+  return std::make_unique<SimServos>(std::move(name), std::move(joints), *sim_, kp, kd);
 }
 
 void SimTestbed::begin(double t) {

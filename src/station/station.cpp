@@ -24,6 +24,18 @@ const char* toString(OperatorCommand command) {
       return "finalize";
     case OperatorCommand::kTare:
       return "tare";
+    case OperatorCommand::kServoJoints:
+      return "servo_joints";
+    case OperatorCommand::kServoSequence:
+      return "servo_sequence";
+    case OperatorCommand::kMove:
+      return "move";
+    case OperatorCommand::kJog:
+      return "jog";
+    case OperatorCommand::kHome:
+      return "home";
+    case OperatorCommand::kSpeed:
+      return "speed";
   }
   return "?";
 }
@@ -78,13 +90,37 @@ Station::Station(StationSetup setup)
       index.push_back(k);
     }
   }
+  std::vector<bool> servo_input(nu, false);
+  for (std::size_t d = 0; d < setup_.servos.size(); ++d) {
+    std::vector<int>& index = servo_index_.emplace_back();
+    servo_first_.push_back(goals_.size());
+    for (const std::string& joint : setup_.servos[d]->joints()) {
+      const int k = c.encoder(joint);
+      if (encoder_owner[k] >= 0)
+        throw std::invalid_argument("station: the encoder of " + joint + " is read by two devices (" +
+                                    setup_.servos[d]->name() + " and another)");
+      encoder_owner[k] = static_cast<int>(setup_.encoders.size() + d);
+      index.push_back(k);
+      goals_.push_back(0.0);
+      // Its servo's own position loop drives the joint: the station does not command V:<joint>.
+      const auto in = std::find(c.inputs.begin(), c.inputs.end(), "V:" + joint);
+      if (in != c.inputs.end()) servo_input[in - c.inputs.begin()] = true;
+    }
+  }
+  present_.assign(goals_.size(), 0.0);
   for (int k = 0; k < nenc; ++k)
     if (encoder_owner[k] < 0)
       throw std::invalid_argument("station: no device reads the encoder of " + c.encoders[k]);
+  for (const ServoWaypoint& w : setup_.servo_motion)
+    if (w.q.size() != goals_.size())
+      throw std::invalid_argument("station: a servo waypoint of " + std::to_string(w.q.size()) + " joints for " +
+                                  std::to_string(goals_.size()) + " servo joints");
   for (std::size_t d = 0; d < setup_.actuators.size(); ++d) {
     std::vector<int>& index = actuator_index_.emplace_back();
     for (const std::string& in : setup_.actuators[d]->inputs()) {
       const int k = c.input(in);
+      if (servo_input[k])
+        throw std::invalid_argument("station: input " + in + " is its servo's, not " + setup_.actuators[d]->name() + "'s");
       if (input_owner[k] >= 0)
         throw std::invalid_argument("station: two devices command input " + in + " (" +
                                     setup_.actuators[input_owner[k]]->name() + ", " +
@@ -94,11 +130,22 @@ Station::Station(StationSetup setup)
     }
   }
   for (int k = 0; k < nu; ++k)
-    if (input_owner[k] < 0) throw std::invalid_argument("station: no device commands input " + c.inputs[k]);
+    if (input_owner[k] < 0 && !servo_input[k])
+      throw std::invalid_argument("station: no device commands input " + c.inputs[k]);
+  for (int k = 0; k < nu; ++k)
+    if (servo_input[k] && controllers_.commands(k))
+      throw std::invalid_argument("station: a controller commands " + c.inputs[k] + ", which its servo drives");
+  for (const ManualAxis& a : setup_.manual) {
+    const int input = c.input("V:" + a.joint);
+    if (input_owner[input] < 0)
+      throw std::invalid_argument("station: manual axis " + a.joint + " has no drive (input V:" + a.joint + ")");
+    manual_.push_back({.encoder = c.encoder(a.joint), .input = input, .speed = a.speed});
+  }
 
   if (setup_.sensor) devices_.push_back(setup_.sensor.get());
   for (const auto& e : setup_.encoders) devices_.push_back(e.get());
   for (const auto& a : setup_.actuators) devices_.push_back(a.get());
+  for (const auto& sv : setup_.servos) devices_.push_back(sv.get());
   std::map<std::string, WatchdogConfig> unused = setup_.watchdogs;
   for (Device* d : devices_) {
     std::optional<Watchdog>& w = watchdogs_.emplace_back();
@@ -114,7 +161,7 @@ Station::Station(StationSetup setup)
                                 "', which is no device");
   limits_.emplace(setup_.limits, c.encoders, c.inputs, c.period);
   state_p_ =
-      tree_->add("/station/state", "", "0 configured, 1 armed, 2 running, 3 safe-stopped, 4 finalized");
+      tree_->add("/station/state", "", "0 configured, 1 armed, 2 running, 3 manual, 4 safe-stopped, 5 finalized");
   tick_p_ = tree_->add("/station/tick", "", "the loop's tick count");
   fault_p_ = tree_->add("/station/fault", "", "0 none; else 1 + the FaultKind of the active fault");
   lateness_p_ = tree_->add("/station/lateness", "s", "how late this tick woke");
@@ -125,6 +172,7 @@ Station::Station(StationSetup setup)
   std::size_t widest = 6;
   for (const auto& e : setup_.encoders) widest = std::max(widest, e->joints().size());
   for (const auto& a : setup_.actuators) widest = std::max(widest, a->inputs().size());
+  for (const auto& sv : setup_.servos) widest = std::max(widest, sv->joints().size());
   scratch_.assign(widest, 0.0);
   pending_.reserve(64);
   taken_.reserve(64);
@@ -149,23 +197,32 @@ Station::~Station() {
   }
 }
 
-void Station::post(OperatorCommand command) {
+void Station::post(OperatorRequest request) {
   const std::lock_guard lock(command_mutex_);
-  pending_.push_back(command);
+  pending_.push_back(std::move(request));
+}
+
+void Station::refuse(std::string why) {
+  refusal_ = std::move(why);
+  text_changed_ = true;
 }
 
 void Station::transition(Transition t, std::optional<Fault> fault) {
   const StationState from = state_.load();
   const std::optional<StationState> to = next(from, t);
   if (!to) {
-    refusal_ = std::string("cannot ") + toString(t) + " when " + toString(from);
-    text_changed_ = true;
+    refuse(std::string("cannot ") + toString(t) + " when " + toString(from));
     return;
   }
   if (t == Transition::kStart) {
     controllers_.reset();
     limits_->reset();
   }
+  if (t == Transition::kManual)  // every manual axis holds where it is until told otherwise
+    for (ManualState& m : manual_) {
+      m.reference = m.goal = m.previous = measurement_.joint_positions[m.encoder];
+      m.started = false;
+    }
   if (t == Transition::kReset) {
     for (auto& w : watchdogs_)
       if (w) w->reset();
@@ -180,8 +237,30 @@ void Station::transition(Transition t, std::optional<Fault> fault) {
   state_.store(*to);
 }
 
-void Station::apply(OperatorCommand command) {
-  switch (command) {
+void Station::apply(const OperatorRequest& request) {
+  const StationState state = state_.load();
+  // The manual axis a request names, or nullptr (refused, saying which axes there are).
+  const auto axis = [&]() -> ManualState* {
+    for (std::size_t k = 0; k < manual_.size(); ++k)
+      if (setup_.manual[k].joint == request.axis) return &manual_[k];
+    std::string list;
+    for (const ManualAxis& a : setup_.manual) list += (list.empty() ? "" : ", ") + a.joint;
+    refuse("no manual axis '" + request.axis + "' (the station's: " + (list.empty() ? "none" : list) + ")");
+    return nullptr;
+  };
+  const auto value = [&]() -> std::optional<double> {
+    if (request.values.size() == 1 && std::isfinite(request.values[0])) return request.values[0];
+    refuse(std::string(toString(request.command)) + " takes one number");
+    return std::nullopt;
+  };
+  // A move, a jog or home from armed enters manual first; running must stop first.
+  const auto manual = [&] {
+    if (state == StationState::kArmed) transition(Transition::kManual);
+    if (state_.load() == StationState::kManual) return true;
+    refuse(std::string("cannot ") + toString(request.command) + " when " + toString(state_.load()));
+    return false;
+  };
+  switch (request.command) {
     case OperatorCommand::kArm:
       return transition(Transition::kArm);
     case OperatorCommand::kDisarm:
@@ -198,12 +277,47 @@ void Station::apply(OperatorCommand command) {
     case OperatorCommand::kReset:
       return transition(Transition::kReset);
     case OperatorCommand::kFinalize:
-      // Quitting a running station stops its controllers first, in the same tick.
-      if (state_.load() == StationState::kRunning) transition(Transition::kStop);
+      // Quitting a running (or moving) station stops it first, in the same tick.
+      if (state == StationState::kRunning || state == StationState::kManual) transition(Transition::kStop);
       return transition(Transition::kFinalize);
     case OperatorCommand::kTare:
       if (setup_.sensor) setup_.sensor->tare();
       return;
+    case OperatorCommand::kServoJoints:
+      if (state != StationState::kRunning && state != StationState::kManual)
+        return refuse(std::string("servo joints when ") + toString(state) + ": start or move first");
+      if (request.values.size() != goals_.size() ||
+          !std::all_of(request.values.begin(), request.values.end(), [](double x) { return std::isfinite(x); }))
+        return refuse("servo joints takes " + std::to_string(goals_.size()) + " numbers (rad)");
+      std::copy(request.values.begin(), request.values.end(), goals_.begin());
+      sequence_start_ = -1;
+      return;
+    case OperatorCommand::kServoSequence:
+      if (setup_.servo_motion.empty()) return refuse("the station file has no servo_motion");
+      if (state != StationState::kRunning) return refuse(std::string("the servo sequence when ") + toString(state));
+      sequence_start_ = tick_;
+      return;
+    case OperatorCommand::kMove:
+    case OperatorCommand::kJog: {
+      ManualState* m = axis();
+      const std::optional<double> x = value();
+      if (m == nullptr || !x || !manual()) return;
+      m->goal = request.command == OperatorCommand::kMove ? *x : m->goal + *x;
+      return;
+    }
+    case OperatorCommand::kHome:
+      if (manual_.empty()) return refuse("the station file has no manual axes");
+      if (!manual()) return;
+      for (std::size_t k = 0; k < manual_.size(); ++k) manual_[k].goal = setup_.manual[k].home;
+      return;
+    case OperatorCommand::kSpeed: {
+      ManualState* m = axis();
+      const std::optional<double> x = value();
+      if (m == nullptr || !x) return;
+      if (!(*x > 0)) return refuse("a speed must be positive");
+      m->speed = *x;
+      return;
+    }
   }
 }
 
@@ -213,7 +327,7 @@ void Station::applyCommands() {
     if (!lock.owns_lock()) return;  // the console is posting: next tick
     std::swap(pending_, taken_);
   }
-  for (OperatorCommand command : taken_) apply(command);
+  for (const OperatorRequest& request : taken_) apply(request);
   taken_.clear();
 }
 
@@ -224,16 +338,17 @@ std::optional<Fault> Station::checkDevices(long n, double t) {
     if (devices_[d] == setup_.sensor.get()) values = {measurement_.wrench.data(), 6};
     if (auto f = watchdogs_[d]->check(devices_[d]->health(), values, n, t)) return f;
   }
-  // The encoders' values: each device's channels in the measurement.
-  for (std::size_t e = 0; e < setup_.encoders.size(); ++e) {
-    const std::size_t d = e + (setup_.sensor ? 1 : 0);
-    if (!watchdogs_[d]) continue;
-    for (int k : encoder_index_[e])
+  // The encoders' and servos' values: each device's channels in the measurement.
+  for (std::size_t e = 0; e < setup_.encoders.size() + setup_.servos.size(); ++e) {
+    const bool servo = e >= setup_.encoders.size();
+    const Device& device = servo ? static_cast<const Device&>(*setup_.servos[e - setup_.encoders.size()])
+                                 : *setup_.encoders[e];
+    for (int k : servo ? servo_index_[e - setup_.encoders.size()] : encoder_index_[e])
       if (!std::isfinite(measurement_.joint_positions[k]))
         return Fault{
             .kind = FaultKind::kNotFinite,
-            .device = setup_.encoders[e]->name(),
-            .message = setup_.encoders[e]->name() + ": " + setup_.context.encoders[k] + " reads not a number",
+            .device = device.name(),
+            .message = device.name() + ": " + setup_.context.encoders[k] + " reads not a number",
             .tick = n,
             .t = t};
   }
@@ -267,11 +382,14 @@ void Station::tick() {
     for (std::size_t k = 0; k < values.size(); ++k)
       measurement_.joint_positions[encoder_index_[e][k]] = values[k];
   }
+  readServos();
   const StationState state = state_.load();
-  const bool watching = state == StationState::kArmed || state == StationState::kRunning;
+  const bool watching =
+      state == StationState::kArmed || state == StationState::kRunning || state == StationState::kManual;
   std::optional<Fault> fault = watching ? checkDevices(n, t) : std::nullopt;
 
-  // Controllers over what the inputs get otherwise, then the loop's saturation and the limits.
+  // Running: the controllers over what the inputs get otherwise. Manual: the manual axes' PDs,
+  // every other input at zero. Then the loop's saturation and the limits.
   for (std::size_t a = 0; a < setup_.actuators.size(); ++a) {
     const std::span<double> values(scratch_.data(), actuator_index_[a].size());
     setup_.actuators[a]->uncommanded(values);
@@ -284,10 +402,11 @@ void Station::tick() {
       fault = Fault{.kind = FaultKind::kControllerError, .message = e.what(), .tick = n, .t = t};
     }
   }
+  if (state == StationState::kManual) manualCommands();
   commanded_ = u_;
   const ControlContext& c = setup_.context;
   for (std::size_t k = 0; k < u_.size(); ++k) {
-    if (!fault && state == StationState::kRunning && !std::isfinite(u_[k]))
+    if (!fault && watching && !std::isfinite(u_[k]))
       fault = Fault{.kind = FaultKind::kNotFinite,
                     .device = c.inputs[k],
                     .message = "the command of " + c.inputs[k] + " is not a number",
@@ -307,13 +426,18 @@ void Station::tick() {
                   .t = t};
   if (fault) transition(Transition::kFault, std::move(fault));
 
-  // Write: the commands when running, else the safe state, in this same tick.
-  if (state_.load() == StationState::kRunning) {
+  // Write: the commands when running or moving, else the safe state, in this same tick. The
+  // servos follow their goals when running (or moving the platform), else they hold.
+  const StationState now = state_.load();
+  if (now == StationState::kRunning || now == StationState::kManual) {
     for (std::size_t a = 0; a < setup_.actuators.size(); ++a) {
       const std::span<double> values(scratch_.data(), actuator_index_[a].size());
       for (std::size_t k = 0; k < values.size(); ++k) values[k] = u_[actuator_index_[a][k]];
       setup_.actuators[a]->write(values);
     }
+    servoGoals();
+    for (std::size_t s = 0; s < setup_.servos.size(); ++s)
+      setup_.servos[s]->write(std::span<const double>(goals_).subspan(servo_first_[s], servo_index_[s].size()));
   } else {
     safeStop();
   }
@@ -332,13 +456,56 @@ void Station::tick() {
   }
   if (log_) log_->push(t);
   if (n % kSnapshotTicks == 0 || state_.load() != before || text_changed_) snapshot();
-  if (n == end_tick_) apply(OperatorCommand::kFinalize);
+  if (n == end_tick_) apply({.command = OperatorCommand::kFinalize});
   if (setup_.sim && state_.load() != StationState::kFinalized) setup_.sim->advance(t);
   ++tick_;
 }
 
+void Station::readServos() {
+  for (std::size_t s = 0; s < setup_.servos.size(); ++s) {
+    const std::span<double> values = std::span<double>(present_).subspan(servo_first_[s], servo_index_[s].size());
+    setup_.servos[s]->read(values);
+    for (std::size_t k = 0; k < values.size(); ++k) measurement_.joint_positions[servo_index_[s][k]] = values[k];
+  }
+}
+
+void Station::servoGoals() {
+  if (sequence_start_ < 0) return;
+  // The sequence's goals at this tick: linear between the waypoints around it, the last after.
+  const std::vector<ServoWaypoint>& w = setup_.servo_motion;
+  const double at = static_cast<double>(tick_ - sequence_start_) * setup_.context.period;
+  std::size_t k = 0;
+  while (k + 1 < w.size() && w[k + 1].t <= at) ++k;
+  if (k + 1 == w.size() || at <= w[k].t) {
+    std::copy(w[k].q.begin(), w[k].q.end(), goals_.begin());
+    return;
+  }
+  const double f = (at - w[k].t) / (w[k + 1].t - w[k].t);
+  for (std::size_t j = 0; j < goals_.size(); ++j) goals_[j] = w[k].q[j] + f * (w[k + 1].q[j] - w[k].q[j]);
+}
+
+void Station::manualCommands() {
+  std::fill(u_.begin(), u_.end(), 0.0);
+  const double h = setup_.context.period;
+  for (std::size_t k = 0; k < manual_.size(); ++k) {
+    ManualState& m = manual_[k];
+    const ManualAxis& a = setup_.manual[k];
+    // The reference walks to the goal at the axis's speed: a move is a ramp, never a step.
+    const double step = m.speed * h;
+    m.reference += std::clamp(m.goal - m.reference, -step, step);
+    const double q = measurement_.joint_positions[m.encoder];
+    const double rate = m.started ? (q - m.previous) / h : 0.0;
+    m.previous = q;
+    m.started = true;
+    u_[m.input] = a.kp * (m.reference - q) - a.kd * rate;
+  }
+}
+
 void Station::safeStop() {
   for (const auto& a : setup_.actuators) a->safeStop();
+  for (const auto& sv : setup_.servos) sv->hold();
+  std::copy(present_.begin(), present_.end(), goals_.begin());  // a restart begins where they are
+  sequence_start_ = -1;
   std::fill(u_.begin(), u_.end(), 0.0);
 }
 

@@ -27,9 +27,10 @@ std::vector<std::string> readNameList(const ConfigReader& r) {
   return names;
 }
 
-// The channels a device of `kind` may serve: the encoders' joints, or the inputs of its kind.
+// The channels a device of `kind` may serve: the encoders' joints (encoders, servos), or the
+// inputs of its kind.
 std::vector<std::string> channelsOfKind(const std::string& kind, const ControlContext& c) {
-  if (kind == "encoders") return c.encoders;
+  if (kind == "encoders" || kind == "servos") return c.encoders;
   std::vector<std::string> out;
   for (const std::string& in : c.inputs)
     if ((kind == "drives") == (in.rfind("V:", 0) == 0)) out.push_back(in);
@@ -124,7 +125,7 @@ StationFile loadStation(const std::filesystem::path& path, std::span<const std::
       applyOverride(root, o);
   }
   const ConfigReader r(root, "");
-  r.expectKeys({"name", "scenario", "scenario_set", "duration", "autostart", "paced", "realtime", "priority",
+  r.expectKeys({"name", "scenario", "scenario_set", "servo_motion", "manual", "duration", "autostart", "paced", "realtime", "priority",
                 "log", "devices", "watchdogs", "limits"});
   StationFile f;
   f.file = path;
@@ -177,7 +178,7 @@ StationFile loadStation(const std::filesystem::path& path, std::span<const std::
         throw d.error("a device named '" + name + "'", "a name of letters, digits and '_'");
       }
       DeviceEntry e{.r = d, .name = name};
-      e.kind = d.at("kind").choice({"force_torque", "encoders", "drives", "thrusters"});
+      e.kind = d.at("kind").choice({"force_torque", "encoders", "drives", "thrusters", "servos"});
       e.backend = d.at("backend").choice({"sim", "netft"});
       if (e.backend == "netft" && e.kind != "force_torque")
         throw d.at("backend").error("netft for a device of kind " + e.kind,
@@ -188,6 +189,14 @@ StationFile loadStation(const std::filesystem::path& path, std::span<const std::
         else
           d.expectKeys({"kind", "backend", "address", "port", "counts_per_force", "counts_per_torque",
                         "stream", "value", "emulate"});
+      } else if (e.kind == "servos") {
+        d.expectKeys({"kind", "backend", "joints", "kp", "kd"});
+        e.channels = readNameList(d.at("joints"));
+        e.explicit_channels = true;
+        for (const std::string& ch : e.channels)
+          if (std::find(s.context.inputs.begin(), s.context.inputs.end(), "V:" + ch) == s.context.inputs.end())
+            throw d.at("joints").error("'" + ch + "', which has no encoder and voltage input in the scenario",
+                                       "the SR's joints");
       } else {
         const char* channels = e.kind == "encoders" ? "joints" : "inputs";
         d.expectKeys({"kind", "backend", channels});
@@ -215,13 +224,18 @@ StationFile loadStation(const std::filesystem::path& path, std::span<const std::
                          .backend = "sim"});
     }
   }
-  // A device without a channel list takes what no listed device of its kind took.
+  // A device without a channel list takes what no listed device took: a servo takes its
+  // joint's encoder and its voltage input.
+  const auto lists = [&](const DeviceEntry& o, const std::string& ch) {
+    return o.explicit_channels && std::find(o.channels.begin(), o.channels.end(), ch) != o.channels.end();
+  };
   for (DeviceEntry& e : devices) {
     if (e.kind == "force_torque" || e.explicit_channels) continue;
     for (const std::string& ch : channelsOfKind(e.kind, s.context)) {
       const bool taken = std::any_of(devices.begin(), devices.end(), [&](const DeviceEntry& o) {
-        return o.kind == e.kind && o.explicit_channels &&
-               std::find(o.channels.begin(), o.channels.end(), ch) != o.channels.end();
+        if (o.kind == "servos")
+          return e.kind == "encoders" ? lists(o, ch) : (ch.rfind("V:", 0) == 0 && lists(o, ch.substr(2)));
+        return o.kind == e.kind && lists(o, ch);
       });
       if (!taken) e.channels.push_back(ch);
     }
@@ -243,6 +257,9 @@ StationFile loadStation(const std::filesystem::path& path, std::span<const std::
         s.sensor = e.backend == "sim" ? s.sim->sensor(e.name) : makeNetFt(e, s.sim.get());
       } else if (e.kind == "encoders") {
         s.encoders.push_back(s.sim->encoders(e.name, e.channels));
+      } else if (e.kind == "servos") {
+        s.servos.push_back(s.sim->servos(e.name, e.channels, e.r.at("kp").positive("V/rad"),
+                                         e.r.has("kd") ? e.r.at("kd").nonNegative("V s/rad") : 0.0));
       } else if (e.kind == "drives") {
         s.actuators.push_back(s.sim->drives(e.name, e.channels));
       } else {
@@ -259,6 +276,31 @@ StationFile loadStation(const std::filesystem::path& path, std::span<const std::
       if (std::none_of(devices.begin(), devices.end(), [&](const DeviceEntry& e) { return e.name == name; }))
         throw w->at(name).error("a watchdog for '" + name + "', which is not a device of `devices`");
       s.watchdogs[name] = readWatchdog(w->at(name));
+    }
+  if (auto m = r.optional("servo_motion")) {
+    // Over every servo joint, in the order of the servo devices and their joints.
+    std::size_t joints = 0;
+    for (const auto& sv : s.servos) joints += sv->joints().size();
+    double last = -1.0;
+    for (const ConfigReader& item : m->items()) {
+      item.expectKeys({"t", "q"});
+      ServoWaypoint w{.t = item.at("t").nonNegative("s"), .q = item.at("q").numbers(static_cast<int>(joints))};
+      if (!(w.t > last)) throw item.at("t").error("a waypoint at " + std::to_string(w.t) + " s", "times that increase");
+      last = w.t;
+      s.servo_motion.push_back(std::move(w));
+    }
+  }
+  if (auto m = r.optional("manual"))
+    for (const std::string& joint : m->keys()) {
+      const ConfigReader a = m->at(joint);
+      a.expectKeys({"kp", "kd", "speed", "home"});
+      if (std::find(s.context.encoders.begin(), s.context.encoders.end(), joint) == s.context.encoders.end())
+        throw a.error("a manual axis '" + joint + "' without an encoder", "a platform joint of the scenario");
+      s.manual.push_back({.joint = joint,
+                          .kp = a.at("kp").positive("V per unit"),
+                          .kd = a.has("kd") ? a.at("kd").nonNegative("V s per unit") : 0.0,
+                          .speed = a.at("speed").positive("units/s"),
+                          .home = a.has("home") ? a.at("home").number() : 0.0});
     }
   if (auto l = r.optional("limits")) {
     s.limits = readLimits(*l);

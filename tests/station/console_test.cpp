@@ -46,8 +46,10 @@ class ScriptedStation final : public ConsoleTarget {
   [[nodiscard]] StationStatus status() const override { return status_; }
   [[nodiscard]] const PropertyTree& properties() const override { return tree_; }
 
-  void post(OperatorCommand command) override {
+  void post(OperatorRequest request) override {
+    const OperatorCommand command = request.command;
     posted.push_back(command);
+    requests.push_back(request);
     if (report_fd >= 0) {
       const auto byte = static_cast<char>(command);
       (void)!write(report_fd, &byte, 1);
@@ -85,12 +87,13 @@ class ScriptedStation final : public ConsoleTarget {
           s = S::kFinalized;
         }
         break;
-      case OperatorCommand::kTare:
+      default:  // the manual and servo commands leave the state as it is
         break;
     }
   }
 
   std::vector<OperatorCommand> posted;
+  std::vector<OperatorRequest> requests;
   int report_fd = -1;  // each posted command as one byte (the pty test's child)
   StationStatus status_;
 
@@ -159,7 +162,7 @@ TEST(ConsoleCompletion, CommandWordsAndPropertyPathsSegmentBySegment) {
   EXPECT_EQ(c.line, "help ");
 
   c = complete("s", tree);
-  EXPECT_THAT(c.candidates, ElementsAre("start", "stop", "show"));
+  EXPECT_THAT(c.candidates, ElementsAre("start", "stop", "speed", "sequence", "show"));
   EXPECT_EQ(c.line, "s");
   c = complete("st", tree);
   EXPECT_THAT(c.candidates, ElementsAre("start", "stop"));

@@ -299,15 +299,24 @@ TEST(Station, RefusesADeviceMapThatLeavesAnInputOrEncoderUnserved) {
 TEST(Lifecycle, EveryTransitionOfTheTable) {
   using S = StationState;
   using T = Transition;
-  const S states[] = {S::kConfigured, S::kArmed, S::kRunning, S::kSafeStopped, S::kFinalized};
-  const T transitions[] = {T::kArm, T::kDisarm, T::kStart, T::kStop, T::kFault, T::kReset, T::kFinalize};
+  const S states[] = {S::kConfigured, S::kArmed, S::kRunning, S::kManual, S::kSafeStopped, S::kFinalized};
+  const T transitions[] = {T::kArm,    T::kDisarm, T::kStart, T::kStop,
+                           T::kManual, T::kFault,  T::kReset, T::kFinalize};
   // The table, written out: from each state, where each transition leads (or nowhere).
   const std::map<std::pair<S, T>, S> allowed = {
-      {{S::kConfigured, T::kArm}, S::kArmed},    {{S::kConfigured, T::kFinalize}, S::kFinalized},
-      {{S::kArmed, T::kDisarm}, S::kConfigured}, {{S::kArmed, T::kStart}, S::kRunning},
-      {{S::kArmed, T::kFault}, S::kSafeStopped}, {{S::kArmed, T::kFinalize}, S::kFinalized},
-      {{S::kRunning, T::kStop}, S::kArmed},      {{S::kRunning, T::kFault}, S::kSafeStopped},
-      {{S::kSafeStopped, T::kReset}, S::kArmed}, {{S::kSafeStopped, T::kFinalize}, S::kFinalized},
+      {{S::kConfigured, T::kArm}, S::kArmed},
+      {{S::kConfigured, T::kFinalize}, S::kFinalized},
+      {{S::kArmed, T::kDisarm}, S::kConfigured},
+      {{S::kArmed, T::kStart}, S::kRunning},
+      {{S::kArmed, T::kFault}, S::kSafeStopped},
+      {{S::kArmed, T::kFinalize}, S::kFinalized},
+      {{S::kArmed, T::kManual}, S::kManual},
+      {{S::kManual, T::kStop}, S::kArmed},
+      {{S::kManual, T::kFault}, S::kSafeStopped},
+      {{S::kRunning, T::kStop}, S::kArmed},
+      {{S::kRunning, T::kFault}, S::kSafeStopped},
+      {{S::kSafeStopped, T::kReset}, S::kArmed},
+      {{S::kSafeStopped, T::kFinalize}, S::kFinalized},
   };
   for (S s : states)
     for (T t : transitions) {

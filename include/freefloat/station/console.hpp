@@ -20,7 +20,7 @@ class ConsoleTarget {
  public:
   virtual ~ConsoleTarget() = default;
   [[nodiscard]] virtual StationStatus status() const = 0;
-  virtual void post(OperatorCommand command) = 0;
+  virtual void post(OperatorRequest request) = 0;
   [[nodiscard]] virtual const PropertyTree& properties() const = 0;
 };
 
@@ -29,7 +29,7 @@ class StationConsoleTarget final : public ConsoleTarget {
  public:
   explicit StationConsoleTarget(Station& station) : station_(station) {}
   [[nodiscard]] StationStatus status() const override { return station_.status(); }
-  void post(OperatorCommand command) override { station_.post(command); }
+  void post(OperatorRequest request) override { station_.post(std::move(request)); }
   [[nodiscard]] const PropertyTree& properties() const override { return station_.properties(); }
 
  private:
@@ -58,7 +58,7 @@ struct ConsoleCommand {
   ConsoleAction action;     ///<
   OperatorCommand command;  ///< for kPost (and kQuit: kFinalize)
   const char* keys;         ///< single keys that do the same ("" none; ' ' is space)
-  const char* arguments;    ///< "" or how the arguments read ("GLOB...")
+  const char* arguments;    ///< "" or how the arguments read: "GLOB...", "Q..." (numbers), "AXIS X"
   const char* help;         ///< one line
 };
 

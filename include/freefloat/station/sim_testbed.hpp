@@ -26,6 +26,10 @@ class SimTestbed {
   std::unique_ptr<JointEncoders> encoders(std::string name, std::vector<std::string> joints);
   std::unique_ptr<Actuator> drives(std::string name, std::vector<std::string> inputs);
   std::unique_ptr<Actuator> thrusters(std::string name, std::vector<std::string> inputs);
+  /// Position servos on the SR's voltage-driven joints: each servo's own loop, a PD of gains
+  /// kp (V/rad) and kd (V s/rad) on its encoder, drives V:<joint> (as an MX-28's firmware
+  /// drives its motor).
+  std::unique_ptr<PositionServos> servos(std::string name, std::vector<std::string> joints, double kp, double kd);
 
   // The station's tick: begin(t) before the devices are read, end(t) after they are written,
   // advance(t) after the tick is logged.

@@ -34,6 +34,23 @@ struct StationLogSpec {
   bool partial_until_close = true;
 };
 
+/// A goal configuration of the SR's servos (every servo joint, in the order of the station's
+/// servo devices), reached at `t` seconds after the sequence starts; between two waypoints the
+/// goals move linearly, after the last they stay.
+struct ServoWaypoint {
+  double t = 0.0;
+  std::vector<double> q;
+};
+
+/// A platform axis the operator moves by hand (move, jog, home): a PD on its encoder commands
+/// its drive's input V:<joint>, toward a reference that moves to the goal at `speed`.
+struct ManualAxis {
+  std::string joint;
+  double kp = 0.0, kd = 0.0;  ///< V/m (V/rad), V s/m (V s/rad)
+  double speed = 0.0;         ///< m/s (rad/s): the reference's rate; the speed command changes it
+  double home = 0.0;          ///< m (rad): where `home` takes it
+};
+
 /// Everything a station is made of: what station_file.hpp reads from STATION.yaml, or a test
 /// builds. The station takes ownership.
 struct StationSetup {
@@ -44,7 +61,13 @@ struct StationSetup {
   std::vector<std::unique_ptr<Controller>> controllers;
   std::unique_ptr<ForceTorqueSensor> sensor;  ///< none: the wrench reads 0
   std::vector<std::unique_ptr<JointEncoders>> encoders;
-  std::vector<std::unique_ptr<Actuator>> actuators;  ///< every input on exactly one
+  /// Every input on exactly one, but a servo joint's V:<joint> (its servo's own loop drives it).
+  std::vector<std::unique_ptr<Actuator>> actuators;
+  /// The SR's position servos: their joints' encoders, their goals from the station.
+  std::vector<std::unique_ptr<PositionServos>> servos;
+  /// The SR's motion sequence (the `sequence` command), over every servo joint.
+  std::vector<ServoWaypoint> servo_motion;
+  std::vector<ManualAxis> manual;
   /// The sim backend, when some device is on it: stepped once per tick.
   std::unique_ptr<SimTestbed> sim;
   std::map<std::string, WatchdogConfig> watchdogs;  ///< by device name
@@ -58,10 +81,31 @@ struct StationSetup {
 };
 
 /// What the operator can ask. The loop applies each at its next tick, through lifecycle.hpp's
-/// table; one the table refuses is reported (lastRefusal()), not applied.
-enum class OperatorCommand { kArm, kDisarm, kStart, kStop, kEStop, kReset, kFinalize, kTare };
+/// table; one it refuses is reported (StationStatus::refusal), not applied.
+enum class OperatorCommand {
+  kArm,
+  kDisarm,
+  kStart,
+  kStop,
+  kEStop,
+  kReset,
+  kFinalize,
+  kTare,
+  kServoJoints,    ///< values: a goal per servo joint (rad); running or manual
+  kServoSequence,  ///< start servo_motion from its first waypoint; running
+  kMove,           ///< axis, values[0]: move a manual axis to a position (armed or manual)
+  kJog,            ///< axis, values[0]: move it by a step
+  kHome,           ///< every manual axis to its home
+  kSpeed,          ///< axis, values[0]: the axis's manual speed from now on
+};
 
 [[nodiscard]] const char* toString(OperatorCommand command);
+
+struct OperatorRequest {
+  OperatorCommand command = OperatorCommand::kEStop;
+  std::string axis;            ///< kMove, kJog, kSpeed
+  std::vector<double> values;  ///< kServoJoints, kMove, kJog, kSpeed
+};
 
 /// A device's health as the console shows it.
 struct DeviceStatus {
@@ -108,7 +152,8 @@ class Station {
   [[nodiscard]] const PropertyTree& properties() const { return *tree_; }
 
   /// From any thread; applied at the start of the next tick.
-  void post(OperatorCommand command);
+  void post(OperatorRequest request);
+  void post(OperatorCommand command) { post(OperatorRequest{.command = command}); }
 
   /// Starts the loop on its own thread (paced, SCHED_FIFO where permitted); it runs until
   /// finalized: the duration, a kFinalize, or the simulated plant diverging.
@@ -131,7 +176,11 @@ class Station {
   void tick();
   void begin();
   void applyCommands();
-  void apply(OperatorCommand command);
+  void apply(const OperatorRequest& request);
+  void refuse(std::string why);
+  void readServos();
+  void servoGoals();
+  void manualCommands();
   void transition(Transition t, std::optional<Fault> fault = {});
   void safeStop();
   void publish();
@@ -160,8 +209,8 @@ class Station {
   // Operator commands: the loop only try_locks, so a console holding the lock delays a command
   // by a tick but never stalls the loop.
   mutable std::mutex command_mutex_;
-  std::vector<OperatorCommand> pending_;
-  std::vector<OperatorCommand> taken_;
+  std::vector<OperatorRequest> pending_;
+  std::vector<OperatorRequest> taken_;
 
   mutable std::mutex status_mutex_;
   StationStatus status_;
@@ -169,7 +218,18 @@ class Station {
   // Per tick, preallocated: the measurement, commands, each device's channel indices.
   Measurement measurement_;
   std::vector<double> u_, commanded_, scratch_;
-  std::vector<std::vector<int>> encoder_index_, actuator_index_;
+  std::vector<std::vector<int>> encoder_index_, actuator_index_, servo_index_;
+  // The servos' goals, every servo joint end to end (servo_first_[s] is servo s's first).
+  std::vector<double> goals_, present_;
+  std::vector<std::size_t> servo_first_;
+  long sequence_start_ = -1;  // the tick the servo sequence started at; -1: none
+  // The manual axes: encoder and input indices, the moving reference, the goal, the speed.
+  struct ManualState {
+    int encoder = 0, input = 0;
+    double reference = 0.0, goal = 0.0, speed = 0.0, previous = 0.0;
+    bool started = false;
+  };
+  std::vector<ManualState> manual_;
   std::vector<Device*> devices_;                    // sensor, encoders, actuators: the health panel's order
   std::vector<std::optional<Watchdog>> watchdogs_;  // one per device
   bool text_changed_ = true;  // the active fault or the refusal changed since the last snapshot
