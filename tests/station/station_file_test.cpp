@@ -143,3 +143,106 @@ TEST(StationFile, AStationThatLeavesAnInputUncommandedIsRefused) {
 
 }  // namespace
 }  // namespace freefloat::station
+
+namespace freefloat::station {
+namespace {
+
+// The planar lab with the SR's joints on position servos, the platform's axes by hand.
+constexpr const char* kServoStation = R"(
+autostart: false
+paced: false
+realtime: false
+devices:
+  ft: {kind: force_torque, backend: sim}
+  platform: {kind: encoders, backend: sim, joints: [rp_x, rp_y, rp_psi]}
+  rp: {kind: drives, backend: sim, inputs: ["V:rp_x", "V:rp_y", "V:rp_psi"]}
+  sr: {kind: servos, backend: sim, joints: [sr_joint1, sr_joint2, sr_joint3, sr_joint4], kp: 100, kd: 2}
+manual:
+  rp_x: {kp: 5000, speed: 0.02, home: 0}
+  rp_psi: {kp: 30, speed: 0.2, home: 0}
+servo_motion:
+  - {t: 0, q: [0, 0, 0, 0]}
+  - {t: 1, q: [0.4, -0.3, 0.2, 0]}
+)";
+
+double encoder(const Station& st, const std::string& joint) {
+  return st.properties().value(st.properties().resolve("/encoder/" + joint));
+}
+
+TEST(StationManual, AMoveRampsTheAxisToItsGoalAndHoldsIt) {
+  const auto file = writeStation("manual", "scenario: " + sourceDir() + "/scenarios/planar_lab.yaml\n" + kServoStation);
+  StationFile f = loadStation(file, std::vector<std::string>{"scenario.simulation.duration=60"});
+  Station st(std::move(f.setup));
+  st.post(OperatorCommand::kArm);
+  st.post({.command = OperatorCommand::kMove, .axis = "rp_x", .values = {0.02}});
+  st.step(500);  // 0.5 s: the reference has walked 1 cm of the 2
+  EXPECT_EQ(st.state(), StationState::kManual);
+  EXPECT_NEAR(encoder(st, "rp_x"), 0.01, 2e-3);
+  st.step(1500);  // at the goal since 1 s, holding it
+  // A P loop on a screw that back-EMF makes a velocity source: 1 V is 3 mm/s, so 5000 V/m
+  // leaves a steady error of a few encoder counts (5 µm each).
+  EXPECT_NEAR(encoder(st, "rp_x"), 0.02, 2e-4);
+  st.post({.command = OperatorCommand::kJog, .axis = "rp_x", .values = {-0.005}});
+  st.post({.command = OperatorCommand::kSpeed, .axis = "rp_x", .values = {0.05}});
+  st.step(1000);
+  EXPECT_NEAR(encoder(st, "rp_x"), 0.015, 2e-4);
+  st.post(OperatorCommand::kHome);
+  st.step(2000);
+  EXPECT_NEAR(encoder(st, "rp_x"), 0.0, 2e-4);
+  // What the manual state refuses, and what the lifecycle does.
+  st.post({.command = OperatorCommand::kMove, .axis = "rp_q", .values = {0.1}});
+  st.step(1);
+  EXPECT_EQ(st.status().refusal, "no manual axis 'rp_q' (the station's: rp_x, rp_psi)");
+  st.post(OperatorCommand::kStart);
+  st.step(1);
+  EXPECT_EQ(st.status().refusal, "cannot start when manual");
+  st.post(OperatorCommand::kStop);
+  st.step(1);
+  EXPECT_EQ(st.state(), StationState::kArmed);
+  EXPECT_TRUE(st.finish().faults.empty());
+}
+
+TEST(StationServos, TheSequenceDrivesTheSrsServosWhileTheControllersRun) {
+  const auto file = writeStation("servos", "scenario: " + sourceDir() + "/scenarios/planar_lab.yaml\n" + kServoStation);
+  StationFile f = loadStation(file, std::vector<std::string>{"scenario.simulation.duration=60"});
+  Station st(std::move(f.setup));
+  st.post(OperatorCommand::kArm);
+  st.post(OperatorCommand::kStart);
+  st.step(300);  // the force loop's tare (0.2 s) with the arm held
+  EXPECT_NEAR(encoder(st, "sr_joint1"), 0.0, 1e-3);
+  st.post(OperatorCommand::kServoSequence);
+  st.step(2000);  // the last waypoint at 1 s; a second to settle
+  EXPECT_EQ(st.state(), StationState::kRunning);
+  // The MX-28's own loop, a PD of 12 V/rad: within a few counts (1.5 mrad each) of the goals.
+  EXPECT_NEAR(encoder(st, "sr_joint1"), 0.4, 0.01);
+  EXPECT_NEAR(encoder(st, "sr_joint2"), -0.3, 0.01);
+  EXPECT_NEAR(encoder(st, "sr_joint3"), 0.2, 0.01);
+  st.post({.command = OperatorCommand::kServoJoints, .values = {0.1, 0.1, 0.1, 0.1}});
+  st.step(1500);
+  EXPECT_NEAR(encoder(st, "sr_joint4"), 0.1, 0.01);
+  // An e-stop holds the servos where they are.
+  st.post(OperatorCommand::kEStop);
+  st.step(1000);
+  EXPECT_NEAR(encoder(st, "sr_joint1"), 0.1, 0.01);
+  const StationSummary s = st.finish();
+  ASSERT_EQ(s.faults.size(), 1U);
+  EXPECT_EQ(s.faults[0].kind, FaultKind::kOperatorStop);
+}
+
+TEST(StationServos, AControllerOnAServosInputIsRefused) {
+  // A joint servo controller on an SR joint conflicts with the servo that drives it.
+  const auto file = writeStation("servo_conflict", "scenario: " + sourceDir() + "/scenarios/planar_lab.yaml\n" +
+                                                       kServoStation);
+  StationFile f = loadStation(file, std::vector<std::string>{"scenario.controller.joint_servo.kp=12",
+                                                             "scenario.controller.joint_servo.kd=0.5",
+                                                             "scenario.controller.joint_servo.targets.sr_joint1=0.3"});
+  try {
+    const Station st(std::move(f.setup));
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "station: a controller commands V:sr_joint1, which its servo drives");
+  }
+}
+
+}  // namespace
+}  // namespace freefloat::station
