@@ -1,6 +1,8 @@
 // `freefloat station STATION.yaml`: the control station (docs/station.md) run headless, or
 // under the operator console; a summary at the end.
 
+#include <unistd.h>
+
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -11,6 +13,7 @@
 #include "arguments.hpp"
 #include "command_line.hpp"
 #include "commands.hpp"
+#include "freefloat/station/console.hpp"
 #include "freefloat/station/station_file.hpp"
 
 namespace freefloat::apps {
@@ -19,15 +22,17 @@ namespace {
 
 constexpr const char* kStationHelp = R"(Usage: freefloat station STATION.yaml [OPTIONS]
 
-Runs the control station of STATION.yaml (docs/station.md): its devices on their backends
+Runs the control station of STATION.yaml (docs/station.md), under the operator console on a
+terminal (state, faults, devices, timing, signals; keys and a command line, `?` lists them),
+headless otherwise: its devices on their backends
 (the simulated plant of its scenario, a Net F/T box), a fixed-rate loop at the scenario's
 control period on its own thread (SCHED_FIFO and locked memory where the system permits;
 otherwise a warning, and the jitter is measured all the same) that reads every device, ticks
 the scenario's controllers, checks the watchdogs and soft limits and writes the actuators.
 Any fault safe-stops it in the same tick (drives to zero, thrusters off) and is named on
 stderr and in the log. Every tick's record goes to the log (log.file), FILE.partial until a
-run ends without a fault. Ctrl-C (SIGINT) or SIGTERM is the operator's stop: a safe stop,
-then the station finalizes. Exit 0 when it ran to its end without a fault, 1 otherwise.
+run ends without a fault. Headless, Ctrl-C (SIGINT) or SIGTERM is the operator's stop: a
+safe stop, then the station finalizes. Exit 0 when it ran to its end without a fault, 1 otherwise.
 
 Options:
   --set KEY.PATH=VALUE   Override a value of the station file (repeatable); scenario.KEY=VALUE
@@ -38,6 +43,8 @@ Options:
   --unpaced              As fast as it goes, not in real time (--set paced=false): the sim
                          backend only; a real device streams at its own rate
   --no-realtime          Do not ask for SCHED_FIFO and mlockall (--set realtime=false)
+  --console              The operator console, even when not on a terminal
+  --headless             No console, even on a terminal (an unattended run: --autostart)
   --json                 Print the summary as one JSON object
   -h, --help             Show this help
 )";
@@ -50,6 +57,7 @@ struct StationOptions {
   std::string file;
   std::vector<std::string> sets;
   bool json = false;
+  std::optional<bool> console;  ///< unset: on a terminal
 };
 
 StationOptions parseStationArguments(std::span<const std::string> args) {
@@ -69,12 +77,16 @@ StationOptions parseStationArguments(std::span<const std::string> args) {
       o.sets.emplace_back("paced=false");
     } else if (arg == "--no-realtime") {
       o.sets.emplace_back("realtime=false");
+    } else if (arg == "--console") {
+      o.console = true;
+    } else if (arg == "--headless") {
+      o.console = false;
     } else if (arg == "--json") {
       o.json = true;
     } else if (cursor.isOption()) {
       throw UsageError("unknown option '" + arg +
                        "'; expected one of --set, --duration, --log, --autostart, --unpaced, --no-realtime, "
-                       "--json, --help");
+                       "--console, --headless, --json, --help");
     } else if (o.file.empty()) {
       o.file = arg;
     } else {
@@ -151,6 +163,26 @@ int stationCommand(std::span<const std::string> args) {
     station::StationFile file = station::loadStation(o.file, o.sets);
     const std::string name = file.setup.name;
     station::Station station(std::move(file.setup));
+    if (o.console.value_or(isatty(STDIN_FILENO) != 0 && isatty(STDOUT_FILENO) != 0)) {
+      station.launch();
+      station::StationConsoleTarget target(station);
+      station::Console console(target, {.name = name});
+      try {
+        (void)console.run();
+      } catch (...) {  // the terminal is restored; the station must not run on unattended
+        station.post(station::OperatorCommand::kEStop);
+        station.post(station::OperatorCommand::kFinalize);
+        (void)station.join();
+        throw;
+      }
+      station.post(station::OperatorCommand::kFinalize);  // the operator left: end it
+      const station::StationSummary s = station.join();
+      if (o.json)
+        std::cout << summaryJson(s, name).dump(2) << "\n";
+      else
+        printSummary(s, name);
+      return s.faults.empty() && !s.error ? kOk : kFailure;
+    }
     g_stop_signal = 0;
     std::signal(SIGINT, onStopSignal);
     std::signal(SIGTERM, onStopSignal);
