@@ -13,6 +13,7 @@ add_library(freefloat_station
   sim_testbed.cpp
   station.cpp
   netft_sensor.cpp
+  dynamixel_servos.cpp
   station_file.cpp
   console.cpp)
 target_include_directories(freefloat_station PUBLIC ${PROJECT_SOURCE_DIR}/include)

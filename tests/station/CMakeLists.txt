@@ -7,6 +7,7 @@ freefloat_parallel_test(station_tests
   netft_driver_test.cpp
   dynamixel_protocol_test.cpp
   dynamixel_bus_test.cpp
+  dynamixel_servos_test.cpp
   record_log_test.cpp
   console_test.cpp
   station_test.cpp
