@@ -8,12 +8,16 @@
 
 #include "allocation_counter.hpp"
 
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "freefloat/station/dynamixel_servos.hpp"
 #include "freefloat/station/netft_emulator.hpp"
 #include "freefloat/station/netft_rdt.hpp"
 #include "freefloat/station/record_log.hpp"
@@ -64,6 +68,43 @@ TEST(StationNoAllocation, RecordLogPushAndItsWriterWithoutOperatorNew) {
   EXPECT_EQ(test::allocationCount() - before, 0);
   EXPECT_TRUE(accepted);
   EXPECT_EQ(log.close(true).written, 500u);
+}
+
+// The loop side of the servo device only: its bus thread and the emulator allocate (packets,
+// the radio model's queues), so this counts the calling thread's allocations.
+TEST(StationNoAllocation, DynamixelServosReadWriteHoldWithoutOperatorNew) {
+  station::DynamixelServosOptions options;
+  options.servos = {{1}, {2}};
+  options.bus.baud = 1000000;
+  options.bus.timeout_margin_s = 0.25;
+  station::DynamixelServos servos(
+      "arm", {"shoulder", "elbow"}, options,
+      std::make_unique<dynamixel::DynamixelEmulator>(std::vector<dynamixel::EmulatedServo>{{1}, {2}}));
+  servos.start();
+  std::array<double, 2> positions{};
+  std::array<double, 2> goals{0.1, -0.1};
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (servos.health().sequence < 2 && std::chrono::steady_clock::now() < deadline) {
+    servos.read(positions);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+
+  std::uint64_t fresh = 0;
+  const long before = test::threadAllocationCount();
+  for (int tick = 0; tick < 300; ++tick) {
+    servos.read(positions);
+    fresh += servos.health().fresh ? 1 : 0;
+    if (tick < 200) {
+      goals[0] = 0.1 + tick * 1e-3;
+      servos.write(goals);
+    } else {
+      servos.hold();
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(500));
+  }
+  EXPECT_EQ(test::threadAllocationCount() - before, 0);
+  EXPECT_GT(fresh, 0u);
+  EXPECT_TRUE(std::isfinite(positions[0] + positions[1]));
 }
 
 }  // namespace
