@@ -13,8 +13,6 @@ namespace freefloat::station {
 
 namespace {
 
-using dynamixel::kAlertBit;
-
 std::string servoName(const std::vector<std::string>& joints, const ServoJoint& servo, std::size_t k) {
   return "joint " + joints[k] + " (id " + std::to_string(servo.id) + ")";
 }
@@ -207,9 +205,9 @@ void DynamixelServos::updateStatus() {
     }
     // The alert bit says only that there is an error: register 70 says which, read once per
     // fault (a bare alert bit until that read succeeds).
-    if (cycle_status_[k] == 0 || cycle_status_[k] == kAlertBit) {
+    if (cycle_status_[k] == 0 || cycle_status_[k] == dynamixel::kAlertBit) {
       const std::optional<std::uint8_t> bits = bus_->hardwareErrorStatus(ids[k]);
-      cycle_status_[k] = bits && *bits != 0 ? *bits : kAlertBit;
+      cycle_status_[k] = bits && *bits != 0 ? *bits : dynamixel::kAlertBit;
     }
   }
 }
