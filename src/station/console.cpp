@@ -119,7 +119,8 @@ ParsedCommand parseCommandLine(std::string_view line) {
       parsed.error = std::string(parsed.command->name) + " takes numbers: " + parsed.command->help;
   } else if (form.starts_with("AXIS")) {
     if (parsed.arguments.size() != 2 || !numeric(parsed.arguments[1]))
-      parsed.error = std::string(parsed.command->name) + " takes an axis and a number: " + parsed.command->help;
+      parsed.error =
+          std::string(parsed.command->name) + " takes an axis and a number: " + parsed.command->help;
   } else if (parsed.command->action == A::kShow) {
     if (parsed.arguments.empty()) parsed.error = "show needs at least one glob (show /ft/**)";
     for (const std::string& glob : parsed.arguments) {

@@ -104,7 +104,9 @@ class SimServos final : public PositionServos {
   }
 
  private:
-  [[nodiscard]] double position(std::size_t k) const { return sim_.measurement().joint_positions[encoder_[k]]; }
+  [[nodiscard]] double position(std::size_t k) const {
+    return sim_.measurement().joint_positions[encoder_[k]];
+  }
   void drive(std::span<const double> goals) {
     const double h = sim_.spec().simulation.control_period;
     for (std::size_t k = 0; k < encoder_.size(); ++k) {
@@ -154,8 +156,8 @@ std::unique_ptr<Actuator> SimTestbed::thrusters(std::string name, std::vector<st
   return std::make_unique<SimInputs<Thrusters>>(std::move(name), std::move(inputs), *sim_);
 }
 
-std::unique_ptr<PositionServos> SimTestbed::servos(std::string name, std::vector<std::string> joints, double kp,
-                                                  double kd) {
+std::unique_ptr<PositionServos> SimTestbed::servos(std::string name, std::vector<std::string> joints,
+                                                   double kp, double kd) {
   return std::make_unique<SimServos>(std::move(name), std::move(joints), *sim_, kp, kd);
 }
 

@@ -43,6 +43,7 @@ const char* toString(OperatorCommand command) {
 namespace {
 
 constexpr int kSnapshotTicks = 10;  // the console redraws at 20 Hz: every 10 ms is plenty
+constexpr double kNeverAge = 1e9;   // s: what /station/device/NAME/age reads before the first data
 
 }  // namespace
 
@@ -113,14 +114,15 @@ Station::Station(StationSetup setup)
       throw std::invalid_argument("station: no device reads the encoder of " + c.encoders[k]);
   for (const ServoWaypoint& w : setup_.servo_motion)
     if (w.q.size() != goals_.size())
-      throw std::invalid_argument("station: a servo waypoint of " + std::to_string(w.q.size()) + " joints for " +
-                                  std::to_string(goals_.size()) + " servo joints");
+      throw std::invalid_argument("station: a servo waypoint of " + std::to_string(w.q.size()) +
+                                  " joints for " + std::to_string(goals_.size()) + " servo joints");
   for (std::size_t d = 0; d < setup_.actuators.size(); ++d) {
     std::vector<int>& index = actuator_index_.emplace_back();
     for (const std::string& in : setup_.actuators[d]->inputs()) {
       const int k = c.input(in);
       if (servo_input[k])
-        throw std::invalid_argument("station: input " + in + " is its servo's, not " + setup_.actuators[d]->name() + "'s");
+        throw std::invalid_argument("station: input " + in + " is its servo's, not " +
+                                    setup_.actuators[d]->name() + "'s");
       if (input_owner[k] >= 0)
         throw std::invalid_argument("station: two devices command input " + in + " (" +
                                     setup_.actuators[input_owner[k]]->name() + ", " +
@@ -134,11 +136,13 @@ Station::Station(StationSetup setup)
       throw std::invalid_argument("station: no device commands input " + c.inputs[k]);
   for (int k = 0; k < nu; ++k)
     if (servo_input[k] && controllers_.commands(k))
-      throw std::invalid_argument("station: a controller commands " + c.inputs[k] + ", which its servo drives");
+      throw std::invalid_argument("station: a controller commands " + c.inputs[k] +
+                                  ", which its servo drives");
   for (const ManualAxis& a : setup_.manual) {
     const int input = c.input("V:" + a.joint);
     if (input_owner[input] < 0)
-      throw std::invalid_argument("station: manual axis " + a.joint + " has no drive (input V:" + a.joint + ")");
+      throw std::invalid_argument("station: manual axis " + a.joint + " has no drive (input V:" + a.joint +
+                                  ")");
     manual_.push_back({.encoder = c.encoder(a.joint), .input = input, .speed = a.speed});
   }
 
@@ -160,8 +164,8 @@ Station::Station(StationSetup setup)
     throw std::invalid_argument("station: a watchdog for '" + unused.begin()->first +
                                 "', which is no device");
   limits_.emplace(setup_.limits, c.encoders, c.inputs, c.period);
-  state_p_ =
-      tree_->add("/station/state", "", "0 configured, 1 armed, 2 running, 3 manual, 4 safe-stopped, 5 finalized");
+  state_p_ = tree_->add("/station/state", "",
+                        "0 configured, 1 armed, 2 running, 3 manual, 4 safe-stopped, 5 finalized");
   tick_p_ = tree_->add("/station/tick", "", "the loop's tick count");
   fault_p_ = tree_->add("/station/fault", "", "0 none; else 1 + the FaultKind of the active fault");
   lateness_p_ = tree_->add("/station/lateness", "s", "how late this tick woke");
@@ -214,6 +218,10 @@ void Station::transition(Transition t, std::optional<Fault> fault) {
     refuse(std::string("cannot ") + toString(t) + " when " + toString(from));
     return;
   }
+  if (t == Transition::kArm)  // a watched device that never delivered would fault at once
+    for (std::size_t d = 0; d < devices_.size(); ++d)
+      if (watchdogs_[d] && !std::isfinite(devices_[d]->health().age))
+        return refuse("cannot arm: " + devices_[d]->name() + " has delivered no data yet");
   if (t == Transition::kStart) {
     controllers_.reset();
     limits_->reset();
@@ -275,7 +283,12 @@ void Station::apply(const OperatorRequest& request) {
                                                   .tick = tick_,
                                                   .t = static_cast<double>(tick_) * setup_.context.period});
     case OperatorCommand::kReset:
-      return transition(Transition::kReset);
+      // Devices clear what they latched (a servo reboots); the station re-arms at the first tick
+      // every device reports healthy again.
+      if (state != StationState::kSafeStopped) return transition(Transition::kReset);  // refused, said why
+      for (Device* d : devices_) d->reset();
+      reset_pending_ = true;
+      return;
     case OperatorCommand::kFinalize:
       // Quitting a running (or moving) station stops it first, in the same tick.
       if (state == StationState::kRunning || state == StationState::kManual) transition(Transition::kStop);
@@ -286,15 +299,16 @@ void Station::apply(const OperatorRequest& request) {
     case OperatorCommand::kServoJoints:
       if (state != StationState::kRunning && state != StationState::kManual)
         return refuse(std::string("servo joints when ") + toString(state) + ": start or move first");
-      if (request.values.size() != goals_.size() ||
-          !std::all_of(request.values.begin(), request.values.end(), [](double x) { return std::isfinite(x); }))
+      if (request.values.size() != goals_.size() || !std::all_of(request.values.begin(), request.values.end(),
+                                                                 [](double x) { return std::isfinite(x); }))
         return refuse("servo joints takes " + std::to_string(goals_.size()) + " numbers (rad)");
       std::copy(request.values.begin(), request.values.end(), goals_.begin());
       sequence_start_ = -1;
       return;
     case OperatorCommand::kServoSequence:
       if (setup_.servo_motion.empty()) return refuse("the station file has no servo_motion");
-      if (state != StationState::kRunning) return refuse(std::string("the servo sequence when ") + toString(state));
+      if (state != StationState::kRunning)
+        return refuse(std::string("the servo sequence when ") + toString(state));
       sequence_start_ = tick_;
       return;
     case OperatorCommand::kMove:
@@ -336,33 +350,41 @@ std::optional<Fault> Station::checkDevices(long n, double t) {
     if (!watchdogs_[d]) continue;
     std::span<const double> values;
     if (devices_[d] == setup_.sensor.get()) values = {measurement_.wrench.data(), 6};
-    if (auto f = watchdogs_[d]->check(devices_[d]->health(), values, n, t)) return f;
+    if (auto f = watchdogs_[d]->check(devices_[d]->health(), values, n, t)) {
+      if (const std::string why = devices_[d]->statusText();
+          f->kind == FaultKind::kDeviceStatus && !why.empty())
+        f->message += " (" + why + ")";
+      return f;
+    }
   }
   // The encoders' and servos' values: each device's channels in the measurement.
   for (std::size_t e = 0; e < setup_.encoders.size() + setup_.servos.size(); ++e) {
     const bool servo = e >= setup_.encoders.size();
-    const Device& device = servo ? static_cast<const Device&>(*setup_.servos[e - setup_.encoders.size()])
-                                 : *setup_.encoders[e];
+    const Device& device =
+        servo ? static_cast<const Device&>(*setup_.servos[e - setup_.encoders.size()]) : *setup_.encoders[e];
     for (int k : servo ? servo_index_[e - setup_.encoders.size()] : encoder_index_[e])
       if (!std::isfinite(measurement_.joint_positions[k]))
-        return Fault{
-            .kind = FaultKind::kNotFinite,
-            .device = device.name(),
-            .message = device.name() + ": " + setup_.context.encoders[k] + " reads not a number",
-            .tick = n,
-            .t = t};
+        return Fault{.kind = FaultKind::kNotFinite,
+                     .device = device.name(),
+                     .message = device.name() + ": " + setup_.context.encoders[k] + " reads not a number",
+                     .tick = n,
+                     .t = t};
   }
   return std::nullopt;
 }
 
 void Station::begin() {
-  for (Device* d : devices_) d->start();
-  if (setup_.sim) setup_.sim->simulation().start();
-  if (setup_.autostart) {
-    transition(Transition::kArm);
-    transition(Transition::kStart);
-  }
   started_ = true;
+  try {
+    for (Device* d : devices_) d->start();
+    if (setup_.sim) setup_.sim->simulation().start();
+  } catch (const std::exception& e) {  // a device that does not answer: nothing may run
+    error_ = e.what();
+    safeStop();
+    state_.store(StationState::kFinalized);
+    return;
+  }
+  autostart_pending_ = setup_.autostart;
 }
 
 void Station::tick() {
@@ -383,6 +405,20 @@ void Station::tick() {
       measurement_.joint_positions[encoder_index_[e][k]] = values[k];
   }
   readServos();
+  // An unattended run arms and starts at the first tick every watched device has delivered
+  // (the sim backend's: tick 0, as `freefloat run` starts).
+  if (autostart_pending_ && std::none_of(devices_.begin(), devices_.end(),
+                                         [&](const Device* d) { return !std::isfinite(d->health().age); })) {
+    autostart_pending_ = false;
+    transition(Transition::kArm);
+    transition(Transition::kStart);
+  }
+  if (reset_pending_ && state_.load() == StationState::kSafeStopped &&
+      std::all_of(devices_.begin(), devices_.end(),
+                  [](const Device* d) { return d->health().status == 0; })) {
+    reset_pending_ = false;
+    transition(Transition::kReset);
+  }
   const StationState state = state_.load();
   const bool watching =
       state == StationState::kArmed || state == StationState::kRunning || state == StationState::kManual;
@@ -437,7 +473,8 @@ void Station::tick() {
     }
     servoGoals();
     for (std::size_t s = 0; s < setup_.servos.size(); ++s)
-      setup_.servos[s]->write(std::span<const double>(goals_).subspan(servo_first_[s], servo_index_[s].size()));
+      setup_.servos[s]->write(
+          std::span<const double>(goals_).subspan(servo_first_[s], servo_index_[s].size()));
   } else {
     safeStop();
   }
@@ -463,9 +500,11 @@ void Station::tick() {
 
 void Station::readServos() {
   for (std::size_t s = 0; s < setup_.servos.size(); ++s) {
-    const std::span<double> values = std::span<double>(present_).subspan(servo_first_[s], servo_index_[s].size());
+    const std::span<double> values =
+        std::span<double>(present_).subspan(servo_first_[s], servo_index_[s].size());
     setup_.servos[s]->read(values);
-    for (std::size_t k = 0; k < values.size(); ++k) measurement_.joint_positions[servo_index_[s][k]] = values[k];
+    for (std::size_t k = 0; k < values.size(); ++k)
+      measurement_.joint_positions[servo_index_[s][k]] = values[k];
   }
 }
 
@@ -521,7 +560,8 @@ void Station::publish() {
     tree.set(controller_blocks_[k], controllers_[k].signalValues());
   for (std::size_t d = 0; d < devices_.size(); ++d) {
     const DeviceHealth& h = devices_[d]->health();
-    tree.set(health_blocks_[d][0], h.age);
+    // Capped: "never delivered" (infinity) is past any timeout, and every logged value is finite.
+    tree.set(health_blocks_[d][0], std::min(h.age, kNeverAge));
     tree.set(health_blocks_[d][1], static_cast<double>(h.errors));
     tree.set(health_blocks_[d][2], static_cast<double>(h.status));
   }

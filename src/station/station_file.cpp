@@ -7,6 +7,7 @@
 #include "freefloat/io/scenario.hpp"
 #include "freefloat/io/scenario_simulation.hpp"
 #include "freefloat/sim/csv_logger.hpp"
+#include "freefloat/station/dynamixel_servos.hpp"
 #include "freefloat/station/netft_sensor.hpp"
 
 namespace freefloat::station {
@@ -113,6 +114,44 @@ std::unique_ptr<ForceTorqueSensor> makeNetFt(const DeviceEntry& d, SimTestbed* s
   return std::make_unique<NetFtSensor>(d.name, o, newest, std::move(emulator));
 }
 
+// The SR's servos on a Dynamixel bus: per joint its id (and its zero count and sign), the bus's
+// timing; `emulate`: MX-28s on a pseudo terminal instead of a port (they move by their own lag,
+// not with a simulated plant: the bus path, not the physics).
+std::unique_ptr<PositionServos> makeDynamixel(const DeviceEntry& d) {
+  const ConfigReader& r = d.r;
+  DynamixelServosOptions o;
+  const ConfigReader ids = r.at("ids");
+  for (const std::string& joint : d.channels) {
+    if (!ids.has(joint)) throw ids.error("no id for joint " + joint, "an id per joint of `joints`");
+    ServoJoint s;
+    s.id = static_cast<std::uint8_t>(ids.at(joint).number(0, 252, ""));
+    if (auto z = r.optional("zero"); z && z->has(joint))
+      s.zero = static_cast<std::int32_t>(z->at(joint).number(0, 4095, "counts"));
+    if (auto z = r.optional("sign"); z && z->has(joint)) s.sign = z->at(joint).number() < 0 ? -1 : 1;
+    o.servos.push_back(s);
+  }
+  if (auto x = r.optional("baud")) o.bus.baud = static_cast<int>(x->positive("bit/s"));
+  if (auto x = r.optional("return_delay")) o.bus.return_delay_s = x->nonNegative("s");
+  if (auto x = r.optional("retries")) o.bus.retries = static_cast<int>(x->number(0, 10, ""));
+  if (auto x = r.optional("rate")) o.rate_hz = x->number(1, 1000, "Hz");
+  dynamixel::RadioLink link;
+  if (auto x = r.optional("link")) {
+    x->expectKeys({"latency", "bytes_per_s"});
+    if (auto l = x->optional("latency")) o.bus.link_latency_s = link.latency_s = l->nonNegative("s");
+    if (auto l = x->optional("bytes_per_s"))
+      o.bus.link_bytes_per_s = link.bytes_per_s = l->positive("bytes/s");
+  }
+  std::unique_ptr<dynamixel::DynamixelEmulator> emulator;
+  if (r.has("emulate") && r.at("emulate").choice({"true", "false"}) == "true") {
+    std::vector<dynamixel::EmulatedServo> servos;
+    for (const ServoJoint& s : o.servos) servos.push_back({.id = s.id, .position = s.zero});
+    emulator = std::make_unique<dynamixel::DynamixelEmulator>(servos, link);
+  } else {
+    o.port = r.at("port").string();
+  }
+  return std::make_unique<DynamixelServos>(d.name, d.channels, o, std::move(emulator));
+}
+
 }  // namespace
 
 StationFile loadStation(const std::filesystem::path& path, std::span<const std::string> overrides) {
@@ -125,8 +164,8 @@ StationFile loadStation(const std::filesystem::path& path, std::span<const std::
       applyOverride(root, o);
   }
   const ConfigReader r(root, "");
-  r.expectKeys({"name", "scenario", "scenario_set", "servo_motion", "manual", "duration", "autostart", "paced", "realtime", "priority",
-                "log", "devices", "watchdogs", "limits"});
+  r.expectKeys({"name", "scenario", "scenario_set", "servo_motion", "manual", "duration", "autostart",
+                "paced", "realtime", "priority", "log", "devices", "watchdogs", "limits"});
   StationFile f;
   f.file = path;
   f.scenario = r.at("scenario").existingFilePath();
@@ -179,10 +218,13 @@ StationFile loadStation(const std::filesystem::path& path, std::span<const std::
       }
       DeviceEntry e{.r = d, .name = name};
       e.kind = d.at("kind").choice({"force_torque", "encoders", "drives", "thrusters", "servos"});
-      e.backend = d.at("backend").choice({"sim", "netft"});
+      e.backend = d.at("backend").choice({"sim", "netft", "dynamixel"});
       if (e.backend == "netft" && e.kind != "force_torque")
         throw d.at("backend").error("netft for a device of kind " + e.kind,
                                     "sim (netft is a force-torque sensor)");
+      if (e.backend == "dynamixel" && e.kind != "servos")
+        throw d.at("backend").error("dynamixel for a device of kind " + e.kind,
+                                    "sim (dynamixel drives servos)");
       if (e.kind == "force_torque") {
         if (e.backend == "sim")
           d.expectKeys({"kind", "backend"});
@@ -190,11 +232,16 @@ StationFile loadStation(const std::filesystem::path& path, std::span<const std::
           d.expectKeys({"kind", "backend", "address", "port", "counts_per_force", "counts_per_torque",
                         "stream", "value", "emulate"});
       } else if (e.kind == "servos") {
-        d.expectKeys({"kind", "backend", "joints", "kp", "kd"});
+        if (e.backend == "sim")
+          d.expectKeys({"kind", "backend", "joints", "kp", "kd"});
+        else
+          d.expectKeys({"kind", "backend", "joints", "port", "baud", "ids", "zero", "sign", "return_delay",
+                        "retries", "rate", "link", "emulate"});
         e.channels = readNameList(d.at("joints"));
         e.explicit_channels = true;
         for (const std::string& ch : e.channels)
-          if (std::find(s.context.inputs.begin(), s.context.inputs.end(), "V:" + ch) == s.context.inputs.end())
+          if (std::find(s.context.inputs.begin(), s.context.inputs.end(), "V:" + ch) ==
+              s.context.inputs.end())
             throw d.at("joints").error("'" + ch + "', which has no encoder and voltage input in the scenario",
                                        "the SR's joints");
       } else {
@@ -258,8 +305,11 @@ StationFile loadStation(const std::filesystem::path& path, std::span<const std::
       } else if (e.kind == "encoders") {
         s.encoders.push_back(s.sim->encoders(e.name, e.channels));
       } else if (e.kind == "servos") {
-        s.servos.push_back(s.sim->servos(e.name, e.channels, e.r.at("kp").positive("V/rad"),
-                                         e.r.has("kd") ? e.r.at("kd").nonNegative("V s/rad") : 0.0));
+        if (e.backend == "sim")
+          s.servos.push_back(s.sim->servos(e.name, e.channels, e.r.at("kp").positive("V/rad"),
+                                           e.r.has("kd") ? e.r.at("kd").nonNegative("V s/rad") : 0.0));
+        else
+          s.servos.push_back(makeDynamixel(e));
       } else if (e.kind == "drives") {
         s.actuators.push_back(s.sim->drives(e.name, e.channels));
       } else {
@@ -269,6 +319,8 @@ StationFile loadStation(const std::filesystem::path& path, std::span<const std::
       throw e.r.error(error.what());
     } catch (const NetFtError& error) {
       throw e.r.error(error.what(), "a Net F/T box that answers");
+    } catch (const dynamixel::SerialError& error) {
+      throw e.r.error(error.what(), "a serial port that opens");
     }
   }
   if (auto w = r.optional("watchdogs"))
@@ -284,8 +336,10 @@ StationFile loadStation(const std::filesystem::path& path, std::span<const std::
     double last = -1.0;
     for (const ConfigReader& item : m->items()) {
       item.expectKeys({"t", "q"});
-      ServoWaypoint w{.t = item.at("t").nonNegative("s"), .q = item.at("q").numbers(static_cast<int>(joints))};
-      if (!(w.t > last)) throw item.at("t").error("a waypoint at " + std::to_string(w.t) + " s", "times that increase");
+      ServoWaypoint w{.t = item.at("t").nonNegative("s"),
+                      .q = item.at("q").numbers(static_cast<int>(joints))};
+      if (!(w.t > last))
+        throw item.at("t").error("a waypoint at " + std::to_string(w.t) + " s", "times that increase");
       last = w.t;
       s.servo_motion.push_back(std::move(w));
     }

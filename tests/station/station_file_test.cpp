@@ -5,10 +5,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "freefloat/io/config_tree.hpp"
 #include "freefloat/io/scenario.hpp"
 #include "freefloat/io/scenario_simulation.hpp"
+#include "freefloat/station/dynamixel_servos.hpp"
 #include "freefloat/station/station_file.hpp"
 #include "log_files.hpp"
 
@@ -170,7 +172,8 @@ double encoder(const Station& st, const std::string& joint) {
 }
 
 TEST(StationManual, AMoveRampsTheAxisToItsGoalAndHoldsIt) {
-  const auto file = writeStation("manual", "scenario: " + sourceDir() + "/scenarios/planar_lab.yaml\n" + kServoStation);
+  const auto file =
+      writeStation("manual", "scenario: " + sourceDir() + "/scenarios/planar_lab.yaml\n" + kServoStation);
   StationFile f = loadStation(file, std::vector<std::string>{"scenario.simulation.duration=60"});
   Station st(std::move(f.setup));
   st.post(OperatorCommand::kArm);
@@ -203,7 +206,8 @@ TEST(StationManual, AMoveRampsTheAxisToItsGoalAndHoldsIt) {
 }
 
 TEST(StationServos, TheSequenceDrivesTheSrsServosWhileTheControllersRun) {
-  const auto file = writeStation("servos", "scenario: " + sourceDir() + "/scenarios/planar_lab.yaml\n" + kServoStation);
+  const auto file =
+      writeStation("servos", "scenario: " + sourceDir() + "/scenarios/planar_lab.yaml\n" + kServoStation);
   StationFile f = loadStation(file, std::vector<std::string>{"scenario.simulation.duration=60"});
   Station st(std::move(f.setup));
   st.post(OperatorCommand::kArm);
@@ -231,17 +235,78 @@ TEST(StationServos, TheSequenceDrivesTheSrsServosWhileTheControllersRun) {
 
 TEST(StationServos, AControllerOnAServosInputIsRefused) {
   // A joint servo controller on an SR joint conflicts with the servo that drives it.
-  const auto file = writeStation("servo_conflict", "scenario: " + sourceDir() + "/scenarios/planar_lab.yaml\n" +
-                                                       kServoStation);
-  StationFile f = loadStation(file, std::vector<std::string>{"scenario.controller.joint_servo.kp=12",
-                                                             "scenario.controller.joint_servo.kd=0.5",
-                                                             "scenario.controller.joint_servo.targets.sr_joint1=0.3"});
+  const auto file = writeStation("servo_conflict",
+                                 "scenario: " + sourceDir() + "/scenarios/planar_lab.yaml\n" + kServoStation);
+  StationFile f =
+      loadStation(file, std::vector<std::string>{"scenario.controller.joint_servo.kp=12",
+                                                 "scenario.controller.joint_servo.kd=0.5",
+                                                 "scenario.controller.joint_servo.targets.sr_joint1=0.3"});
   try {
     const Station st(std::move(f.setup));
     FAIL() << "no error";
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "station: a controller commands V:sr_joint1, which its servo drives");
   }
+}
+
+}  // namespace
+}  // namespace freefloat::station
+
+namespace freefloat::station {
+namespace {
+
+TEST(StationServos, ADynamixelHardwareErrorSafeStopsNamingTheServoAndAResetReboots) {
+  // The SR's servos on an emulated Dynamixel bus (a pseudo terminal), the rest simulated.
+  const auto file =
+      writeStation("dynamixel", "scenario: " + sourceDir() + "/scenarios/planar_lab.yaml\n" + R"(
+paced: false
+realtime: false
+devices:
+  ft: {kind: force_torque, backend: sim}
+  platform: {kind: encoders, backend: sim, joints: [rp_x, rp_y, rp_psi]}
+  rp: {kind: drives, backend: sim, inputs: ["V:rp_x", "V:rp_y", "V:rp_psi"]}
+  sr:
+    kind: servos
+    backend: dynamixel
+    joints: [sr_joint1, sr_joint2, sr_joint3, sr_joint4]
+    ids: {sr_joint1: 1, sr_joint2: 2, sr_joint3: 3, sr_joint4: 4}
+    baud: 1000000
+    rate: 200
+    emulate: true
+watchdogs:
+  sr: {timeout: 0.5}
+)");
+  StationFile f = loadStation(file);
+  auto* servos = dynamic_cast<DynamixelServos*>(f.setup.servos.at(0).get());
+  ASSERT_NE(servos, nullptr);
+  Station st(std::move(f.setup));
+  // The bus runs on its own thread in real time; the stepped loop waits for it where it must.
+  const auto stepUntil = [&](const auto& done) {
+    for (int k = 0; k < 3000 && !done(); ++k) {
+      st.step(1);
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    return done();
+  };
+  st.post(OperatorCommand::kArm);  // refused: the bus has completed no cycle yet
+  st.step(1);
+  EXPECT_EQ(st.status().refusal, "cannot arm: sr has delivered no data yet");
+  ASSERT_TRUE(stepUntil([&] { return servos->health().sequence > 2; }));
+  st.post(OperatorCommand::kArm);
+  st.step(1);
+  EXPECT_EQ(st.state(), StationState::kArmed);
+  servos->emulator()->raiseHardwareError(2, 0x20);  // overload on the elbow's servo
+  ASSERT_TRUE(stepUntil([&] { return st.state() == StationState::kSafeStopped; }));
+  const StationStatus status = st.status();
+  ASSERT_TRUE(status.fault);
+  EXPECT_EQ(status.fault->kind, FaultKind::kDeviceStatus);
+  EXPECT_NE(status.fault->message.find("sr_joint2 (id 2): overload"), std::string::npos)
+      << status.fault->message;
+  st.post(OperatorCommand::kReset);  // reboots the servo: its error clears
+  ASSERT_TRUE(stepUntil([&] { return st.state() == StationState::kArmed && servos->health().status == 0; }));
+  st.step(200);
+  EXPECT_EQ(st.state(), StationState::kArmed);
+  EXPECT_EQ(st.finish().faults.size(), 1U);
 }
 
 }  // namespace

@@ -233,11 +233,13 @@ TEST(Station, OperatorStopAndOnlyAnExplicitResetRestarts) {
   st.step(1);
   EXPECT_EQ(st.state(), StationState::kSafeStopped);
   EXPECT_EQ(st.status().refusal, "cannot start when safe_stopped");
-  st.post(OperatorCommand::kReset);
+  st.post(OperatorCommand::kReset);  // re-arms at the first tick every device is healthy
+  st.step(1);
+  EXPECT_EQ(st.state(), StationState::kArmed);
   st.post(OperatorCommand::kStart);
   st.step(2);
   EXPECT_EQ(st.state(), StationState::kRunning);
-  EXPECT_EQ(rig->drive->ticks, writtenThenSafe(10, 16) + "ww");
+  EXPECT_EQ(rig->drive->ticks, writtenThenSafe(10, 17) + "ww");
   const StationSummary s = st.finish();
   ASSERT_EQ(s.faults.size(), 1U);
   EXPECT_EQ(s.faults[0].kind, FaultKind::kOperatorStop);

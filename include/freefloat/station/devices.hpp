@@ -44,6 +44,12 @@ class Device {
   virtual void start() {}
   /// When the station finalizes: stop streams, close ports. Never throws.
   virtual void stop() noexcept {}
+  /// The operator's reset after a safe stop: clear what the device latched (a servo's
+  /// hardware error needs a reboot).
+  virtual void reset() {}
+  /// What its status word means, for the fault message ("" when it has nothing to add).
+  /// Allocates: called when a fault is named, not every tick.
+  [[nodiscard]] virtual std::string statusText() const { return {}; }
 
  protected:
   DeviceHealth health_;

@@ -85,6 +85,9 @@ class DynamixelServos final : public PositionServos {
   /// error (the only way out of its shutdown), sets its goal to where it is and turns its
   /// torque back on. Returns at once.
   void reboot();
+  /// The operator's reset: reboot().
+  void reset() override { reboot(); }
+  [[nodiscard]] std::string statusText() const override { return faultText(); }
 
   /// As of the last read(): the first joint whose servo reports a hardware error, or -1.
   [[nodiscard]] int faultyJoint() const;

@@ -29,7 +29,8 @@ class SimTestbed {
   /// Position servos on the SR's voltage-driven joints: each servo's own loop, a PD of gains
   /// kp (V/rad) and kd (V s/rad) on its encoder, drives V:<joint> (as an MX-28's firmware
   /// drives its motor).
-  std::unique_ptr<PositionServos> servos(std::string name, std::vector<std::string> joints, double kp, double kd);
+  std::unique_ptr<PositionServos> servos(std::string name, std::vector<std::string> joints, double kp,
+                                         double kd);
 
   // The station's tick: begin(t) before the devices are read, end(t) after they are written,
   // advance(t) after the tick is logged.

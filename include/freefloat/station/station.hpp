@@ -76,7 +76,9 @@ struct StationSetup {
   bool paced = true;     ///< real time; false: as fast as it goes (tests, replays)
   bool realtime = true;  ///< ask SCHED_FIFO and mlockall
   int priority = 80;
-  bool autostart = false;  ///< arm and start at tick 0 (unattended runs)
+  /// Arm and start (unattended runs) at the first tick every device has delivered data: tick 0
+  /// on the sim backend.
+  bool autostart = false;
   StationLogSpec log;
 };
 
@@ -199,7 +201,9 @@ class Station {
   long tick_ = 0;
   double t_ = 0.0;
   bool started_ = false;
-  long end_tick_ = -1;  // the duration's last tick (-1: none)
+  bool autostart_pending_ = false;  // autostart, until every device has delivered
+  bool reset_pending_ = false;      // the operator's reset, until every device is healthy
+  long end_tick_ = -1;              // the duration's last tick (-1: none)
   std::optional<std::string> error_;
   std::thread thread_;
   std::vector<Fault> faults_;
