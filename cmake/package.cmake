@@ -2,7 +2,7 @@
 #   lib/libfreefloat_*.a            the libraries (static)
 #   include/freefloat/              their headers
 #   bin/freefloat                   the command line
-#   share/freefloat/{models,scenarios,experiments}/   its data (apps/data_directory.hpp)
+#   share/freefloat/{models,scenarios,experiments,stations}/   its data (apps/data_directory.hpp)
 #   lib/cmake/freefloat/            freefloatConfig.cmake: find_package(freefloat) gives the
 #                                   libraries under their in-tree names, freefloat::io, ...
 include(CMakePackageConfigHelpers)
@@ -40,6 +40,7 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/freefloat DESTINATION ${CMAKE_IN
   FILES_MATCHING PATTERN "*.hpp")
 set(FREEFLOAT_DATA_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/freefloat)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/models ${PROJECT_SOURCE_DIR}/scenarios ${PROJECT_SOURCE_DIR}/experiments
+                  ${PROJECT_SOURCE_DIR}/stations
   DESTINATION ${FREEFLOAT_DATA_INSTALL_DIR})
 
 set(_freefloat_config_dir ${CMAKE_INSTALL_LIBDIR}/cmake/freefloat)

@@ -184,6 +184,7 @@ StationFile loadStation(const std::filesystem::path& path, std::span<const std::
   Scenario scenario = loadScenario(f.scenario, scenario_overrides);
   StationSetup& s = f.setup;
   s.name = r.has("name") ? r.at("name").string() : scenario.name;
+  if (s.name.empty()) s.name = path.stem().string();
   s.context = controlContext(scenario.run, scenario.instruments ? &*scenario.instruments : nullptr);
   s.duration = scenario.run.simulation.duration;
   if (r.has("duration"))
