@@ -55,7 +55,8 @@ int main(int argc, char** argv) {
   if (args[0] == "export-urdf") return freefloat::apps::exportUrdfCommand(rest);
   if (args[0] == "campaign") return freefloat::apps::campaignCommand(rest);
   if (args[0] == "station") return freefloat::apps::stationCommand(rest);
-  std::cerr << "freefloat: unknown command '" << args[0]
-            << "'; expected one of: run, validate, export-urdf, eval, campaign, station (see freefloat --help)\n";
+  std::cerr
+      << "freefloat: unknown command '" << args[0]
+      << "'; expected one of: run, validate, export-urdf, eval, campaign, station (see freefloat --help)\n";
   return freefloat::apps::kUsage;
 }

@@ -150,6 +150,44 @@ void printSummary(const station::StationSummary& s, const std::string& name) {
   for (const LimitEvent& e : s.plant_limits) std::printf("  WARNING %s\n", e.summary().c_str());
 }
 
+// The operator at the console until they leave; then the station finalizes.
+station::StationSummary underConsole(station::Station& station, const std::string& name) {
+  station.launch();
+  station::StationConsoleTarget target(station);
+  station::Console console(target, {.name = name});
+  try {
+    (void)console.run();
+  } catch (...) {  // the terminal is restored; the station must not run on unattended
+    station.post(station::OperatorCommand::kEStop);
+    station.post(station::OperatorCommand::kFinalize);
+    (void)station.join();
+    throw;
+  }
+  station.post(station::OperatorCommand::kFinalize);
+  return station.join();
+}
+
+// Unattended: to the end, or to SIGINT / SIGTERM, the operator's stop (safe first, then the end).
+station::StationSummary headless(station::Station& station) {
+  g_stop_signal = 0;
+  std::signal(SIGINT, onStopSignal);
+  std::signal(SIGTERM, onStopSignal);
+  station.launch();
+  bool stopped = false;
+  while (station.state() != station::StationState::kFinalized) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (g_stop_signal != 0 && !stopped) {
+      station.post(station::OperatorCommand::kEStop);
+      station.post(station::OperatorCommand::kFinalize);
+      stopped = true;
+    }
+  }
+  station::StationSummary s = station.join();
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  return s;
+}
+
 }  // namespace
 
 int stationCommand(std::span<const std::string> args) {
@@ -163,42 +201,10 @@ int stationCommand(std::span<const std::string> args) {
     station::StationFile file = station::loadStation(o.file, o.sets);
     const std::string name = file.setup.name;
     station::Station station(std::move(file.setup));
-    if (o.console.value_or(isatty(STDIN_FILENO) != 0 && isatty(STDOUT_FILENO) != 0)) {
-      station.launch();
-      station::StationConsoleTarget target(station);
-      station::Console console(target, {.name = name});
-      try {
-        (void)console.run();
-      } catch (...) {  // the terminal is restored; the station must not run on unattended
-        station.post(station::OperatorCommand::kEStop);
-        station.post(station::OperatorCommand::kFinalize);
-        (void)station.join();
-        throw;
-      }
-      station.post(station::OperatorCommand::kFinalize);  // the operator left: end it
-      const station::StationSummary s = station.join();
-      if (o.json)
-        std::cout << summaryJson(s, name).dump(2) << "\n";
-      else
-        printSummary(s, name);
-      return s.faults.empty() && !s.error ? kOk : kFailure;
-    }
-    g_stop_signal = 0;
-    std::signal(SIGINT, onStopSignal);
-    std::signal(SIGTERM, onStopSignal);
-    station.launch();
-    bool stopped = false;
-    while (station.state() != station::StationState::kFinalized) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      if (g_stop_signal != 0 && !stopped) {  // the operator's stop: safe first, then the end
-        station.post(station::OperatorCommand::kEStop);
-        station.post(station::OperatorCommand::kFinalize);
-        stopped = true;
-      }
-    }
-    const station::StationSummary s = station.join();
-    std::signal(SIGINT, SIG_DFL);
-    std::signal(SIGTERM, SIG_DFL);
+    const station::StationSummary s =
+        o.console.value_or(isatty(STDIN_FILENO) != 0 && isatty(STDOUT_FILENO) != 0)
+            ? underConsole(station, name)
+            : headless(station);
     if (!s.realtime.warning.empty())
       std::cerr << "freefloat station: warning: " << s.realtime.warning << "\n";
     if (o.json)

@@ -54,7 +54,8 @@ freefloat_test(apps_tests
   apps/controller_scenarios_test.cpp
   apps/run_command_test.cpp
   apps/campaign_command_test.cpp
-  apps/montecarlo_command_test.cpp)
+  apps/montecarlo_command_test.cpp
+  apps/station_command_test.cpp)
 # The campaigns' physics, from their command line: minutes under ASan, where apps_tests runs
 # the same commands shorter.
 freefloat_long_test(apps_long_tests

@@ -278,6 +278,8 @@ void Station::apply(const OperatorRequest& request) {
     case OperatorCommand::kStop:
       return transition(Transition::kStop);
     case OperatorCommand::kEStop:
+      if (state != StationState::kArmed && state != StationState::kRunning && state != StationState::kManual)
+        return refuse(std::string("e-stop: already safe (") + toString(state) + ")");
       return transition(Transition::kFault, Fault{.kind = FaultKind::kOperatorStop,
                                                   .message = "operator stop",
                                                   .tick = tick_,
@@ -297,6 +299,7 @@ void Station::apply(const OperatorRequest& request) {
       if (setup_.sensor) setup_.sensor->tare();
       return;
     case OperatorCommand::kServoJoints:
+      if (goals_.empty()) return refuse("the station has no servos");
       if (state != StationState::kRunning && state != StationState::kManual)
         return refuse(std::string("servo joints when ") + toString(state) + ": start or move first");
       if (request.values.size() != goals_.size() || !std::all_of(request.values.begin(), request.values.end(),
