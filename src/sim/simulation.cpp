@@ -129,6 +129,7 @@ Simulation::Simulation(PlantDescription plant, RunSpec spec,
   limits_.emplace(plant_, spec_);
   commanded_ = VectorX::Zero(plant_.nu());
   std::vector<std::string> input_names;
+  input_names.reserve(spec_.inputs.size());
   for (const InputSpec& in : spec_.inputs) input_names.push_back(in.name);
   controllers_ = ControllerSet(std::move(input_names));
 }

@@ -74,6 +74,7 @@ DynamixelServos::DynamixelServos(std::string name, std::vector<std::string> join
       std::chrono::duration<double>(1.0 / options_.rate_hz));
 
   std::vector<std::uint8_t> ids;
+  ids.reserve(options_.servos.size());
   for (const ServoJoint& s : options_.servos) ids.push_back(s.id);
   bus_ = std::make_unique<dynamixel::DynamixelBus>(emulator_ ? emulator_->devicePath() : options_.port,
                                                    std::move(ids), options_.bus);

@@ -60,7 +60,7 @@ void Watchdog::reset() {
 
 std::optional<Fault> Watchdog::check(const DeviceHealth& health, std::span<const double> values, long tick,
                                      double t) {
-  const auto fault = [&](FaultKind kind, std::string message) {
+  const auto fault = [&](FaultKind kind, const std::string& message) {
     return Fault{.kind = kind, .device = device_, .message = device_ + ": " + message, .tick = tick, .t = t};
   };
   for (std::size_t k = 0; k < values.size(); ++k) {
@@ -139,21 +139,20 @@ std::optional<Fault> LimitGuard::check(std::span<const double> positions, std::s
                  .tick = tick,
                  .t = t};
   };
-  std::optional<Fault> f;
   for (const Bound& b : positions_)
-    if ((f = crossed("position", b.name, positions[b.index], b.min, b.max))) return f;
+    if (auto f = crossed("position", b.name, positions[b.index], b.min, b.max)) return f;
   if (have_previous_)
     for (const Bound& b : speeds_) {
       const double rate = (positions[b.index] - previous_[b.index]) / period_;
-      if ((f = crossed("speed", b.name, rate, -b.max, b.max))) return f;
+      if (auto f = crossed("speed", b.name, rate, -b.max, b.max)) return f;
     }
   std::copy(positions.begin(), positions.end(), previous_.begin());
   have_previous_ = true;
   for (const Bound& b : efforts_)
-    if ((f = crossed("effort", b.name, commands[b.index], b.min, b.max))) return f;
+    if (auto f = crossed("effort", b.name, commands[b.index], b.min, b.max)) return f;
   for (std::size_t k = 0; k < wrench_.size(); ++k)
-    if ((f = crossed("interface wrench", channel_names_[k], wrench[static_cast<int>(k)], -wrench_[k],
-                     wrench_[k])))
+    if (auto f = crossed("interface wrench", channel_names_[k], wrench[static_cast<int>(k)], -wrench_[k],
+                         wrench_[k]))
       return f;
   return std::nullopt;
 }

@@ -65,6 +65,7 @@ Station::Station(StationSetup setup)
                                          {"N", "N", "N", "N m", "N m", "N m"});
     encoder_block_ = tree_->addVector("/encoder", c.encoders, "");
     std::vector<std::string> inputs;
+    inputs.reserve(c.inputs.size());
     for (const std::string& in : c.inputs)
       inputs.push_back(in.substr(0, 2) == "V:" ? "voltage/" + in.substr(2) : "thrust/" + in);
     u_block_ = tree_->addVector("/u", inputs, "");

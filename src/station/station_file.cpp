@@ -144,6 +144,7 @@ std::unique_ptr<PositionServos> makeDynamixel(const DeviceEntry& d) {
   std::unique_ptr<dynamixel::DynamixelEmulator> emulator;
   if (r.has("emulate") && r.at("emulate").choice({"true", "false"}) == "true") {
     std::vector<dynamixel::EmulatedServo> servos;
+    servos.reserve(o.servos.size());
     for (const ServoJoint& s : o.servos) servos.push_back({.id = s.id, .position = s.zero});
     emulator = std::make_unique<dynamixel::DynamixelEmulator>(servos, link);
   } else {

@@ -2,9 +2,11 @@
 // and SIGINT as the operator's stop.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -86,9 +88,11 @@ TEST(StationCommand, SigintIsTheOperatorsStop) {
                           " 2>&1 & echo $!";
   FILE* pipe = popen(cmd.c_str(), "r");  // NOLINT(bugprone-command-processor)
   ASSERT_NE(pipe, nullptr);
-  int pid = 0;
-  ASSERT_EQ(std::fscanf(pipe, "%d", &pid), 1);
+  std::array<char, 32> line{};
+  ASSERT_NE(std::fgets(line.data(), line.size(), pipe), nullptr);
   pclose(pipe);
+  const auto pid = static_cast<pid_t>(std::strtol(line.data(), nullptr, 10));
+  ASSERT_GT(pid, 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(800));
   ASSERT_EQ(::kill(pid, SIGINT), 0);
   // It ends within a second or so: wait for its summary.

@@ -112,7 +112,7 @@ std::unique_ptr<Rig> makeRig(SensorScript script, SoftLimits limits = {}, std::s
                                      .range = {50, 50, 150, 5, 5, 5}};
   s.limits = std::move(limits);
   s.autostart = true;
-  s.log = {.file = log, .capacity = 4096, .partial_until_close = partial};
+  s.log = {.file = std::move(log), .capacity = 4096, .partial_until_close = partial};
   rig->station = std::make_unique<Station>(std::move(s));
   return rig;
 }
