@@ -12,7 +12,7 @@ int indexOf(const std::vector<std::string>& names, const std::string& name, cons
   if (it == names.end()) {
     std::string known;
     for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
-    throw std::invalid_argument(std::string("controller: no ") + what + " '" + name +
+    throw std::invalid_argument(std::string("no ") + what + " '" + name +
                                 "' (the plant has: " + (known.empty() ? "none" : known) + ")");
   }
   return static_cast<int>(it - names.begin());

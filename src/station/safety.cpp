@@ -104,26 +104,15 @@ std::optional<Fault> Watchdog::check(const DeviceHealth& health, std::span<const
   return std::nullopt;
 }
 
-namespace {
-
-int indexOf(const std::vector<std::string>& names, const std::string& name, const char* what) {
-  const auto it = std::find(names.begin(), names.end(), name);
-  if (it == names.end()) throw std::invalid_argument(std::string("limits: no ") + what + " '" + name + "'");
-  return static_cast<int>(it - names.begin());
-}
-
-}  // namespace
-
-LimitGuard::LimitGuard(const SoftLimits& limits, const std::vector<std::string>& encoders,
-                       const std::vector<std::string>& inputs, double period)
-    : wrench_(limits.wrench), period_(period), previous_(encoders.size(), 0.0) {
+LimitGuard::LimitGuard(const SoftLimits& limits, const ControlContext& context)
+    : wrench_(limits.wrench), period_(context.period), previous_(context.encoders.size(), 0.0) {
   for (const SoftLimit& l : limits.positions)
-    positions_.push_back({indexOf(encoders, l.signal, "encoder on joint"), l.min, l.max, l.signal});
+    positions_.push_back({context.encoder(l.signal), l.min, l.max, l.signal});
   for (const SoftLimit& l : limits.speeds)
-    speeds_.push_back({indexOf(encoders, l.signal, "encoder on joint"), l.min, l.max, l.signal});
+    speeds_.push_back({context.encoder(l.signal), l.min, l.max, l.signal});
   if (wrench_.size() > 6) throw std::invalid_argument("limits: a wrench limit of more than 6 channels");
   for (const SoftLimit& l : limits.efforts)
-    efforts_.push_back({indexOf(inputs, l.signal, "input"), l.min, l.max, l.signal});
+    efforts_.push_back({context.input(l.signal), l.min, l.max, l.signal});
 }
 
 std::optional<Fault> LimitGuard::check(std::span<const double> positions, std::span<const double> commands,

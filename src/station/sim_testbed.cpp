@@ -7,17 +7,6 @@ namespace freefloat::station {
 
 namespace {
 
-int indexIn(const std::vector<std::string>& names, const std::string& name, const char* what) {
-  const auto it = std::find(names.begin(), names.end(), name);
-  if (it == names.end()) {
-    std::string list;
-    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-    throw std::invalid_argument(std::string("sim backend: the scenario has no ") + what + " '" + name +
-                                "' (it has: " + (list.empty() ? "none" : list) + ")");
-  }
-  return static_cast<int>(it - names.begin());
-}
-
 // The simulated instruments' reading, as the sensor reports it: always fresh, one per tick.
 class SimSensor final : public ForceTorqueSensor {
  public:
@@ -33,10 +22,10 @@ class SimSensor final : public ForceTorqueSensor {
 
 class SimEncoders final : public JointEncoders {
  public:
-  SimEncoders(std::string name, std::vector<std::string> joints, const Simulation& sim,
-              const std::vector<std::string>& encoders)
+  SimEncoders(std::string name, std::vector<std::string> joints, const Simulation& sim)
       : JointEncoders(std::move(name), std::move(joints)), sim_(sim) {
-    for (const std::string& j : this->joints()) index_.push_back(indexIn(encoders, j, "encoder on joint"));
+    const ControlContext context = sim.controlContext();
+    for (const std::string& j : this->joints()) index_.push_back(context.encoder(j));
   }
   void read(std::span<double> positions) override {
     for (std::size_t k = 0; k < index_.size(); ++k)
@@ -56,8 +45,8 @@ class SimInputs final : public Kind {
  public:
   SimInputs(std::string name, std::vector<std::string> inputs, Simulation& sim)
       : Kind(std::move(name), std::move(inputs)), sim_(sim) {
-    const std::vector<std::string> all = sim.controlContext().inputs;
-    for (const std::string& in : this->inputs()) index_.push_back(indexIn(all, in, "input"));
+    const ControlContext context = sim.controlContext();
+    for (const std::string& in : this->inputs()) index_.push_back(context.input(in));
   }
   void uncommanded(std::span<double> commands) override {
     for (std::size_t k = 0; k < index_.size(); ++k) commands[k] = sim_.inputs()[index_[k]];
@@ -82,8 +71,8 @@ class SimServos final : public PositionServos {
       : PositionServos(std::move(name), std::move(joints)), sim_(sim), kp_(kp), kd_(kd) {
     const ControlContext c = sim.controlContext();
     for (const std::string& j : this->joints()) {
-      encoder_.push_back(indexIn(c.encoders, j, "encoder on joint"));
-      input_.push_back(indexIn(c.inputs, "V:" + j, "input"));
+      encoder_.push_back(c.encoder(j));
+      input_.push_back(c.input("V:" + j));
     }
     held_.assign(encoder_.size(), 0.0);
     previous_.assign(encoder_.size(), 0.0);
@@ -144,8 +133,7 @@ std::unique_ptr<ForceTorqueSensor> SimTestbed::sensor(std::string name) {
 }
 
 std::unique_ptr<JointEncoders> SimTestbed::encoders(std::string name, std::vector<std::string> joints) {
-  return std::make_unique<SimEncoders>(std::move(name), std::move(joints), *sim_,
-                                       sim_->controlContext().encoders);
+  return std::make_unique<SimEncoders>(std::move(name), std::move(joints), *sim_);
 }
 
 std::unique_ptr<Actuator> SimTestbed::drives(std::string name, std::vector<std::string> inputs) {

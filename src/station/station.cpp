@@ -164,7 +164,7 @@ Station::Station(StationSetup setup)
   if (!unused.empty())
     throw std::invalid_argument("station: a watchdog for '" + unused.begin()->first +
                                 "', which is no device");
-  limits_.emplace(setup_.limits, c.encoders, c.inputs, c.period);
+  limits_.emplace(setup_.limits, c);
   state_p_ = tree_->add("/station/state", "",
                         "0 configured, 1 armed, 2 running, 3 manual, 4 safe-stopped, 5 finalized");
   tick_p_ = tree_->add("/station/tick", "", "the loop's tick count");

@@ -361,7 +361,7 @@ StationFile loadStation(const std::filesystem::path& path, std::span<const std::
   if (auto l = r.optional("limits")) {
     s.limits = readLimits(*l);
     try {
-      const LimitGuard check(s.limits, s.context.encoders, s.context.inputs, s.context.period);
+      const LimitGuard check(s.limits, s.context);
     } catch (const std::invalid_argument& error) {
       throw l->error(error.what(), "the scenario's encoder joints and inputs");
     }

@@ -164,7 +164,7 @@ TEST(Scenario, ComRegulatorFromAStaticModel) {
     (void)loadScenario(source("scenarios/planar_lab.yaml"), wheel);
     ADD_FAILURE() << "no error";
   } catch (const ConfigError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("controller.force_feedback: controller: no encoder on 'sr_wheel'"));
+    EXPECT_THAT(e.what(), HasSubstr("controller.force_feedback: no encoder on 'sr_wheel'"));
   }
 }
 

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "freefloat/control/controller.hpp"
 #include "freefloat/station/devices.hpp"
 
 namespace freefloat::station {
@@ -97,8 +98,7 @@ struct SoftLimits {
 class LimitGuard {
  public:
   /// Throws std::invalid_argument naming a joint or input the loop does not have.
-  LimitGuard(const SoftLimits& limits, const std::vector<std::string>& encoders,
-             const std::vector<std::string>& inputs, double period);
+  LimitGuard(const SoftLimits& limits, const ControlContext& context);
   /// The first limit crossed at tick n, or none. Speeds compare with the previous tick's
   /// positions (none at the first tick, or the first after reset()).
   [[nodiscard]] std::optional<Fault> check(std::span<const double> positions,
