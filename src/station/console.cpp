@@ -266,7 +266,7 @@ Console::Console(ConsoleTarget& target, ConsoleOptions options)
 void Console::perform(const ConsoleCommand& command, const std::vector<std::string>& arguments) {
   switch (command.action) {
     case A::kPost: {
-      seen_refusal_ = target_.status().refusal;  // a refusal after this one is this command's
+      seen_refusals_ = target_.status().refusals;  // a refusal after this one is this command's
       OperatorRequest request{.command = command.command};
       const bool axis = std::string_view(command.arguments).starts_with("AXIS");
       for (std::size_t k = 0; k < arguments.size(); ++k) {
@@ -285,7 +285,7 @@ void Console::perform(const ConsoleCommand& command, const std::vector<std::stri
         break;
       }
       quitting_ = true;
-      seen_refusal_ = target_.status().refusal;
+      seen_refusals_ = target_.status().refusals;
       if (target_.status().state == StationState::kRunning) target_.post({.command = OperatorCommand::kStop});
       target_.post({.command = OperatorCommand::kFinalize});
       message_ = "finalizing (q again leaves now)";
@@ -339,9 +339,9 @@ void Console::editKey(int key) {
 }
 
 void Console::draw(const StationStatus& status) {
-  if (!status.refusal.empty() && status.refusal != seen_refusal_) {
+  if (status.refusals != seen_refusals_) {
     message_ = "refused: " + status.refusal;
-    seen_refusal_ = status.refusal;
+    seen_refusals_ = status.refusals;
   }
   const int rows = getmaxy(stdscr);
   const int width = getmaxx(stdscr);

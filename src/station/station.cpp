@@ -209,6 +209,7 @@ void Station::post(OperatorRequest request) {
 
 void Station::refuse(std::string why) {
   refusal_ = std::move(why);
+  ++refusals_;
   text_changed_ = true;
 }
 
@@ -583,6 +584,7 @@ void Station::snapshot() {
   if (text_changed_) {  // texts are copied when they change, not every snapshot
     status_.fault = active_fault_;
     status_.refusal = refusal_;
+    status_.refusals = refusals_;
     text_changed_ = false;
   }
   for (std::size_t d = 0; d < devices_.size(); ++d) status_.devices[d].health = devices_[d]->health();

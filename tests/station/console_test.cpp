@@ -2,6 +2,7 @@
 // terminal, then the whole console on a pseudo terminal against a scripted station: keys and
 // commands do what the help says.
 #include "freefloat/station/console.hpp"
+#include "freefloat/station/station_file.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -83,6 +84,7 @@ class ScriptedStation final : public ConsoleTarget {
       case OperatorCommand::kFinalize:
         if (s == S::kRunning) {
           status_.refusal = "finalize: running (stop first)";
+          ++status_.refusals;
         } else {
           s = S::kFinalized;
         }
@@ -451,10 +453,7 @@ class ConsolePty : public ::testing::Test {
       unsetenv("COLUMNS");
       int code = 3;
       try {
-        ScriptedStation station;
-        station.report_fd = fds[1];
-        Console console(station, ConsoleOptions{.name = "testbed"});
-        code = console.run();
+        code = runConsole(fds[1]);
       } catch (...) {
         code = 4;  // the parent sees an exit status the console never returns
       }
@@ -462,6 +461,14 @@ class ConsolePty : public ::testing::Test {
     }
     close(fds[1]);
     report_ = fds[0];
+  }
+
+  // The child's console: against a scripted station that reports what is posted on `report`.
+  virtual int runConsole(int report) {
+    ScriptedStation station;
+    station.report_fd = report;
+    Console console(station, ConsoleOptions{.name = "testbed"});
+    return console.run();
   }
 
   void TearDown() override {
@@ -553,6 +560,47 @@ TEST_F(ConsolePty, KeysAndCommandsDoWhatTheHelpSays) {
 
   send("q");
   EXPECT_EQ(nextPosted(), OperatorCommand::kFinalize);
+  EXPECT_EQ(exitStatus(), 0);
+}
+
+// The same console over a real station: stations/planar_sim.yaml on the sim backend, in real
+// time, under the operator's keys and commands.
+class ConsolePtyStation : public ConsolePty {
+ protected:
+  int runConsole(int /*report*/) override {
+    const char* dir = std::getenv("FREEFLOAT_SOURCE_DIR");
+    StationFile f =
+        loadStation(std::string(dir != nullptr ? dir : ".") + "/stations/planar_sim.yaml",
+                    std::vector<std::string>{"autostart=false", "realtime=false", "duration=~", "log=~"});
+    Station station(std::move(f.setup));
+    station.launch();
+    StationConsoleTarget target(station);
+    Console console(target, ConsoleOptions{.name = "planar"});
+    const int code = console.run();
+    const StationSummary summary = station.join();
+    return code == 0 && summary.state == StationState::kFinalized ? 0 : 5;
+  }
+};
+
+TEST_F(ConsolePtyStation, TheOperatorArmsStartsStopsAndQuitsARealStation) {
+  ASSERT_TRUE(readUntil("CONFIGURED")) << shown();
+  send("a");
+  EXPECT_TRUE(readUntil("ARMED")) << shown();
+  send("s");
+  EXPECT_TRUE(readUntil("RUNNING")) << shown();
+  send(":move rp_x 0.01\r");  // the shipped station has no manual axes
+  EXPECT_TRUE(readUntil("refused: no manual axis 'rp_x' (the station's: none)")) << shown();
+  send(":joints 0.1\r");
+  EXPECT_TRUE(readUntil("refused: the station has no servos")) << shown();
+  send(" ");
+  EXPECT_TRUE(readUntil("SAFE_STOPPED")) << shown();
+  EXPECT_TRUE(readUntil("operator_stop")) << shown();
+  send("r");
+  EXPECT_TRUE(readUntil("ARMED")) << shown();
+  EXPECT_TRUE(readUntil("posted reset")) << shown();
+  send(":move rp_x 0.01\r");  // the same refusal again: shown again
+  EXPECT_TRUE(readUntil("refused: no manual axis")) << shown();
+  send("q");
   EXPECT_EQ(exitStatus(), 0);
 }
 

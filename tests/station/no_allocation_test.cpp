@@ -11,6 +11,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -21,6 +22,7 @@
 #include "freefloat/station/netft_emulator.hpp"
 #include "freefloat/station/netft_rdt.hpp"
 #include "freefloat/station/record_log.hpp"
+#include "freefloat/station/station_file.hpp"
 
 namespace freefloat {
 namespace {
@@ -109,3 +111,28 @@ TEST(StationNoAllocation, DynamixelServosReadWriteHoldWithoutOperatorNew) {
 
 }  // namespace
 }  // namespace freefloat
+
+namespace freefloat::station {
+namespace {
+
+// The station's whole tick on the simulated planar lab (read, watchdogs, FF with the CoM
+// regulator, limits, write, the plant stepped, the record pushed): no operator new on the loop's
+// thread once it runs (the log's writer formats into its own buffer; it is not counted here).
+TEST(StationNoAllocation, AStationTickOnTheSimBackendWithoutOperatorNew) {
+  const char* dir = std::getenv("FREEFLOAT_SOURCE_DIR");
+  const std::filesystem::path log =
+      std::filesystem::path(::testing::TempDir()) / "freefloat_station_tick.csv";
+  StationFile f =
+      loadStation(std::string(dir != nullptr ? dir : ".") + "/stations/planar_sim.yaml",
+                  std::vector<std::string>{"paced=false", "realtime=false", "log.file=" + log.string()});
+  Station station(std::move(f.setup));
+  station.step(300);  // past the force loop's tare, its first allocations (none expected) included
+  const long before = test::threadAllocationCount();
+  station.step(500);
+  EXPECT_EQ(test::threadAllocationCount() - before, 0);
+  EXPECT_EQ(station.state(), StationState::kRunning);
+  EXPECT_TRUE(station.finish().faults.empty());
+}
+
+}  // namespace
+}  // namespace freefloat::station

@@ -135,9 +135,9 @@ class Console {
 
   ConsoleTarget& target_;
   ConsoleOptions options_;
-  std::string message_;       // the last command's result
-  std::string seen_refusal_;  // status().refusal already shown
-  std::string line_;          // the command line being edited
+  std::string message_;              // the last command's result
+  std::uint64_t seen_refusals_ = 0;  // status().refusals already shown
+  std::string line_;                 // the command line being edited
   bool editing_ = false;
   bool help_shown_ = false;
   bool quitting_ = false;

@@ -125,7 +125,8 @@ struct StationStatus {
   std::vector<double> values;  ///< the property tree's values (properties().path(k))
   LatenessStats lateness;
   std::uint64_t logged = 0, log_lost = 0;  ///< records written / dropped or unwritten
-  std::string refusal;                     ///< the last command the lifecycle refused, and why
+  std::string refusal;                     ///< the last command the station refused, and why
+  std::uint64_t refusals = 0;              ///< refusals so far: a new one shows even with the same text
 };
 
 struct StationSummary {
@@ -209,6 +210,7 @@ class Station {
   std::vector<Fault> faults_;
   std::optional<Fault> active_fault_;
   std::string refusal_;
+  std::uint64_t refusals_ = 0;
 
   // Operator commands: the loop only try_locks, so a console holding the lock delays a command
   // by a tick but never stalls the loop.
