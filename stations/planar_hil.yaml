@@ -17,5 +17,7 @@ devices:
     counts_per_force: 1000000     # the box's cfgcpf and cfgcpt: read them from its web page
     counts_per_torque: 1000000
     emulate: {rate: 7000, records_per_datagram: 7}   # the box's fastest stream, buffered
-watchdogs:
-  ft: {timeout: 0.005, stale_ticks: 3, error_budget: 20, range: [40, 40, 120, 2, 2, 2]}
+watchdogs:                      # a real box deserves timeout: 0.005; this one is a thread of the
+  ft: {timeout: 0.05, stale_ticks: 3, error_budget: 20, range: [40, 40, 120, 2, 2, 2]}
+                                # station's own machine, which a loaded or virtual machine stalls
+                                # for up to 16 ms (docs/station.md, loop timing)

@@ -13,6 +13,10 @@ function(freefloat_labelled_test name label)
   if(label)
     list(APPEND _properties LABELS ${label})
   endif()
+  # FREEFLOAT_TEST_RUN_SERIAL (a variable set around the call, optional): no other test beside.
+  if(FREEFLOAT_TEST_RUN_SERIAL)
+    list(APPEND _properties RUN_SERIAL TRUE)
+  endif()
   # FREEFLOAT_TEST_PREFIX (a directory's variable, optional) prefixes its tests' ctest names.
   gtest_discover_tests(${name} TEST_PREFIX "${FREEFLOAT_TEST_PREFIX}" DISCOVERY_TIMEOUT 60 PROPERTIES ${_properties})
 endfunction()

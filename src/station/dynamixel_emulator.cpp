@@ -126,6 +126,15 @@ std::int32_t DynamixelEmulator::presentPosition(std::uint8_t id) {
   return static_cast<std::int32_t>(tableValue(s->table, kPresentPositionAddress, 4));
 }
 
+void DynamixelEmulator::drive(std::uint8_t id, std::int32_t ticks) {
+  const std::lock_guard lock(mutex_);
+  Servo* s = find(id);
+  if (!s) throw std::invalid_argument("DynamixelEmulator: no servo " + std::to_string(id));
+  s->driven = true;
+  s->position = ticks;
+  putLittleEndian(s->table, kPresentPositionAddress, static_cast<std::uint32_t>(ticks), 4);
+}
+
 std::int32_t DynamixelEmulator::goalPosition(std::uint8_t id) const {
   const std::lock_guard lock(mutex_);
   const Servo* s = find(id);
@@ -162,7 +171,7 @@ const DynamixelEmulator::Servo* DynamixelEmulator::find(std::uint8_t id) const {
 void DynamixelEmulator::advance(Servo& servo, double t) {
   const double dt = std::max(t - servo.updated, 0.0);
   servo.updated = t;
-  if (servo.table[kTorqueEnableAddress] == 0) return;  // limp: it stays where it is
+  if (servo.table[kTorqueEnableAddress] == 0 || servo.driven) return;  // limp, or moved from outside
   const auto goal =
       static_cast<double>(static_cast<std::int32_t>(tableValue(servo.table, kGoalPositionAddress, 4)));
   servo.position = goal + (servo.position - goal) * std::exp(-dt / servo.model.time_constant_s);

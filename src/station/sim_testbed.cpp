@@ -149,8 +149,22 @@ std::unique_ptr<PositionServos> SimTestbed::servos(std::string name, std::vector
   return std::make_unique<SimServos>(std::move(name), std::move(joints), *sim_, kp, kd);
 }
 
+void SimTestbed::linkEmulatedServos(std::vector<std::string> joints, std::vector<ServoJoint> servos,
+                                    dynamixel::DynamixelEmulator& emulator, double kp, double kd) {
+  const ControlContext c = sim_->controlContext();
+  for (std::size_t k = 0; k < joints.size(); ++k)
+    links_.push_back({.encoder = c.encoder(joints[k]),
+                      .input = c.input("V:" + joints[k]),
+                      .servo = servos.at(k),
+                      .emulator = &emulator,
+                      .kp = kp,
+                      .kd = kd});
+}
+
 void SimTestbed::begin(double t) {
   sim_->sense(t);
+  for (const ServoLink& l : links_)  // what the bus reads is where the simulated joint is
+    l.emulator->drive(l.servo.id, countsFromRadians(sim_->measurement().joint_positions[l.encoder], l.servo));
   if (has_sensor_) {
     const std::lock_guard lock(wrench_mutex_);
     for (int k = 0; k < 6; ++k) true_wrench_[k] = sim_->properties().value(wrench_[k]);
@@ -158,7 +172,19 @@ void SimTestbed::begin(double t) {
   }
 }
 
-int SimTestbed::end(double t) { return sim_->actuate(t); }
+int SimTestbed::end(double t) {
+  // The emulated servos' own loops drive the simulated joints toward what the bus commanded.
+  const double h = sim_->spec().simulation.control_period;
+  for (ServoLink& l : links_) {
+    const double q = sim_->measurement().joint_positions[l.encoder];
+    const double rate = l.started ? (q - l.previous) / h : 0.0;
+    l.previous = q;
+    l.started = true;
+    const double goal = radiansFromCounts(l.emulator->goalPosition(l.servo.id), l.servo);
+    sim_->inputs()[l.input] = l.emulator->torqueEnabled(l.servo.id) ? l.kp * (goal - q) - l.kd * rate : 0.0;
+  }
+  return sim_->actuate(t);
+}
 
 void SimTestbed::advance(double t) { sim_->advance(t); }
 

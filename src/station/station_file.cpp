@@ -115,9 +115,10 @@ std::unique_ptr<ForceTorqueSensor> makeNetFt(const DeviceEntry& d, SimTestbed* s
 }
 
 // The SR's servos on a Dynamixel bus: per joint its id (and its zero count and sign), the bus's
-// timing; `emulate`: MX-28s on a pseudo terminal instead of a port (they move by their own lag,
-// not with a simulated plant: the bus path, not the physics).
-std::unique_ptr<PositionServos> makeDynamixel(const DeviceEntry& d) {
+// timing; `emulate`: MX-28s on a pseudo terminal instead of a port, which are the simulated SR's
+// joints when there is a simulated plant (hardware in the loop through the bus), else move by
+// their own lag.
+std::unique_ptr<PositionServos> makeDynamixel(const DeviceEntry& d, SimTestbed* sim) {
   const ConfigReader& r = d.r;
   DynamixelServosOptions o;
   const ConfigReader ids = r.at("ids");
@@ -150,7 +151,12 @@ std::unique_ptr<PositionServos> makeDynamixel(const DeviceEntry& d) {
   } else {
     o.port = r.at("port").string();
   }
-  return std::make_unique<DynamixelServos>(d.name, d.channels, o, std::move(emulator));
+  auto servos = std::make_unique<DynamixelServos>(d.name, d.channels, o, std::move(emulator));
+  if (servos->emulator() != nullptr && sim != nullptr)
+    sim->linkEmulatedServos(d.channels, o.servos, *servos->emulator(),
+                            r.has("kp") ? r.at("kp").positive("V/rad") : 100.0,
+                            r.has("kd") ? r.at("kd").nonNegative("V s/rad") : 2.0);
+  return servos;
 }
 
 }  // namespace
@@ -238,7 +244,7 @@ StationFile loadStation(const std::filesystem::path& path, std::span<const std::
           d.expectKeys({"kind", "backend", "joints", "kp", "kd"});
         else
           d.expectKeys({"kind", "backend", "joints", "port", "baud", "ids", "zero", "sign", "return_delay",
-                        "retries", "rate", "link", "emulate"});
+                        "retries", "rate", "link", "emulate", "kp", "kd"});
         e.channels = readNameList(d.at("joints"));
         e.explicit_channels = true;
         for (const std::string& ch : e.channels)
@@ -311,7 +317,7 @@ StationFile loadStation(const std::filesystem::path& path, std::span<const std::
           s.servos.push_back(s.sim->servos(e.name, e.channels, e.r.at("kp").positive("V/rad"),
                                            e.r.has("kd") ? e.r.at("kd").nonNegative("V s/rad") : 0.0));
         else
-          s.servos.push_back(makeDynamixel(e));
+          s.servos.push_back(makeDynamixel(e, s.sim.get()));
       } else if (e.kind == "drives") {
         s.actuators.push_back(s.sim->drives(e.name, e.channels));
       } else {

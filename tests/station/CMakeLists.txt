@@ -21,6 +21,11 @@ freefloat_test(station_no_allocation_tests
 target_link_libraries(station_no_allocation_tests PRIVATE freefloat_station)
 # Hardware in the loop without hardware, paced in real time: its own executable, outside the
 # ThreadSanitizer run (a plant slowed tenfold cannot keep a 1 kHz loop).
+# Run alone (RUN_SERIAL): another test's load would delay the emulated devices' threads and the
+# loop alike.
+set(FREEFLOAT_TEST_RUN_SERIAL ON)
 freefloat_test(station_hil_tests
   hil_test.cpp)
+unset(FREEFLOAT_TEST_RUN_SERIAL)
 target_link_libraries(station_hil_tests PRIVATE freefloat_station)
+

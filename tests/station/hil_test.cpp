@@ -5,11 +5,13 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <thread>
 
 #include "freefloat/io/scenario.hpp"
 #include "freefloat/io/scenario_simulation.hpp"
 #include "freefloat/station/station_file.hpp"
 #include "log_files.hpp"
+#include "station_files.hpp"
 
 namespace freefloat::station {
 namespace {
@@ -76,7 +78,7 @@ TEST(Hil, TheEmulatedNetFtLoopMatchesTheSimulationWithinTheSensorsNoise) {
                                            "log.signals=[\"/ft/measured/*\", \"/sr/com/position/*\"]"});
   Station station(std::move(f.setup));
   const StationSummary s = station.run();  // paced: the box streams in real time
-  ASSERT_TRUE(s.faults.empty()) << s.faults[0].message;
+  ASSERT_TRUE(s.faults.empty()) << s.faults[0].message << " at tick " << s.faults[0].tick;
   EXPECT_EQ(s.ticks, 3001);
   const Log hil = readLog(s.log.file);
   // The scenario's own noise draw (seed 7), and two others: how far the sensor's noise alone
@@ -102,6 +104,62 @@ TEST(Hil, TheEmulatedNetFtLoopMatchesTheSimulationWithinTheSensorsNoise) {
     else
       EXPECT_LT(worst, 2.0 * noise_worst) << name;
   }
+}
+
+}  // namespace
+}  // namespace freefloat::station
+
+namespace freefloat::station {
+namespace {
+
+using test::sourceDir;
+using test::writeStation;
+
+TEST(Hil, TheServoSequenceReachesTheSimulatedJointsThroughAnEmulatedDynamixelBus) {
+  // Hardware in the loop through the bus: the station's goals go out as sync writes, the
+  // emulated MX-28s are the simulated SR's joints (their loop drives V:JOINT), and what the
+  // station reads back is the simulated joints' positions, in counts.
+  const auto file =
+      writeStation("dynamixel_hil", "scenario: " + sourceDir() + "/scenarios/planar_lab.yaml\n" + R"(
+autostart: true
+realtime: false
+duration: 3
+devices:
+  ft: {kind: force_torque, backend: sim}
+  platform: {kind: encoders, backend: sim, joints: [rp_x, rp_y, rp_psi]}
+  rp: {kind: drives, backend: sim, inputs: ["V:rp_x", "V:rp_y", "V:rp_psi"]}
+  sr:
+    kind: servos
+    backend: dynamixel
+    joints: [sr_joint1, sr_joint2, sr_joint3, sr_joint4]
+    ids: {sr_joint1: 1, sr_joint2: 2, sr_joint3: 3, sr_joint4: 4}
+    baud: 1000000
+    rate: 200
+    emulate: true
+    kp: 100
+    kd: 2
+watchdogs:
+  sr: {timeout: 0.5}
+servo_motion:
+  - {t: 0, q: [0, 0, 0, 0]}
+  - {t: 1, q: [0.4, -0.3, 0.2, 0.1]}
+)");
+  StationFile f = loadStation(file);
+  Station st(std::move(f.setup));
+  st.launch();                                                  // paced: the bus runs in real time beside it
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));  // past the force loop's tare
+  st.post(OperatorCommand::kServoSequence);
+  const StationSummary s = st.join();
+  ASSERT_TRUE(s.faults.empty()) << s.faults[0].message;
+  const StationStatus status = st.status();
+  const auto at = [&](const std::string& path) {
+    return status.values[static_cast<std::size_t>(st.properties().resolve(path).index)];
+  };
+  // 1.6 s after the last waypoint; one count is 1.5 mrad.
+  EXPECT_NEAR(at("/q/sr_joint1"), 0.4, 0.02);
+  EXPECT_NEAR(at("/q/sr_joint2"), -0.3, 0.02);
+  EXPECT_NEAR(at("/q/sr_joint3"), 0.2, 0.02);
+  EXPECT_NEAR(at("/q/sr_joint4"), 0.1, 0.02);
 }
 
 }  // namespace

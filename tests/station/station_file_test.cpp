@@ -13,21 +13,13 @@
 #include "freefloat/station/dynamixel_servos.hpp"
 #include "freefloat/station/station_file.hpp"
 #include "log_files.hpp"
+#include "station_files.hpp"
 
 namespace freefloat::station {
 namespace {
 
-std::string sourceDir() {
-  const char* dir = std::getenv("FREEFLOAT_SOURCE_DIR");
-  return dir != nullptr ? dir : ".";
-}
-
-std::filesystem::path writeStation(const std::string& name, const std::string& text) {
-  const std::filesystem::path p =
-      std::filesystem::path(::testing::TempDir()) / ("freefloat_station_" + name + ".yaml");
-  std::ofstream(p) << text;
-  return p;
-}
+using test::sourceDir;
+using test::writeStation;
 
 std::string fileText(const std::filesystem::path& p) {
   std::ifstream in(p);
@@ -149,6 +141,9 @@ TEST(StationFile, AStationThatLeavesAnInputUncommandedIsRefused) {
 namespace freefloat::station {
 namespace {
 
+using test::sourceDir;
+using test::writeStation;
+
 // The planar lab with the SR's joints on position servos, the platform's axes by hand.
 constexpr const char* kServoStation = R"(
 autostart: false
@@ -254,6 +249,9 @@ TEST(StationServos, AControllerOnAServosInputIsRefused) {
 
 namespace freefloat::station {
 namespace {
+
+using test::sourceDir;
+using test::writeStation;
 
 TEST(StationServos, ADynamixelHardwareErrorSafeStopsNamingTheServoAndAResetReboots) {
   // The SR's servos on an emulated Dynamixel bus (a pseudo terminal), the rest simulated.

@@ -67,6 +67,10 @@ class DynamixelEmulator {
   void garbageBeforeNextReply(std::size_t bytes);
   void setLink(const RadioLink& link);
 
+  /// From now on servo `id`'s present position is `ticks`, set from outside each control tick
+  /// (a simulated joint, in hardware-in-the-loop runs), not its lag model's.
+  void drive(std::uint8_t id, std::int32_t ticks);
+
   // The servos as the bus sees them.
   /// Present position now (the lag advanced to this instant).
   [[nodiscard]] std::int32_t presentPosition(std::uint8_t id);
@@ -80,6 +84,7 @@ class DynamixelEmulator {
     std::array<std::uint8_t, 256> table{};
     double position = 0.0;  // present, ticks, continuous
     double updated = 0.0;   // time of `position`
+    bool driven = false;    // its position comes from drive(), not from the lag
   };
   struct Timed {
     double due = 0.0;

@@ -10,6 +10,8 @@
 
 #include "freefloat/sim/simulation.hpp"
 #include "freefloat/station/devices.hpp"
+#include "freefloat/station/dynamixel_emulator.hpp"
+#include "freefloat/station/dynamixel_servos.hpp"
 
 namespace freefloat::station {
 
@@ -32,6 +34,14 @@ class SimTestbed {
   std::unique_ptr<PositionServos> servos(std::string name, std::vector<std::string> joints, double kp,
                                          double kd);
 
+  /// Hardware in the loop through a Dynamixel bus: the emulated servos `joints` (ids and
+  /// counts as `servos`) are the simulated SR's joints. Each tick the emulator's present
+  /// positions are the simulated joints' and the joints are driven toward the emulator's goals
+  /// by the servo's own loop (kp, kd as servos() above); a servo whose torque is off is limp.
+  /// The emulator must outlive the testbed's ticks.
+  void linkEmulatedServos(std::vector<std::string> joints, std::vector<ServoJoint> servos,
+                          dynamixel::DynamixelEmulator& emulator, double kp, double kd);
+
   // The station's tick: begin(t) before the devices are read, end(t) after they are written,
   // advance(t) after the tick is logged.
   void begin(double t);
@@ -47,7 +57,16 @@ class SimTestbed {
   [[nodiscard]] Vector6 measuredWrench() const;
 
  private:
+  struct ServoLink {
+    int encoder, input;
+    ServoJoint servo;
+    dynamixel::DynamixelEmulator* emulator;
+    double kp, kd, previous = 0.0;
+    bool started = false;
+  };
+
   std::unique_ptr<Simulation> sim_;
+  std::vector<ServoLink> links_;
   mutable std::mutex wrench_mutex_;
   Vector6 true_wrench_ = Vector6::Zero(), measured_wrench_ = Vector6::Zero();
   Property wrench_[6];
