@@ -103,8 +103,12 @@ TEST(StationCommand, SigintIsTheOperatorsStop) {
   }
   EXPECT_NE(text.find("FAULT operator_stop"), std::string::npos) << text;
   EXPECT_NE(text.find(", finalized"), std::string::npos) << text;
-  const std::vector<std::string> lines = fileLines(log.string() + ".partial");
-  EXPECT_GT(lines.size(), 100U);  // every tick since the start, on disk
+  // Every tick since the start, on disk: the summary's "N ticks", each a row.
+  const std::size_t colon = text.find(": ");
+  ASSERT_NE(colon, std::string::npos) << text;
+  const long ticks = std::strtol(text.c_str() + colon + 2, nullptr, 10);
+  EXPECT_GT(ticks, 0) << text;
+  EXPECT_EQ(static_cast<long>(fileLines(log.string() + ".partial").size()), ticks + 1) << text;
 }
 
 }  // namespace

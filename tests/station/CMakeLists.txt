@@ -22,9 +22,10 @@ target_link_libraries(station_no_allocation_tests PRIVATE freefloat_station)
 # Hardware in the loop without hardware, paced in real time: its own executable, outside the
 # ThreadSanitizer run (a plant slowed tenfold cannot keep a 1 kHz loop).
 # Run alone (RUN_SERIAL): another test's load would delay the emulated devices' threads and the
-# loop alike.
+# loop alike. Labelled `long`, so left to the release run: under ASan the plant keeps real time
+# only just, and its code paths are the station tests'.
 set(FREEFLOAT_TEST_RUN_SERIAL ON)
-freefloat_test(station_hil_tests
+freefloat_long_test(station_hil_tests
   hil_test.cpp)
 unset(FREEFLOAT_TEST_RUN_SERIAL)
 target_link_libraries(station_hil_tests PRIVATE freefloat_station)
