@@ -173,7 +173,6 @@ class Station {
   /// Thread-safe snapshot (updated every few ticks and at every state change).
   [[nodiscard]] StationStatus status() const;
   [[nodiscard]] StationState state() const { return state_.load(); }
-  [[nodiscard]] long ticks() const { return tick_; }
 
  private:
   void tick();
@@ -189,7 +188,6 @@ class Station {
   void publish();
   void snapshot();
   [[nodiscard]] std::optional<Fault> checkDevices(long n, double t);
-  StationSummary summarize();
 
   StationSetup setup_;
   ControllerSet controllers_;
