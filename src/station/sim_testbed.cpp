@@ -68,14 +68,14 @@ class SimInputs final : public Kind {
 class SimServos final : public PositionServos {
  public:
   SimServos(std::string name, std::vector<std::string> joints, Simulation& sim, double kp, double kd)
-      : PositionServos(std::move(name), std::move(joints)), sim_(sim), kp_(kp), kd_(kd) {
+      : PositionServos(std::move(name), std::move(joints)), sim_(sim) {
     const ControlContext c = sim.controlContext();
     for (const std::string& j : this->joints()) {
       encoder_.push_back(c.encoder(j));
       input_.push_back(c.input("V:" + j));
+      loops_.push_back({.kp = kp, .kd = kd});
     }
     held_.assign(encoder_.size(), 0.0);
-    previous_.assign(encoder_.size(), 0.0);
   }
   void read(std::span<double> positions) override {
     for (std::size_t k = 0; k < encoder_.size(); ++k) positions[k] = position(k);
@@ -98,20 +98,15 @@ class SimServos final : public PositionServos {
   }
   void drive(std::span<const double> goals) {
     const double h = sim_.spec().simulation.control_period;
-    for (std::size_t k = 0; k < encoder_.size(); ++k) {
-      const double q = position(k);
-      const double rate = started_ ? (q - previous_[k]) / h : 0.0;
-      previous_[k] = q;
-      sim_.inputs()[input_[k]] = kp_ * (goals[k] - q) - kd_ * rate;
-    }
-    started_ = true;
+    for (std::size_t k = 0; k < encoder_.size(); ++k)
+      sim_.inputs()[input_[k]] = loops_[k].voltage(goals[k], position(k), h);
   }
 
   Simulation& sim_;
-  double kp_, kd_;
   std::vector<int> encoder_, input_;
-  std::vector<double> held_, previous_;
-  bool holding_ = false, started_ = false;
+  std::vector<PositionLoop> loops_;
+  std::vector<double> held_;
+  bool holding_ = false;
 };
 
 }  // namespace
@@ -120,10 +115,6 @@ SimTestbed::SimTestbed(std::unique_ptr<Simulation> sim) : sim_(std::move(sim)) {
   if (sim_->controlContext().encoders.empty() && !sim_->plant().hasSensor())
     throw std::invalid_argument("sim backend: the scenario has no instruments to read (its `instruments`)");
   has_sensor_ = sim_->plant().hasSensor();
-  if (has_sensor_) {
-    const char* axes[] = {"fx", "fy", "fz", "tx", "ty", "tz"};
-    for (int k = 0; k < 6; ++k) wrench_[k] = sim_->properties().resolve(std::string("/ft/wrench/") + axes[k]);
-  }
 }
 
 std::unique_ptr<ForceTorqueSensor> SimTestbed::sensor(std::string name) {
@@ -157,8 +148,7 @@ void SimTestbed::linkEmulatedServos(std::vector<std::string> joints, std::vector
                       .input = c.input("V:" + joints[k]),
                       .servo = servos.at(k),
                       .emulator = &emulator,
-                      .kp = kp,
-                      .kd = kd});
+                      .loop = {.kp = kp, .kd = kd}});
 }
 
 void SimTestbed::begin(double t) {
@@ -167,7 +157,6 @@ void SimTestbed::begin(double t) {
     l.emulator->drive(l.servo.id, countsFromRadians(sim_->measurement().joint_positions[l.encoder], l.servo));
   if (has_sensor_) {
     const std::lock_guard lock(wrench_mutex_);
-    for (int k = 0; k < 6; ++k) true_wrench_[k] = sim_->properties().value(wrench_[k]);
     measured_wrench_ = sim_->measurement().wrench;
   }
 }
@@ -177,21 +166,14 @@ int SimTestbed::end(double t) {
   const double h = sim_->spec().simulation.control_period;
   for (ServoLink& l : links_) {
     const double q = sim_->measurement().joint_positions[l.encoder];
-    const double rate = l.started ? (q - l.previous) / h : 0.0;
-    l.previous = q;
-    l.started = true;
     const double goal = radiansFromCounts(l.emulator->goalPosition(l.servo.id), l.servo);
-    sim_->inputs()[l.input] = l.emulator->torqueEnabled(l.servo.id) ? l.kp * (goal - q) - l.kd * rate : 0.0;
+    const double v = l.loop.voltage(goal, q, h);
+    sim_->inputs()[l.input] = l.emulator->torqueEnabled(l.servo.id) ? v : 0.0;
   }
   return sim_->actuate(t);
 }
 
 void SimTestbed::advance(double t) { sim_->advance(t); }
-
-Vector6 SimTestbed::trueWrench() const {
-  const std::lock_guard lock(wrench_mutex_);
-  return true_wrench_;
-}
 
 Vector6 SimTestbed::measuredWrench() const {
   const std::lock_guard lock(wrench_mutex_);

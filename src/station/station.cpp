@@ -144,7 +144,8 @@ Station::Station(StationSetup setup)
     if (input_owner[input] < 0)
       throw std::invalid_argument("station: manual axis " + a.joint + " has no drive (input V:" + a.joint +
                                   ")");
-    manual_.push_back({.encoder = c.encoder(a.joint), .input = input, .speed = a.speed});
+    manual_.push_back(
+        {.encoder = c.encoder(a.joint), .input = input, .speed = a.speed, .loop = {.kp = a.kp, .kd = a.kd}});
   }
 
   if (setup_.sensor) devices_.push_back(setup_.sensor.get());
@@ -230,8 +231,8 @@ void Station::transition(Transition t, std::optional<Fault> fault) {
   }
   if (t == Transition::kManual)  // every manual axis holds where it is until told otherwise
     for (ManualState& m : manual_) {
-      m.reference = m.goal = m.previous = measurement_.joint_positions[m.encoder];
-      m.started = false;
+      m.reference = m.goal = measurement_.joint_positions[m.encoder];
+      m.loop.started = false;
     }
   if (t == Transition::kReset) {
     for (auto& w : watchdogs_)
@@ -531,17 +532,11 @@ void Station::servoGoals() {
 void Station::manualCommands() {
   std::fill(u_.begin(), u_.end(), 0.0);
   const double h = setup_.context.period;
-  for (std::size_t k = 0; k < manual_.size(); ++k) {
-    ManualState& m = manual_[k];
-    const ManualAxis& a = setup_.manual[k];
+  for (ManualState& m : manual_) {
     // The reference walks to the goal at the axis's speed: a move is a ramp, never a step.
     const double step = m.speed * h;
     m.reference += std::clamp(m.goal - m.reference, -step, step);
-    const double q = measurement_.joint_positions[m.encoder];
-    const double rate = m.started ? (q - m.previous) / h : 0.0;
-    m.previous = q;
-    m.started = true;
-    u_[m.input] = a.kp * (m.reference - q) - a.kd * rate;
+    u_[m.input] = m.loop.voltage(m.reference, measurement_.joint_positions[m.encoder], h);
   }
 }
 

@@ -12,6 +12,7 @@
 #include "freefloat/station/devices.hpp"
 #include "freefloat/station/dynamixel_emulator.hpp"
 #include "freefloat/station/dynamixel_servos.hpp"
+#include "freefloat/station/position_loop.hpp"
 
 namespace freefloat::station {
 
@@ -49,9 +50,6 @@ class SimTestbed {
   int end(double t);
   void advance(double t);
 
-  /// The sensor's true wrench at the last begin() (ATI order, frame e), from any thread: the
-  /// Net F/T emulator reads it in hardware-in-the-loop runs.
-  [[nodiscard]] Vector6 trueWrench() const;
   /// What the simulated instruments read at the last begin(), from any thread: what an
   /// emulated Net F/T box streams.
   [[nodiscard]] Vector6 measuredWrench() const;
@@ -61,15 +59,13 @@ class SimTestbed {
     int encoder, input;
     ServoJoint servo;
     dynamixel::DynamixelEmulator* emulator;
-    double kp, kd, previous = 0.0;
-    bool started = false;
+    PositionLoop loop;
   };
 
   std::unique_ptr<Simulation> sim_;
   std::vector<ServoLink> links_;
   mutable std::mutex wrench_mutex_;
-  Vector6 true_wrench_ = Vector6::Zero(), measured_wrench_ = Vector6::Zero();
-  Property wrench_[6];
+  Vector6 measured_wrench_ = Vector6::Zero();
   bool has_sensor_ = false;
 };
 

@@ -19,6 +19,7 @@
 #include "freefloat/station/devices.hpp"
 #include "freefloat/station/lifecycle.hpp"
 #include "freefloat/station/loop_timing.hpp"
+#include "freefloat/station/position_loop.hpp"
 #include "freefloat/station/record_log.hpp"
 #include "freefloat/station/safety.hpp"
 #include "freefloat/station/sim_testbed.hpp"
@@ -227,11 +228,12 @@ class Station {
   std::vector<double> goals_, present_;
   std::vector<std::size_t> servo_first_;
   long sequence_start_ = -1;  // the tick the servo sequence started at; -1: none
-  // The manual axes: encoder and input indices, the moving reference, the goal, the speed.
+  // The manual axes: encoder and input indices, the moving reference, the goal, the speed, the
+  // position loop that follows the reference.
   struct ManualState {
     int encoder = 0, input = 0;
-    double reference = 0.0, goal = 0.0, speed = 0.0, previous = 0.0;
-    bool started = false;
+    double reference = 0.0, goal = 0.0, speed = 0.0;
+    PositionLoop loop;
   };
   std::vector<ManualState> manual_;
   std::vector<Device*> devices_;                    // sensor, encoders, actuators: the health panel's order
