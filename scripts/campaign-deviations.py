@@ -17,16 +17,7 @@ NAME leaves within LIMIT / 10 of REF: the ones REF has converged. --metrics adds
 Exit 1 when a variant's set counts differ from the reference's."""
 import csv, json, os, statistics, sys
 
-
-def leaves(node, path=""):
-    if isinstance(node, dict):
-        for k, v in node.items():
-            yield from leaves(v, f"{path}/{k}")
-    elif isinstance(node, list):
-        for i, v in enumerate(node):
-            yield from leaves(v, f"{path}[{i}]")
-    elif isinstance(node, (int, float)) and not isinstance(node, bool):
-        yield path, float(node)
+from campaign_json import leaves  # scripts/campaign_json.py, beside this one
 
 
 def is_count(k):

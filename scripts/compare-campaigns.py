@@ -4,15 +4,8 @@ summary.json but the timings, and sets.csv per set. Usage: compare-campaigns.py 
 (relative, default 0.002); exit 1 when a summary number moved past LIMIT."""
 import csv, json, sys
 
-def leaves(node, path=""):
-    if isinstance(node, dict):
-        for k, v in node.items():
-            yield from leaves(v, f"{path}/{k}")
-    elif isinstance(node, list):
-        for i, v in enumerate(node):
-            yield from leaves(v, f"{path}[{i}]")
-    elif isinstance(node, (int, float)) and not isinstance(node, bool):
-        yield path, float(node)
+from campaign_json import leaves  # scripts/campaign_json.py, beside this one
+
 
 def rel(a, b):
     return abs(a - b) / max(abs(a), abs(b), 1e-300)
