@@ -68,8 +68,7 @@ std::pair<double, double> difference(const Log& a, const Log& b, const std::stri
 }
 
 TEST(Hil, TheEmulatedNetFtLoopMatchesTheSimulationWithinTheSensorsNoise) {
-  const std::string dir =
-      std::getenv("FREEFLOAT_SOURCE_DIR") != nullptr ? std::getenv("FREEFLOAT_SOURCE_DIR") : ".";
+  const std::string dir = test::sourceDir();
   const std::vector<std::string> signals{"/ft/measured/*", "/sr/com/position/*"};
   const auto station_log = test::scratchFile("_station");
   StationFile f =
@@ -112,31 +111,15 @@ TEST(Hil, TheEmulatedNetFtLoopMatchesTheSimulationWithinTheSensorsNoise) {
 namespace freefloat::station {
 namespace {
 
-using test::sourceDir;
 using test::writeStation;
 
 TEST(Hil, TheServoSequenceReachesTheSimulatedJointsThroughAnEmulatedDynamixelBus) {
   // Hardware in the loop through the bus: the station's goals go out as sync writes, the
   // emulated MX-28s are the simulated SR's joints (their loop drives V:JOINT), and what the
   // station reads back is the simulated joints' positions, in counts.
-  const auto file =
-      writeStation("dynamixel_hil", "scenario: " + sourceDir() + "/scenarios/planar_lab.yaml\n" + R"(
-autostart: true
-realtime: false
-duration: 3
-devices:
-  ft: {kind: force_torque, backend: sim}
-  platform: {kind: encoders, backend: sim, joints: [rp_x, rp_y, rp_psi]}
-  rp: {kind: drives, backend: sim, inputs: ["V:rp_x", "V:rp_y", "V:rp_psi"]}
-  sr:
-    kind: servos
-    backend: dynamixel
-    joints: [sr_joint1, sr_joint2, sr_joint3, sr_joint4]
-    ids: {sr_joint1: 1, sr_joint2: 2, sr_joint3: 3, sr_joint4: 4}
-    baud: 1000000
-    rate: 200
-    emulate: true
-    kp: 100
+  const auto file = writeStation("dynamixel_hil",
+                                 test::planarLabStation("autostart: true\nrealtime: false\nduration: 3\n") +
+                                     test::kEmulatedDynamixelSr + R"(    kp: 100
     kd: 2
 watchdogs:
   sr: {timeout: 0.5}

@@ -141,19 +141,12 @@ TEST(StationFile, AStationThatLeavesAnInputUncommandedIsRefused) {
 namespace freefloat::station {
 namespace {
 
-using test::sourceDir;
 using test::writeStation;
 
 // The planar lab with the SR's joints on position servos, the platform's axes by hand.
-constexpr const char* kServoStation = R"(
-autostart: false
-paced: false
-realtime: false
-devices:
-  ft: {kind: force_torque, backend: sim}
-  platform: {kind: encoders, backend: sim, joints: [rp_x, rp_y, rp_psi]}
-  rp: {kind: drives, backend: sim, inputs: ["V:rp_x", "V:rp_y", "V:rp_psi"]}
-  sr: {kind: servos, backend: sim, joints: [sr_joint1, sr_joint2, sr_joint3, sr_joint4], kp: 100, kd: 2}
+std::string servoStation() {
+  return test::planarLabStation("autostart: false\npaced: false\nrealtime: false\n") +
+         R"(  sr: {kind: servos, backend: sim, joints: [sr_joint1, sr_joint2, sr_joint3, sr_joint4], kp: 100, kd: 2}
 manual:
   rp_x: {kp: 5000, speed: 0.02, home: 0}
   rp_psi: {kp: 30, speed: 0.2, home: 0}
@@ -161,14 +154,14 @@ servo_motion:
   - {t: 0, q: [0, 0, 0, 0]}
   - {t: 1, q: [0.4, -0.3, 0.2, 0]}
 )";
+}
 
 double encoder(const Station& st, const std::string& joint) {
   return st.properties().value(st.properties().resolve("/encoder/" + joint));
 }
 
 TEST(StationManual, AMoveRampsTheAxisToItsGoalAndHoldsIt) {
-  const auto file =
-      writeStation("manual", "scenario: " + sourceDir() + "/scenarios/planar_lab.yaml\n" + kServoStation);
+  const auto file = writeStation("manual", servoStation());
   StationFile f = loadStation(file, std::vector<std::string>{"scenario.simulation.duration=60"});
   Station st(std::move(f.setup));
   st.post(OperatorCommand::kArm);
@@ -201,8 +194,7 @@ TEST(StationManual, AMoveRampsTheAxisToItsGoalAndHoldsIt) {
 }
 
 TEST(StationServos, TheSequenceDrivesTheSrsServosWhileTheControllersRun) {
-  const auto file =
-      writeStation("servos", "scenario: " + sourceDir() + "/scenarios/planar_lab.yaml\n" + kServoStation);
+  const auto file = writeStation("servos", servoStation());
   StationFile f = loadStation(file, std::vector<std::string>{"scenario.simulation.duration=60"});
   Station st(std::move(f.setup));
   st.post(OperatorCommand::kArm);
@@ -230,8 +222,7 @@ TEST(StationServos, TheSequenceDrivesTheSrsServosWhileTheControllersRun) {
 
 TEST(StationServos, AControllerOnAServosInputIsRefused) {
   // A joint servo controller on an SR joint conflicts with the servo that drives it.
-  const auto file = writeStation("servo_conflict",
-                                 "scenario: " + sourceDir() + "/scenarios/planar_lab.yaml\n" + kServoStation);
+  const auto file = writeStation("servo_conflict", servoStation());
   StationFile f =
       loadStation(file, std::vector<std::string>{"scenario.controller.joint_servo.kp=12",
                                                  "scenario.controller.joint_servo.kd=0.5",
@@ -250,28 +241,12 @@ TEST(StationServos, AControllerOnAServosInputIsRefused) {
 namespace freefloat::station {
 namespace {
 
-using test::sourceDir;
 using test::writeStation;
 
 TEST(StationServos, ADynamixelHardwareErrorSafeStopsNamingTheServoAndAResetReboots) {
   // The SR's servos on an emulated Dynamixel bus (a pseudo terminal), the rest simulated.
-  const auto file =
-      writeStation("dynamixel", "scenario: " + sourceDir() + "/scenarios/planar_lab.yaml\n" + R"(
-paced: false
-realtime: false
-devices:
-  ft: {kind: force_torque, backend: sim}
-  platform: {kind: encoders, backend: sim, joints: [rp_x, rp_y, rp_psi]}
-  rp: {kind: drives, backend: sim, inputs: ["V:rp_x", "V:rp_y", "V:rp_psi"]}
-  sr:
-    kind: servos
-    backend: dynamixel
-    joints: [sr_joint1, sr_joint2, sr_joint3, sr_joint4]
-    ids: {sr_joint1: 1, sr_joint2: 2, sr_joint3: 3, sr_joint4: 4}
-    baud: 1000000
-    rate: 200
-    emulate: true
-watchdogs:
+  const auto file = writeStation("dynamixel", test::planarLabStation("paced: false\nrealtime: false\n") +
+                                                  test::kEmulatedDynamixelSr + R"(watchdogs:
   sr: {timeout: 0.5}
 )");
   StationFile f = loadStation(file);
